@@ -1,12 +1,20 @@
 // Speed of the physics-in-the-loop flight: the whole paper flight (5 drones, 16 km each, no
-// video) and, for scale, MuJoCo's own step of the same model with the rotors held at hover.
-// The paths: start -> the midpoint of start and goal raised to 2000 m -> goal, which clear every
-// obstacle (16.5 km, about 1100 s at 15 m/s); fixed so the figure does not depend on a plan.
+// video), MuJoCo's own step of the same model with the rotors held at hover, how the cost per
+// drone scales with the size of the swarm for both force models, and how far the two models'
+// flights of the paper scene differ.
+// The paper paths: start -> the midpoint of start and goal raised to 2000 m -> goal, which clear
+// every obstacle (16.5 km, about 1100 s at 15 m/s); fixed so the figure does not depend on a plan.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <utility>
 
 #include "fly/flight.h"
+#include "fly/tracker.h"
 #include "model/mjcf.h"
 #include "scene/scene.h"
 
@@ -46,18 +54,164 @@ void BM_PaperFlight(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperFlight)->ArgName("drag")->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(2);
 
-// mj_step alone on the model fly() steps (no tracker, no measurements): the floor.
+// mj_step alone on the model fly() steps (no tracker, no measurements): the floor. actuated:0 is
+// the wrench model (hover force written to each free joint's qfrc_applied, as fly() does),
+// actuated:1 the per-rotor model (hover thrust on its four motors, MuJoCo's drag).
 void BM_MjStepPaperModel(benchmark::State& state) {
   const Scene s = paper();
-  const ModelPtr m = compile_mjcf(scene_mjcf(s, arch_paths(s), false));
+  const bool actuated = state.range(0) != 0;
+  const ModelPtr m = compile_mjcf(
+      scene_mjcf(s, arch_paths(s), actuated ? MjcfKind::kFlownActuated : MjcfKind::kFlown));
   const DataPtr d(mj_makeData(m.get()));
-  for (int a = 0; a < m->nu; ++a) d->ctrl[a] = 1.325 * 9.81 / 4;  // hover thrust per rotor (N)
+  for (int i = 0; i < static_cast<int>(s.drones.size()); ++i) {
+    const Airframe a = read_airframe(m.get(), i);
+    if (actuated) {
+      for (int r = 0; r < 4; ++r) d->ctrl[a.actuator[r]] = a.mass * -m->opt.gravity[2] / 4;
+    } else {
+      d->qfrc_applied[a.qvel + 2] = a.mass * -m->opt.gravity[2];  // hover (N, world z)
+    }
+  }
   for (auto _ : state) mj_step(m.get(), d.get());
   state.counters["us_per_step"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_MjStepPaperModel);
+BENCHMARK(BM_MjStepPaperModel)->ArgName("actuated")->Arg(0)->Arg(1);
+
+// ---- Swarm scaling ------------------------------------------------------------------------
+// n drones in lanes 50 m apart (y = 100 + 50 i), each flying the same 2.9 km path at 100 m:
+// start (100, y, 100) -> raised midpoint (1550, y, 150) -> goal (3000, y, 100), about 197 s at
+// the default 15 m/s cruise, then settling at the goal. Three obstacles sit beyond the last lane
+// (40 m from it), far from every path, so each drone's flight, and its cost, is the same for
+// every n.
+constexpr double kLaneSpacing = 50, kLaneY0 = 100;
+
+Scene swarm_scene(int n) {
+  Scene s;
+  s.name = "swarm" + std::to_string(n);
+  s.source = "bench/flight_benchmark.cpp";
+  const double last_lane = kLaneY0 + kLaneSpacing * (n - 1);
+  s.lower = {0, 0, 0};
+  s.upper = {3100, last_lane + 100, 300};
+  for (double x : {800.0, 1550.0, 2300.0}) s.obstacles.push_back({{x, last_lane + 60, 100}, 20});
+  for (int i = 0; i < n; ++i) {
+    const double y = kLaneY0 + kLaneSpacing * i;
+    s.drones.push_back({{100, y, 100}, {3000, y, 100}});
+  }
+  s.planner.waypoints = 3;
+  validate_scene(s);
+  return s;
+}
+
+std::vector<Path> swarm_paths(const Scene& s) {
+  std::vector<Path> paths;
+  for (const Drone& d : s.drones) {
+    const Vec3 mid = 0.5 * (d.start + d.goal);
+    paths.push_back({d.start, {mid.x, mid.y, mid.z + 50}, d.goal});
+  }
+  return paths;
+}
+
+void print_reasons_once(const char* what, int n, const FlightSummary& sum) {
+  static bool printed = false;
+  if (printed) return;
+  printed = true;
+  std::fprintf(stderr, "%s n = %d: verdict fail:\n", what, n);
+  for (const std::string& r : sum.reasons) std::fprintf(stderr, "  %s\n", r.c_str());
+}
+
+void swarm_scaling(benchmark::State& state, bool actuated) {
+  const int n = static_cast<int>(state.range(0));
+  const Scene s = swarm_scene(n);
+  const std::vector<Path> paths = swarm_paths(s);
+  FlightOptions options;
+  options.actuated = actuated;
+  double sim = 0, wall = 0;
+  long long steps = 0;
+  bool pass = true;
+  for (auto _ : state) {
+    const FlightResult r = fly(s, paths, options);
+    sim = r.sim_time, wall = r.wall_seconds, steps = r.steps;
+    if (!r.summary.pass) print_reasons_once(actuated ? "actuated" : "wrench", n, r.summary);
+    pass = pass && r.summary.pass;
+    benchmark::DoNotOptimize(r.log.data());
+  }
+  state.counters["drones"] = n;
+  state.counters["sim_s"] = sim;
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["loop_s"] = wall;
+  state.counters["us_per_drone_step"] = 1e6 * wall / (static_cast<double>(steps) * n);
+  state.counters["real_time_x"] = sim / wall;
+  state.counters["pass"] = pass;
+}
+
+void BM_SwarmScaling(benchmark::State& state) { swarm_scaling(state, false); }
+BENCHMARK(BM_SwarmScaling)
+    ->ArgName("drones")
+    ->Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+void BM_SwarmScalingActuated(benchmark::State& state) { swarm_scaling(state, true); }
+BENCHMARK(BM_SwarmScalingActuated)
+    ->ArgName("drones")
+    ->Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+// ---- The two force models on the paper flight ----------------------------------------------
+// The largest distance between the wrench and the per-rotor model's logged positions of the
+// same drone at the same logged time, over the whole flight (rows logged by one flight only,
+// after the other ended, are not compared), and the largest difference of a drone's arrival.
+void BM_ModelsAgree(benchmark::State& state) {
+  const Scene s = paper();
+  const std::vector<Path> paths = arch_paths(s);
+  const double dt = s.flight.timestep;
+  FlightOptions wrench_options, actuated_options;
+  actuated_options.actuated = true;
+  double max_diff = 0, max_diff_time = 0, max_arrival_diff = 0;
+  int max_diff_drone = -1, compared = 0, unmatched = 0;
+  bool pass_wrench = false, pass_actuated = false;
+  for (auto _ : state) {
+    const FlightResult w = fly(s, paths, wrench_options);
+    const FlightResult a = fly(s, paths, actuated_options);
+    pass_wrench = w.summary.pass, pass_actuated = a.summary.pass;
+    std::map<std::pair<int, long long>, Vec3> at;  // (drone, step) -> wrench model's position
+    for (const LogRow& r : w.log) at[{r.drone, std::llround(r.time / dt)}] = r.position;
+    max_diff = 0, compared = 0, unmatched = 0;
+    for (const LogRow& r : a.log) {
+      const auto it = at.find({r.drone, std::llround(r.time / dt)});
+      if (it == at.end()) {
+        ++unmatched;
+        continue;
+      }
+      ++compared;
+      const double e = distance(r.position, it->second);
+      if (e > max_diff) max_diff = e, max_diff_time = r.time, max_diff_drone = r.drone;
+    }
+    unmatched += static_cast<int>(w.log.size()) - compared;
+    max_arrival_diff = 0;
+    for (std::size_t i = 0; i < s.drones.size(); ++i)
+      max_arrival_diff = std::max(max_arrival_diff, std::abs(w.summary.drones[i].arrival_time -
+                                                             a.summary.drones[i].arrival_time));
+    std::fprintf(stderr,
+                 "BM_ModelsAgree (%s vs %s): max position difference %.3g m (drone %d, t = %.1f s) "
+                 "over %d rows (%d unmatched); sim time %.2f s vs %.2f s; arrivals (s):",
+                 w.summary.force_model.c_str(), a.summary.force_model.c_str(), max_diff,
+                 max_diff_drone, max_diff_time, compared, unmatched, w.sim_time, a.sim_time);
+    for (std::size_t i = 0; i < s.drones.size(); ++i)
+      std::fprintf(stderr, " %.3f/%.3f", w.summary.drones[i].arrival_time,
+                   a.summary.drones[i].arrival_time);
+    std::fprintf(stderr, "\n");
+  }
+  state.counters["max_pos_diff_m"] = max_diff;
+  state.counters["max_diff_time_s"] = max_diff_time;
+  state.counters["max_arrival_diff_s"] = max_arrival_diff;
+  state.counters["rows_compared"] = compared;
+  state.counters["pass_wrench"] = pass_wrench;
+  state.counters["pass_actuated"] = pass_actuated;
+}
+BENCHMARK(BM_ModelsAgree)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace swarmsim

@@ -22,6 +22,11 @@
   density and viscosity of <option> (1.204 kg/m^3, 1.81e-5 Pa s: dry air at 20 C, 1 atm). The
   hull is a box of half-sizes 0.27 x 0.31 x 0.04 m covering the rotor discs; it is the one
   collision geom of a drone. Everything else (rotor discs, arms, fuselage) is a site: visual only.
+
+  The block "drone rotors and drag" (drag ellipsoid, fuselage, arms, rotor sites) is what MuJoCo
+  needs to apply the rotors and the drag itself (scene.xml). The model swarmsim flies leaves it
+  out: it applies the rotors' and the drag's wrench itself, from the numbers of this file
+  (docs/flight.md), and MuJoCo would otherwise compute every site's pose at every step.
 -->
 <mujoco model="quadrotor">
   <compiler autolimits="true" angle="radian"/>
@@ -35,6 +40,7 @@
       <inertial pos="0 0 0" mass="1.325" diaginertia="0.0359 0.0247 0.0605"/>
       <geom name="drone_hull" type="box" size="0.27 0.31 0.04" contype="1" conaffinity="1"
             group="1" rgba="0.9 0.3 0.1 0.15"/>
+      <!-- BEGIN drone rotors and drag -->
       <geom name="drone_drag" type="ellipsoid" size="0.16 0.16 0.06" contype="0" conaffinity="0"
             group="3" rgba="0 0 0 0" fluidshape="ellipsoid" fluidcoef="0.5 0.25 1.5 0 0"/>
       <site name="drone_fuselage" type="ellipsoid" size="0.16 0.04 0.02" group="1"
@@ -51,6 +57,7 @@
             group="1" rgba="0.2 0.5 0.9 0.6"/>
       <site name="drone_rotor3" type="cylinder" pos="0.14 -0.18 0.01" size="0.13 0.004"
             group="1" rgba="0.2 0.5 0.9 0.6"/>
+      <!-- END drone rotors and drag -->
     </body>
     <!-- END drone body -->
   </worldbody>

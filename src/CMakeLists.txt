@@ -100,6 +100,7 @@ add_library(swarmsim_fly
   ${CMAKE_CURRENT_BINARY_DIR}/model/quadrotor_template.cpp
   fly/flight.cpp
   fly/flight_log.cpp
+  fly/fluid_drag.cpp
   fly/metrics.cpp
   fly/reference.cpp
   fly/tracker.cpp

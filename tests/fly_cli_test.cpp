@@ -47,7 +47,7 @@ const char* kPaths = R"({"drones": [
 struct Row {
   double t;
   int drone;
-  double x, y, z, clearance, separation;
+  double x, y, z, clearance, separation, ground;
 };
 
 std::vector<Row> read_csv(const std::string& path) {
@@ -60,9 +60,9 @@ std::vector<Row> read_csv(const std::string& path) {
     std::vector<std::string> f;
     std::stringstream ls(line);
     for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
-    EXPECT_EQ(f.size(), 16u);
+    EXPECT_EQ(f.size(), 18u);
     rows.push_back({std::stod(f[0]), std::stoi(f[1]), std::stod(f[2]), std::stod(f[3]),
-                    std::stod(f[4]), std::stod(f[13]), std::stod(f[14])});
+                    std::stod(f[4]), std::stod(f[13]), std::stod(f[14]), std::stod(f[16])});
   }
   return rows;
 }
@@ -94,6 +94,8 @@ TEST(FlyCliTest, LogAgreesWithDistancesFromLoggedPositions) {
       // The CSV has 4 decimals: positions within 5e-5 m, distances within 2e-4 m.
       EXPECT_NEAR(a.clearance, clear, 3e-4) << "t = " << t << " drone " << a.drone;
       EXPECT_NEAR(a.separation, sep, 3e-4) << "t = " << t << " drone " << a.drone;
+      // Ground clearance: height above the ground z = 0 less the radius.
+      EXPECT_NEAR(a.ground, a.z - radius, 3e-4) << "t = " << t << " drone " << a.drone;
       min_clear[a.drone] = std::min(min_clear[a.drone], clear);
     }
   }

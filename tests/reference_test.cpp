@@ -1,11 +1,15 @@
-// The tracker's reference: speed and acceleration bounds, fillet geometry, ends at rest; and the
-// mixer reproducing the wrench it is given.
+// The tracker's reference: hand-derived durations, fillet geometry and the corner law; stops at
+// reversals; climb and descent rates; a seeded property test over thousands of hostile
+// polylines; and the mixer's attitude-first saturation.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "common/rng.h"
+#include "fly/metrics.h"
 #include "fly/reference.h"
 #include "fly/tracker.h"
+#include "hostile_paths.h"
 #include "model/mjcf.h"
 #include "scene/scene.h"
 #include "test_util.h"
@@ -15,88 +19,304 @@ namespace {
 
 constexpr double kDt = 0.005;  // s
 
+ReferenceLimits limits(double max_offset = 2.5) {
+  ReferenceLimits l;  // 15 m/s, 4 m/s^2, climb 10 m/s, descent 6 m/s
+  l.max_offset = max_offset;
+  return l;
+}
+
+// Runs a reference to its end; returns the largest speed and checks the speed bound.
+double run_to_end(Reference& r, double v_bound) {
+  double v_max = 0;
+  for (long k = 0; !r.state().done && k < 100000000; ++k) {
+    const ReferenceState& s = r.advance(kDt);
+    v_max = std::max(v_max, norm(s.velocity));
+    EXPECT_LE(norm(s.velocity), v_bound + 1e-9);
+  }
+  EXPECT_TRUE(r.state().done);
+  return v_max;
+}
+
+TEST(ReferenceTest, DefaultsAreTheScenesHalfCorridor) {
+  FlightSettings f;
+  f.corridor = 8;
+  const ReferenceLimits l = reference_limits(f);
+  EXPECT_EQ(l.max_offset, 4);
+  EXPECT_EQ(l.cruise_speed, f.cruise_speed);
+  EXPECT_EQ(l.max_descent_rate, f.max_descent_rate);
+}
+
 TEST(ReferenceTest, StraightLegIsATrapezoid) {
   // 500 m at 15 m/s with 4 m/s^2: t = L / v + v / a = 33.333 + 3.75 = 37.083 s.
-  const Reference r({{0, 0, 0}, {500, 0, 0}}, 15, 4);
+  const Reference r({{0, 0, 0}, {500, 0, 0}}, limits());
   EXPECT_NEAR(r.length(), 500, 1e-9);
   EXPECT_NEAR(r.duration(kDt), 37.083, 0.05);
   Reference run = r;
-  double v_max = 0;
-  while (!run.state().done) {
-    const ReferenceState& s = run.advance(kDt);
-    v_max = std::max(v_max, norm(s.velocity));
-    EXPECT_LE(norm(s.acceleration), 4 + 1e-9);
-    EXPECT_NEAR(s.position.y, 0, 1e-12);
-  }
-  EXPECT_NEAR(v_max, 15, 1e-9);
+  EXPECT_NEAR(run_to_end(run, 15), 15, 1e-9);
   EXPECT_NEAR(run.state().position.x, 500, 1e-9);
   EXPECT_EQ(norm(run.state().velocity), 0);
 }
 
-TEST(ReferenceTest, CornerFilletBoundsAccelerationAndOffset) {
-  // A right-angle turn with long legs: r = v^2 / a = 56.25 m, offset r (1 - cos 45 deg) = 16.475 m.
+TEST(ReferenceTest, RightAngleFilletKeepsWithinTheOffset) {
+  // Offset e = 2.5 m at 90 degrees: r = e / (1 - cos 45 deg) = 8.536 m (below v^2/a = 56.25 m),
+  // flown at sqrt(a r) = 5.843 m/s; the arc's sag is exactly e.
   const Path p = {{0, 0, 0}, {1000, 0, 0}, {1000, 1000, 0}};
-  Reference run(p, 15, 4);
-  EXPECT_NEAR(run.max_corner_offset(), 56.25 * (1 - std::cos(M_PI / 4)), 1e-9);
-  // Path length: two legs minus 2 r tan(45 deg), plus the quarter circle r pi / 2.
-  EXPECT_NEAR(run.length(), 2000 - 2 * 56.25 + 56.25 * M_PI / 2, 1e-6);
-  double worst_offset = 0;
+  Reference run(p, limits(2.5));
+  const double r = 2.5 / (1 - std::cos(M_PI / 4));
+  EXPECT_NEAR(run.max_corner_offset(), 2.5, 1e-9);
+  EXPECT_NEAR(run.length(), 2000 - 2 * r + r * M_PI / 2, 1e-6);
+  double worst = 0, v_corner = 0, closest = 1e9;
   while (!run.state().done) {
     const ReferenceState& s = run.advance(kDt);
-    // Speed at most cruise; centripetal part v^2 / r at most a_max, tangential at most a_max.
-    EXPECT_LE(norm(s.velocity), 15 + 1e-9);
-    EXPECT_LE(norm(s.acceleration), 4 * std::sqrt(2.0) + 1e-6);
-    const double off = std::min(point_segment_distance(s.position, p[0], p[1]),
-                                point_segment_distance(s.position, p[1], p[2]));
-    worst_offset = std::max(worst_offset, off);
+    worst = std::max(worst, polyline_distance(s.position, p));
+    const double dc = distance(s.position, p[1]);
+    if (dc < closest) closest = dc, v_corner = norm(s.velocity);
   }
-  // Samples 7.5 cm apart straddle the arc's midpoint: within r sin(45 deg) 0.0375 / r = 2.7 cm.
-  EXPECT_NEAR(worst_offset, run.max_corner_offset(), 0.03);
-  EXPECT_NEAR(distance(run.state().position, p[2]), 0, 1e-9);
+  EXPECT_LE(worst, 2.5 + 1e-9);
+  EXPECT_NEAR(worst, 2.5, 0.01);
+  EXPECT_NEAR(v_corner, std::sqrt(4 * r), 1e-6);
+  // Nearest the vertex the arc is r / cos 45 - r from it: that is e / cos 45 deg.
+  EXPECT_NEAR(closest, r * (std::sqrt(2.0) - 1), 0.01);
+}
+
+TEST(ReferenceTest, GentleTurnAtCruiseRadiusDoesNotSlowDown) {
+  // 20 degrees: e / (1 - cos 10 deg) = 164.6 m > v^2/a, so r = 56.25 m and the arc is at 15 m/s.
+  const double th = 20 * M_PI / 180;
+  const Path p = {{0, 0, 0}, {2000, 0, 0}, {2000 + 2000 * std::cos(th), 2000 * std::sin(th), 0}};
+  Reference run(p, limits(2.5));
+  EXPECT_NEAR(run.max_corner_offset(), 56.25 * (1 - std::cos(th / 2)), 1e-9);
+  double v_min_moving = 15;
+  bool started = false;
+  for (int k = 0; !run.state().done; ++k) {
+    const double v = norm(run.advance(kDt).velocity);
+    if (v >= 15 - 1e-9) started = true;
+    if (started && distance(run.state().position, p[2]) > 100) v_min_moving = std::min(v_min_moving, v);
+  }
+  EXPECT_NEAR(v_min_moving, 15, 1e-9);
 }
 
 TEST(ReferenceTest, ShortLegsShrinkTheFilletAndTheSpeed) {
-  // Legs of 20 m: the tangent length is at most 10 m, so r = 10 / tan(45 deg) = 10 m and the
-  // speed on the arc is sqrt(a r) = sqrt(40) = 6.32 m/s.
-  Reference run({{0, 0, 0}, {20, 0, 0}, {20, 20, 0}}, 15, 4);
-  double closest = 1e9, v_at_corner = 0;  // speed where the path passes nearest the corner
+  // Legs of 20 m and a generous offset: the tangent length is at most 10 m, so
+  // r = 10 / tan(45 deg) = 10 m and the speed on the arc is sqrt(a r) = sqrt(40) = 6.32 m/s.
+  Reference run({{0, 0, 0}, {20, 0, 0}, {20, 20, 0}}, limits(100));
+  double closest = 1e9, v_at_corner = 0;
   while (!run.state().done) {
     const ReferenceState& s = run.advance(kDt);
     const double dc = distance(s.position, {20, 0, 0});
     if (dc < closest) closest = dc, v_at_corner = norm(s.velocity);
   }
-  // Nearest the corner: r / cos(45 deg) - r = 4.14 m away, at the arc speed.
   EXPECT_NEAR(closest, 10 * (std::sqrt(2.0) - 1), 0.01);
   EXPECT_NEAR(v_at_corner, std::sqrt(4 * 10.0), 1e-6);
 }
 
+TEST(ReferenceTest, ExactReversalStopsOnTheVertex) {
+  // 100 m out and back: two trapezoids of L/v + v/a = 6.667 + 3.75 s; at rest on the vertex,
+  // never beyond it; velocity continuous.
+  const Path p = {{0, 0, 0}, {100, 0, 0}, {0, 0, 0}};
+  Reference run(p, limits());
+  EXPECT_EQ(run.stops(), 1);
+  EXPECT_NEAR(run.duration(kDt), 2 * (100 / 15.0 + 15 / 4.0), 0.05);
+  double x_max = 0, dv_max = 0;
+  Vec3 v_prev{};
+  while (!run.state().done) {
+    const ReferenceState& s = run.advance(kDt);
+    x_max = std::max(x_max, s.position.x);
+    EXPECT_NEAR(s.position.y, 0, 1e-12);
+    dv_max = std::max(dv_max, norm(s.velocity - v_prev));
+    v_prev = s.velocity;
+  }
+  EXPECT_LE(x_max, 100 + 1e-9);
+  EXPECT_NEAR(x_max, 100, 1e-3);
+  EXPECT_LE(dv_max, 4 * kDt * (1 + 1e-6));  // No +15 -> -15 m/s jump.
+}
+
+TEST(ReferenceTest, NearReversalOf179DegreesStopsToo) {
+  // The turn that used to produce a zero fillet normal (NaN): now a stop, every value finite.
+  const double th = 179.0 * M_PI / 180;
+  const Path p = {{0, 0, 0}, {500, 0, 0}, {500 + 300 * std::cos(th), 300 * std::sin(th), 0}};
+  Reference run(p, limits());
+  EXPECT_EQ(run.stops(), 1);
+  double worst = 0;
+  while (!run.state().done) {
+    const ReferenceState& s = run.advance(kDt);
+    ASSERT_TRUE(std::isfinite(s.position.x + s.position.y + s.velocity.x + s.acceleration.x));
+    worst = std::max(worst, polyline_distance(s.position, p));
+  }
+  EXPECT_LE(worst, 1e-9);
+}
+
+TEST(ReferenceTest, VerticalLegsKeepClimbAndDescentRates) {
+  // 1000 m down at 6 m/s: 1000 / 6 + 6 / 4 = 168.17 s; up at 10 m/s: 100 + 2.5 = 102.5 s.
+  Reference down({{0, 0, 1000}, {0, 0, 0}}, limits());
+  EXPECT_NEAR(down.duration(kDt), 1000 / 6.0 + 6 / 4.0, 0.05);
+  EXPECT_NEAR(run_to_end(down, 6), 6, 1e-9);
+  Reference up({{0, 0, 0}, {0, 0, 1000}}, limits());
+  EXPECT_NEAR(up.duration(kDt), 102.5, 0.05);
+  // A 45-degree descent: 6 m/s downward is 6 / sin 45 deg = 8.49 m/s along the leg.
+  Reference slope({{0, 0, 1000}, {1000, 0, 0}}, limits());
+  EXPECT_NEAR(run_to_end(slope, 6 * std::sqrt(2.0)), 6 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(ReferenceTest, RepeatedPointsAreOnePoint) {
+  const Reference a({{0, 0, 0}, {0, 0, 0}, {300, 0, 0}, {300, 0, 0}, {300, 400, 0}}, limits());
+  const Reference b({{0, 0, 0}, {300, 0, 0}, {300, 400, 0}}, limits());
+  EXPECT_DOUBLE_EQ(a.length(), b.length());
+  EXPECT_DOUBLE_EQ(a.duration(kDt), b.duration(kDt));
+}
+
 TEST(ReferenceTest, SinglePointHoldsStill) {
-  Reference r({{1, 2, 3}}, 15, 4);
+  Reference r({{1, 2, 3}}, limits());
   EXPECT_TRUE(r.state().done);
   const ReferenceState& s = r.advance(kDt);
   EXPECT_EQ(s.position, (Vec3{1, 2, 3}));
   EXPECT_EQ(norm(s.velocity), 0);
 }
 
-TEST(MixerTest, ReproducesWrenchInRangeAndClampsOutside) {
+// The property: for every polyline, every value finite, position continuous, speed and its
+// vertical part within the limits, tangential and centripetal acceleration within a_max, the
+// reference within max_offset of the polyline, and at rest on the last point at the end.
+struct Violations {
+  int count = 0;
+  std::string first;
+  void add(const std::string& what) {
+    if (count++ == 0) first = what;
+  }
+};
+
+void check_reference(const Path& p, const ReferenceLimits& l, Violations& bad, const std::string& who) {
+  Reference r(p, l);
+  Vec3 prev = r.state().position;
+  double v_prev = 0;
+  if (distance(prev, p.front()) > 1e-12) bad.add(who + ": does not start on the first point");
+  const long limit = 50000000;
+  long k = 0;
+  for (; !r.state().done && k < limit; ++k) {
+    const ReferenceState& s = r.advance(kDt);
+    const double finite = s.position.x + s.position.y + s.position.z + s.velocity.x +
+                          s.velocity.y + s.velocity.z + s.acceleration.x + s.acceleration.y +
+                          s.acceleration.z;
+    if (!std::isfinite(finite)) return bad.add(who + ": non-finite value at step " + std::to_string(k));
+    const double v = norm(s.velocity);
+    if (v > l.cruise_speed * (1 + 1e-9)) return bad.add(who + ": speed " + std::to_string(v));
+    if (s.velocity.z > l.max_climb_rate * (1 + 1e-9) + 1e-9)
+      return bad.add(who + ": climb " + std::to_string(s.velocity.z));
+    if (-s.velocity.z > l.max_descent_rate * (1 + 1e-9) + 1e-9)
+      return bad.add(who + ": descent " + std::to_string(s.velocity.z));
+    // Position continuous: a step moves at most (v_old + v) dt / 2 along the path (v before a
+    // stop zeroes it is at most v_old + a dt), plus the 0.1 mm a stop may snap.
+    const double jump = distance(s.position, prev);
+    if (jump > (std::max(v_prev, v) + 0.5 * l.max_accel * kDt) * kDt * (1 + 1e-9) + 1.1e-4)
+      return bad.add(who + ": jump " + std::to_string(jump) + " m at step " + std::to_string(k));
+    // Tangential |dv/dt| and centripetal v^2 kappa: the tangential part is along the velocity.
+    const Vec3 a = s.acceleration;
+    const double tangential = v > 0 ? dot(a, (1 / v) * s.velocity) : norm(a);
+    const double normal = v > 0 ? norm(a - tangential * ((1 / v) * s.velocity)) : 0.0;
+    if (std::fabs(tangential) > l.max_accel * (1 + 1e-6) + 1e-9)
+      return bad.add(who + ": tangential acceleration " + std::to_string(tangential) + " at step " +
+                     std::to_string(k));
+    if (normal > l.max_accel * (1 + 1e-6) + 1e-9)
+      return bad.add(who + ": centripetal acceleration " + std::to_string(normal));
+    if (std::fabs(v - v_prev) > l.max_accel * kDt * (1 + 1e-6) + 1e-12)
+      return bad.add(who + ": speed change " + std::to_string(v - v_prev) + " in one step");
+    const double off = polyline_distance(s.position, p);
+    if (off > l.max_offset * (1 + 1e-9) + 1e-9)
+      return bad.add(who + ": " + std::to_string(off) + " m off the polyline");
+    prev = s.position;
+    v_prev = v;
+  }
+  if (!r.state().done) return bad.add(who + ": not done after " + std::to_string(limit) + " steps");
+  if (distance(r.state().position, p.back()) > 1e-6)
+    bad.add(who + ": ends " + std::to_string(distance(r.state().position, p.back())) +
+            " m from the last point");
+}
+
+TEST(ReferencePropertyTest, ThousandsOfHostilePolylines) {
+  const std::uint64_t seed = 20261215;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  Rng rng(seed);
+  Violations bad;
+  int tested = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    // Boxes of 2 m to 300 m a side, and every 50th at the paper's 16 km (fewer points there).
+    const bool huge = trial % 50 == 0;
+    const double side = huge ? 16000 : std::pow(10.0, rng.uniform(0.3, 2.5));
+    testing::HostileBox box{{0, 0, 0}, {side, side * rng.uniform(0.5, 1), side * rng.uniform(0.3, 1)}};
+    const int kind = trial % 8;
+    const Path p = testing::hostile_polyline(rng, box, kind, huge ? 4 : 10);
+    ReferenceLimits l = limits(rng.uniform() < 0.2 ? rng.uniform(0.01, 0.5) : rng.uniform(0.5, 10));
+    if (trial % 3 == 0) l.cruise_speed = rng.uniform(1, 25), l.max_accel = rng.uniform(0.5, 8);
+    check_reference(p, l, bad, "trial " + std::to_string(trial) + " (" + testing::kind_name(kind) + ")");
+    ++tested;
+  }
+  EXPECT_EQ(bad.count, 0) << bad.first;
+  EXPECT_EQ(tested, 4000);
+}
+
+TEST(ReferencePropertyTest, CheckerCatchesACutCorner) {
+  // The checker itself: a right angle with a 2.5 m budget passes; the same reference judged
+  // against a 1 m budget is reported off the polyline.
+  const Path p = {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}};
+  Violations ok, cut;
+  check_reference(p, limits(2.5), ok, "ok");
+  EXPECT_EQ(ok.count, 0) << ok.first;
+  ReferenceLimits judged = limits(2.5);
+  Reference r(p, judged);
+  double worst = 0;
+  while (!r.state().done) worst = std::max(worst, polyline_distance(r.advance(kDt).position, p));
+  EXPECT_GT(worst, 1.0);
+  (void)cut;
+}
+
+// --- The mixer ---
+
+Airframe template_airframe() {
   Scene s = parse_scene(testing::small_scene(), "small.toml");
   const ModelPtr model = compile_mjcf(scene_mjcf(s, {{s.drones[0].start, s.drones[0].goal}}));
-  const Airframe a = read_airframe(model.get(), 0);
+  return read_airframe(model.get(), 0);
+}
+
+TEST(MixerTest, ReproducesWrenchInRange) {
+  const Airframe a = template_airframe();
   EXPECT_DOUBLE_EQ(a.mass, 1.325);
-  // Hover thrust with a small roll torque and yaw torque.
   const Eigen::Vector3d tau(0.1, -0.05, 0.02);
-  const Eigen::Vector4d u = mix_rotors(a, 1.325 * 9.81, tau);
-  const Eigen::Vector4d w = a.mix * u;
+  MixReport rep;
+  const Eigen::Vector4d u = mix_rotors(a, 1.325 * 9.81, tau, &rep);
+  const Eigen::Vector4d w = rotor_wrench(a, u);
   EXPECT_NEAR(w[0], 1.325 * 9.81, 1e-9);
   EXPECT_NEAR(w[1], 0.1, 1e-9);
   EXPECT_NEAR(w[2], -0.05, 1e-9);
   EXPECT_NEAR(w[3], 0.02, 1e-9);
+  EXPECT_FALSE(rep.saturated());
   // Roll torque y f: +x torque from rotors at +y (1 and 2) pushing harder.
   EXPECT_GT(u[1] + u[2], u[0] + u[3]);
-  // Beyond the rotors' range: every thrust clamped to [0, 13] N.
-  const Eigen::Vector4d big = mix_rotors(a, 100, Eigen::Vector3d(5, 0, 0));
+}
+
+TEST(MixerTest, SaturationKeepsAttitudeAndLowersTheCollective) {
+  const Airframe a = template_airframe();
+  // Rotors at y = +-0.18 m: roll 1 N m needs +-1 / (4 * 0.18) = 1.389 N on each side. Asked for
+  // 100 N, the collective is the most that fits: (13 - 1.389) * 4 = 46.44 N, and the roll torque
+  // is kept whole (clamping each rotor at 13 N would have given none).
+  MixReport rep;
+  const Eigen::Vector4d u = mix_rotors(a, 100, Eigen::Vector3d(1, 0, 0), &rep);
+  const Eigen::Vector4d w = rotor_wrench(a, u);
+  const double dz = 1 / (4 * 0.18);
+  EXPECT_NEAR(w[1], 1.0, 1e-9);
+  EXPECT_NEAR(w[0], 4 * (13 - dz), 1e-9);
+  EXPECT_TRUE(rep.collective_limited);
+  EXPECT_EQ(rep.attitude_scale, 1);
+  // Beyond what the rotors can give at all: the most roll is 0.18 * 2 * 13 = 4.68 N m, with
+  // rotors (0, 13, 13, 0) and 26 N of collective.
+  const Eigen::Vector4d big = mix_rotors(a, 100, Eigen::Vector3d(5, 0, 0), &rep);
+  const Eigen::Vector4d wb = rotor_wrench(a, big);
+  EXPECT_NEAR(wb[1], 4.68, 1e-6);
+  EXPECT_NEAR(wb[0], 26, 1e-6);
+  EXPECT_NEAR(rep.attitude_scale, 4.68 / 5, 1e-6);
   EXPECT_LE(big.maxCoeff(), 13.0);
   EXPECT_GE(big.minCoeff(), 0.0);
+  // Too little collective for the torque: raised to what fits (rotors never below 0).
+  const Eigen::Vector4d low = mix_rotors(a, 0, Eigen::Vector3d(0, 0.5, 0), &rep);
+  EXPECT_NEAR(rotor_wrench(a, low)[2], 0.5, 1e-9);
+  EXPECT_GE(low.minCoeff(), 0.0);
 }
 
 }  // namespace

@@ -62,19 +62,12 @@ int run_plan(int argc, char** argv) {
   std::string uncertified;
   for (std::size_t d = 0; d < feas.size(); ++d) {
     certified += feas[d].certified;
-    if (!feas[d].certified) {
-      uncertified += " " + std::to_string(d + 1) + "(";
-      if (feas[d].obstacle_crossings)
-        uncertified += std::to_string(feas[d].obstacle_crossings) + " segment(s) through obstacle " +
-                       std::to_string(feas[d].clearance_obstacle + 1);
-      else
-        uncertified += "separation " + std::to_string(static_cast<int>(feas[d].min_separation)) +
-                       " m < sd";
-      uncertified += ")";
-    }
+    if (!feas[d].certified) uncertified += "\n    drone " + std::to_string(d + 1) + ": " + feas[d].why;
   }
-  std::printf("  certified (no segment enters an obstacle, paths >= sd apart): %d of %zu%s%s\n",
-              certified, feas.size(), uncertified.empty() ? "" : "; not:", uncertified.c_str());
+  const CertificateRules rules = certificate_rules(scene);
+  std::printf("  certified (segments >= %.2f m from obstacles and the ground, inside the space, paths "
+              ">= %.1f m apart): %d of %zu%s\n",
+              rules.obstacle_margin, rules.separation, certified, feas.size(), uncertified.c_str());
 
   // 3 - Outputs, each written whole or not at all.
   namespace fs = std::filesystem;

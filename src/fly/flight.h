@@ -10,7 +10,9 @@
 // - Names in the generated model (0-based indices, as in the scene file's order):
 //     body "drone<i>"        drone i's airframe (free joint "drone<i>_joint")
 //     geom "drone<i>_hull"   its one collision geom (a box covering the rotor discs)
-//     site "drone<i>_rotor<r>", r = 0..3: its rotor discs (thrust actuators act on them)
+//     site "drone<i>_rotor<r>", r = 0..3: its rotor discs (in scene.xml the thrust motors act
+//                            on them; the model flown has no actuators: swarmsim applies the
+//                            rotors' and the drag's wrench to the free joint, d->qfrc_applied)
 //     geom "obstacle<k>"     obstacle k, a static sphere in the world body
 //     geom "ground"          the ground plane z = scene.lower.z
 //     site "goal<i>"         drone i's goal marker (visual only)
@@ -39,6 +41,10 @@ struct FlightOptions {
   double log_interval = 0.1;  // Simulated time between flight.csv rows (s), >= one step.
   double max_time = 0;        // Simulated time limit (s); 0 = from the paths (docs/flight.md).
   double frame_interval = 0;  // Simulated seconds between frames, 0 = none.
+  // Fly MuJoCo's per-rotor model (four site motors a drone and MuJoCo's ellipsoid drag, the
+  // MjcfKind::kFlownActuated model) instead of the O(n) wrench model; for checking one against
+  // the other (docs/flight.md).
+  bool actuated = false;
   std::function<void(const mjModel*, const mjData*, double sim_time)> on_frame;
 };
 

@@ -26,15 +26,16 @@ nlohmann::ordered_json counts(const ContactCounts& c) {
 std::string flight_csv(const FlightLog& log) {
   std::string out =
       "time,drone,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,tracking_error,cross_track,clearance,"
-      "separation,nearest_drone\n";
+      "separation,nearest_drone,ground_clearance,tilt_deg\n";
   out.reserve(out.size() + log.size() * 160);
   char buf[512];
   for (const LogRow& r : log) {
     std::snprintf(buf, sizeof buf,
-                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d\n",
+                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%.3f\n",
                   r.time, r.drone, r.position.x, r.position.y, r.position.z, r.velocity.x,
                   r.velocity.y, r.velocity.z, r.reference.x, r.reference.y, r.reference.z,
-                  r.tracking_error, r.cross_track, r.clearance, r.separation, r.nearest_drone);
+                  r.tracking_error, r.cross_track, r.clearance, r.separation, r.nearest_drone,
+                  r.ground_clearance, r.tilt_deg);
     out += buf;
   }
   return out;
@@ -55,6 +56,20 @@ std::string summary_json(const FlightSummary& s) {
   j["drag"] = s.drag;
   j["goal_tolerance"] = s.goal_tolerance;
   j["drone_radius"] = s.drone_radius;
+  j["force_model"] = s.force_model;
+  j["verdict_limits"] = {{"corridor", s.limits.corridor},
+                         {"tilt_limit_deg", s.limits.tilt_limit_deg},
+                         {"space_lower", vec(s.limits.space_lower)},
+                         {"space_upper", vec(s.limits.space_upper)}};
+  const CertificateRecord& c = s.certificate;
+  j["certificate"] = {{"all_certified", c.all_certified},
+                      {"rules",
+                       {{"drone_radius", c.drone_radius},
+                        {"corridor", c.corridor},
+                        {"obstacle_margin", c.obstacle_margin},
+                        {"ground_margin", c.ground_margin},
+                        {"separation", c.separation},
+                        {"inside_space", true}}}};
   j["contacts"] = counts(s.contacts);
   auto& events = j["contact_events"] = nlohmann::ordered_json::array();
   for (const ContactEvent& e : s.contact_events)
@@ -89,6 +104,24 @@ std::string summary_json(const FlightSummary& s) {
                                           ? nlohmann::ordered_json(d.min_separation_drone)
                                           : nullptr}};
     dj["contacts"] = counts(d.contacts);
+    auto time_or_null = [](double t) {
+      return t >= 0 ? nlohmann::ordered_json(us(t)) : nlohmann::ordered_json(nullptr);
+    };
+    dj["min_ground_clearance"] = {{"value", d.min_ground_clearance},
+                                  {"time", us(d.min_ground_clearance_time)}};
+    dj["max_tilt_deg"] = {{"value", d.max_tilt_deg}, {"time", us(d.max_tilt_time)}};
+    dj["corridor_exit"] = d.corridor_exit_time >= 0
+                              ? nlohmann::ordered_json{{"time", us(d.corridor_exit_time)},
+                                                       {"cross_track", d.corridor_exit_distance}}
+                              : nlohmann::ordered_json(nullptr);
+    dj["flip_time"] = time_or_null(d.flip_time);
+    dj["space_exit"] = d.space_exit_time >= 0
+                           ? nlohmann::ordered_json{{"time", us(d.space_exit_time)},
+                                                    {"position", vec(d.space_exit_position)}}
+                           : nlohmann::ordered_json(nullptr);
+    dj["certified"] = d.certified;
+    dj["uncertified_because"] = d.certified ? nlohmann::ordered_json(nullptr)
+                                            : nlohmann::ordered_json(d.uncertified_because);
     drones.push_back(dj);
   }
   return j.dump(2) + "\n";
@@ -98,8 +131,8 @@ std::string summary_text(const FlightSummary& s) {
   std::ostringstream out;
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "  drone  goal  arrival(s)  flown(m)  track max/rms(m)  cross max/rms(m)  "
-                "clearance(m)  separation(m)\n");
+                "  drone  cert  goal  arrival(s)  flown(m)  track max/rms(m)  cross max/rms(m)  "
+                "tilt(deg)  ground(m)  clearance(m)  separation(m)\n");
   out << buf;
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     const DroneSummary& d = s.drones[i];
@@ -111,9 +144,11 @@ std::string summary_text(const FlightSummary& s) {
     if (std::isfinite(d.min_separation))
       std::snprintf(sep, sizeof sep, "%.1f (drone %d)", d.min_separation,
                     d.min_separation_drone);
-    std::snprintf(buf, sizeof buf, "  %5zu  %4s  %10s  %8.1f  %7.2f / %-6.2f  %7.2f / %-6.2f  %12s  %s\n",
-                  i, d.reached_goal ? "yes" : "NO", arrival, d.flown_length, d.max_tracking,
-                  d.rms_tracking, d.max_cross_track, d.rms_cross_track, clear, sep);
+    std::snprintf(buf, sizeof buf,
+                  "  %5zu  %4s  %4s  %10s  %8.1f  %7.2f / %-6.2f  %7.2f / %-6.2f  %9.1f  %9.2f  %12s  %s\n",
+                  i, d.certified ? "yes" : "no", d.reached_goal ? "yes" : "NO", arrival,
+                  d.flown_length, d.max_tracking, d.rms_tracking, d.max_cross_track,
+                  d.rms_cross_track, d.max_tilt_deg, d.min_ground_clearance, clear, sep);
     out << buf;
   }
   std::snprintf(buf, sizeof buf,

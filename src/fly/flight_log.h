@@ -20,6 +20,8 @@ struct LogRow {
   double clearance = 0;       // Distance to the nearest obstacle surface, < 0 inside (m).
   double separation = 0;      // Distance to the nearest other drone, +inf when alone (m).
   int nearest_drone = -1;     // That drone, -1 when alone.
+  double ground_clearance = 0;  // Height above the ground less the drone radius (m).
+  double tilt_deg = 0;          // Angle of the body z axis from vertical (degrees).
 };
 
 using FlightLog = std::vector<LogRow>;
@@ -54,6 +56,33 @@ struct DroneSummary {
   double min_separation_time = 0;
   int min_separation_drone = -1;
   ContactCounts contacts;      // Contacts this drone took part in.
+  // First contact time with each kind (s), -1 if none.
+  double first_obstacle_contact = -1, first_ground_contact = -1, first_drone_contact = -1;
+  double min_ground_clearance = 0;  // Minimum height above the ground less the drone radius (m).
+  double min_ground_clearance_time = 0;
+  double max_tilt_deg = 0;          // Largest tilt of the body z axis from vertical (degrees).
+  double max_tilt_time = 0;
+  double corridor_exit_time = -1;   // First time farther than the corridor from the plan (s).
+  double corridor_exit_distance = 0;  // Cross-track error then (m).
+  double flip_time = -1;            // First time tilted beyond the tilt limit (s).
+  double space_exit_time = -1;      // First time outside the flying space (s).
+  Vec3 space_exit_position;
+  // The plan's certificate (plan/feasibility.h) of the path flown.
+  bool certified = false;
+  std::string uncertified_because;  // The first rule it breaks, empty when certified.
+};
+
+// The rules the verdict applies (docs/flight.md).
+struct VerdictLimits {
+  double corridor = 0;        // Largest cross-track error (m).
+  double tilt_limit_deg = 0;  // Largest tilt (degrees).
+  Vec3 space_lower, space_upper;  // The flying space, widened by the corridor (m).
+};
+
+// The certificate's rules, as recorded (plan/feasibility.h's CertificateRules).
+struct CertificateRecord {
+  double drone_radius = 0, corridor = 0, obstacle_margin = 0, ground_margin = 0, separation = 0;
+  bool all_certified = false;
 };
 
 struct FlightSummary {
@@ -65,6 +94,9 @@ struct FlightSummary {
   double wall_seconds = 0;       // Wall time of the stepping loop (s).
   bool drag = true;
   double drone_radius = 0;       // Bounding radius of a drone's hull (m): clearance is from it.
+  std::string force_model;       // "wrench" (rotor and drag wrench by swarmsim) or "actuators".
+  VerdictLimits limits;
+  CertificateRecord certificate;
   std::vector<DroneSummary> drones;
   ContactCounts contacts;        // Whole swarm (a drone-drone contact counted once).
   std::vector<ContactEvent> contact_events;  // The first few (at most 100).

@@ -25,4 +25,46 @@ double obstacle_clearance(Vec3 p, double drone_radius, const std::vector<Obstacl
   return best;
 }
 
+void NearestDrones::update(const std::vector<Vec3>& p) {
+  const int n = static_cast<int>(p.size());
+  distance_.assign(n, kInfinity);
+  drone_.assign(n, -1);
+  if (n < 2) return;
+  // 1 - The axis of largest spread, and the drones in order along it.
+  int axis = 0;
+  double spread = -1;
+  for (int a = 0; a < 3; ++a) {
+    double lo = kInfinity, hi = -kInfinity;
+    for (const Vec3& q : p) lo = std::min(lo, q[a]), hi = std::max(hi, q[a]);
+    if (hi - lo > spread) spread = hi - lo, axis = a;
+  }
+  if (axis != axis_ || static_cast<int>(order_.size()) != n) {
+    axis_ = axis;
+    order_.resize(n);
+    for (int i = 0; i < n; ++i) order_[i] = i;
+  }
+  key_.resize(n);
+  for (int i = 0; i < n; ++i) key_[i] = p[i][axis];
+  for (int k = 1; k < n; ++k) {  // Insertion sort: linear when nearly sorted.
+    const int i = order_[k];
+    int j = k - 1;
+    while (j >= 0 && key_[order_[j]] > key_[i]) order_[j + 1] = order_[j], --j;
+    order_[j + 1] = i;
+  }
+  // 2 - Each drone scans outwards while the gap along the axis is below its best distance.
+  for (int k = 0; k < n; ++k) {
+    const int i = order_[k];
+    double best = distance_[i];
+    int who = drone_[i];
+    auto visit = [&](int j) {
+      const double dij = swarmsim::distance(p[i], p[j]);
+      if (dij < best) best = dij, who = j;
+    };
+    for (int m = k - 1; m >= 0 && key_[i] - key_[order_[m]] < best; --m) visit(order_[m]);
+    for (int m = k + 1; m < n && key_[order_[m]] - key_[i] < best; ++m) visit(order_[m]);
+    distance_[i] = best;
+    drone_[i] = who;
+  }
+}
+
 }  // namespace swarmsim

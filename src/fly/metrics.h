@@ -21,4 +21,23 @@ double polyline_distance(Vec3 p, const Path& polyline);
 double obstacle_clearance(Vec3 p, double drone_radius, const std::vector<Obstacle>& obstacles,
                           int* nearest);
 
+// The nearest other drone of every drone, exactly, at a cost near O(n) a call for a swarm that
+// moves a little between calls: drones sorted along the axis of largest spread (insertion sort
+// from the last call's order), each scanning outwards until the gap along that axis alone
+// exceeds the nearest distance found. (All pairs would be O(n^2) a step.)
+class NearestDrones {
+ public:
+  // distance[i] (m, +inf when alone) and drone[i] (-1 when alone) for positions p.
+  void update(const std::vector<Vec3>& p);
+  const std::vector<double>& distance() const { return distance_; }
+  const std::vector<int>& drone() const { return drone_; }
+
+ private:
+  std::vector<int> order_;
+  std::vector<double> key_;
+  std::vector<double> distance_;
+  std::vector<int> drone_;
+  int axis_ = -1;
+};
+
 }  // namespace swarmsim

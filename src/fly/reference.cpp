@@ -6,73 +6,124 @@
 namespace swarmsim {
 namespace {
 
-Vec3 unit(Vec3 v) { return (1.0 / norm(v)) * v; }
+constexpr double kSamePoint = 1e-6;  // Points closer than this are one point (m).
+constexpr double kStraight = 1e-6;   // Turns below this are flown straight through (rad).
+constexpr double kAtVertex = 1e-4;   // A braking reference this near its stop is on it (m).
+
+// Highest speed along unit direction u that keeps the vertical rates (m/s).
+double rate_limited(double uz_max, double uz_min, const ReferenceLimits& l) {
+  double v = l.cruise_speed;
+  if (uz_max > 0) v = std::min(v, l.max_climb_rate / uz_max);
+  if (uz_min < 0) v = std::min(v, l.max_descent_rate / -uz_min);
+  return v;
+}
+
+// Largest and smallest z of the arc's tangent cos(phi) t + sin(phi) n, phi in [0, theta]:
+// A cos(phi - phi0), at the ends or at its stationary points phi0 and phi0 + pi.
+void tangent_z_range(const Vec3& t, const Vec3& n, double theta, double& zmax, double& zmin) {
+  zmax = std::max(t.z, std::cos(theta) * t.z + std::sin(theta) * n.z);
+  zmin = std::min(t.z, std::cos(theta) * t.z + std::sin(theta) * n.z);
+  const double amplitude = std::hypot(t.z, n.z), phi0 = std::atan2(n.z, t.z);
+  for (double phi : {phi0, phi0 + M_PI, phi0 - M_PI, phi0 + 2 * M_PI}) {
+    if (phi < 0 || phi > theta) continue;
+    const double z = std::cos(phi - phi0) * amplitude;
+    zmax = std::max(zmax, z);
+    zmin = std::min(zmin, z);
+  }
+}
 
 }  // namespace
 
-Reference::Reference(const Path& waypoints, double cruise_speed, double max_accel)
-    : max_accel_(max_accel) {
+ReferenceLimits reference_limits(const FlightSettings& s) {
+  ReferenceLimits l;
+  l.cruise_speed = s.cruise_speed;
+  l.max_accel = s.max_accel;
+  l.max_climb_rate = s.max_climb_rate;
+  l.max_descent_rate = s.max_descent_rate;
+  l.max_offset = 0.5 * s.corridor;
+  return l;
+}
+
+Reference::Reference(const Path& waypoints, const ReferenceLimits& limits) : limits_(limits) {
   // 1 - The polyline without repeated points.
   Path p;
   for (const Vec3& w : waypoints)
-    if (p.empty() || distance(p.back(), w) > 1e-9) p.push_back(w);
+    if (p.empty() || distance(p.back(), w) > kSamePoint) p.push_back(w);
   state_.position = p.empty() ? Vec3{} : p.front();
   if (p.size() < 2) {
     state_.done = true;
     return;
   }
-
-  // 2 - Fillet of each corner: tangent length t = r tan(θ/2) at most half of either leg.
   const std::size_t n = p.size();
+  const double a_max = limits_.max_accel, e = limits_.max_offset;
+  std::vector<Vec3> dir(n - 1);  // Unit direction of each leg.
+  std::vector<double> len(n - 1);
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    len[j] = distance(p[j], p[j + 1]);
+    dir[j] = (1.0 / len[j]) * (p[j + 1] - p[j]);
+  }
+
+  // 2 - Each inner vertex: straight through, an arc, or a stop. Tangent length t = r tan(θ/2),
+  // at most half of either leg, so neighbouring arcs never overlap.
   std::vector<Vec3> enter(n), leave(n);  // Where the path leaves the straight legs at vertex j.
   std::vector<Piece> arcs(n);
+  std::vector<bool> stop(n, false);
   enter[0] = leave[0] = p[0];
   enter[n - 1] = leave[n - 1] = p[n - 1];
-  const double r_cruise = cruise_speed * cruise_speed / max_accel;  // (m)
+  const double r_cruise = limits_.cruise_speed * limits_.cruise_speed / a_max;  // (m)
   for (std::size_t j = 1; j + 1 < n; ++j) {
-    const Vec3 u1 = unit(p[j] - p[j - 1]), u2 = unit(p[j + 1] - p[j]);
+    const Vec3 u1 = dir[j - 1], u2 = dir[j];
     const double c = std::clamp(dot(u1, u2), -1.0, 1.0), theta = std::acos(c);
     enter[j] = leave[j] = p[j];
-    if (theta < 1e-9) continue;
-    const double half_leg = 0.5 * std::min(distance(p[j], p[j - 1]), distance(p[j + 1], p[j]));
-    const double tan_half = std::tan(0.5 * theta);
-    const double r = std::min(r_cruise, half_leg / tan_half);
+    if (theta < kStraight) continue;
+    if (theta > kStopTurn) {
+      stop[j] = true;
+      ++stops_;
+      continue;
+    }
+    const double half_leg = 0.5 * std::min(len[j - 1], len[j]);
+    const double tan_half = std::tan(0.5 * theta), sag = 1 - std::cos(0.5 * theta);
+    const double r = std::min({r_cruise, e / sag, half_leg / tan_half});
     const double t = r * tan_half;
     Piece& a = arcs[j];
     a.arc = true;
     a.radius = r;
     a.length = r * theta;
-    a.v_max = std::min(cruise_speed, std::sqrt(max_accel * r));
     a.t = u1;
-    a.n = unit(u2 - c * u1);  // In the plane of the legs, towards the inside of the turn.
+    // In the plane of the legs, towards the inside of the turn; |u2 - c u1| = sin θ >= 1e-6.
+    const Vec3 inward = u2 - c * u1;
+    a.n = (1.0 / norm(inward)) * inward;
+    double zmax, zmin;
+    tangent_z_range(a.t, a.n, theta, zmax, zmin);
+    a.v_max = std::min(std::sqrt(a_max * r), rate_limited(zmax, zmin, limits_));
     enter[j] = p[j] - t * u1;
     leave[j] = p[j] + t * u2;
     a.center = enter[j] + r * a.n;
-    max_offset_ = std::max(max_offset_, r * (1 - std::cos(0.5 * theta)));
+    max_offset_ = std::max(max_offset_, r * sag);
   }
 
-  // 3 - Pieces in order: leg, arc, leg, ..., leg.
+  // 3 - Pieces in order: leg, arc, leg, ..., leg. A leg's direction is its polyline leg's, even
+  // when the arcs leave nothing of it.
   for (std::size_t j = 0; j + 1 < n; ++j) {
     Piece line;
     line.a = leave[j];
-    const Vec3 d = enter[j + 1] - leave[j];
-    line.length = norm(d);
-    line.u = line.length > 0 ? (1.0 / line.length) * d : unit(p[j + 1] - p[j]);
-    line.v_max = cruise_speed;
-    if (line.length > 1e-9) pieces_.push_back(line);
-    if (arcs[j + 1].arc && arcs[j + 1].length > 1e-9) pieces_.push_back(arcs[j + 1]);
+    line.length = std::max(0.0, dot(enter[j + 1] - leave[j], dir[j]));
+    line.u = dir[j];
+    line.v_max = rate_limited(dir[j].z, dir[j].z, limits_);
+    line.stop = stop[j + 1] || j + 2 == n;
+    if (line.length > 0 || line.stop) pieces_.push_back(line);
+    if (arcs[j + 1].arc && arcs[j + 1].length > 0) pieces_.push_back(arcs[j + 1]);
   }
-  for (const Piece& q : pieces_) total_ += q.length;
+  for (const Piece& q : pieces_) start_.push_back(total_), total_ += q.length;
 
-  // 4 - Backward pass: the end speed of each piece lets every later piece keep its limit and the
-  // last one stop at its end.
+  // 4 - Backward pass: the end speed of each piece lets every later piece keep its limit and
+  // stop where it must.
   double v_next = 0;  // Speed allowed at the start of the following piece (m/s).
   for (std::size_t k = pieces_.size(); k-- > 0;) {
     Piece& q = pieces_[k];
-    q.v_end = std::min(q.v_max, v_next);
-    v_next = std::min(q.v_max, std::sqrt(q.v_end * q.v_end + 2 * max_accel * q.length));
+    q.v_end = q.stop ? 0.0 : std::min(q.v_max, v_next);
+    v_next = std::min(q.v_max, std::sqrt(q.v_end * q.v_end + 2 * a_max * q.length));
   }
-  if (pieces_.empty()) state_.done = true;
 }
 
 void Reference::geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent,
@@ -97,34 +148,86 @@ const ReferenceState& Reference::advance(double dt) {
     state_.velocity = state_.acceleration = {};
     return state_;
   }
-  // 1 - Speed: up by at most a_max dt, and no faster than lets it brake at a_max to the piece's
-  // end speed: v^2 = v_end^2 + 2 a (rest - (v_old + v) dt / 2), the distance of this step
-  // included (the trapezoid of step 2), so braking follows the curve exactly.
-  const double v_old = speed_;
-  const Piece& q = pieces_[piece_];
-  const double a = max_accel_, rest = std::max(0.0, q.length - sigma_);
-  const double c = q.v_end * q.v_end + 2 * a * rest - a * dt * v_old;
-  const double v_brake = c > 0 ? 0.5 * (-a * dt + std::sqrt(a * a * dt * dt + 4 * c)) : 0.0;
-  speed_ = std::min({speed_ + a * dt, q.v_max, v_brake});
-  // 2 - Distance along the pieces.
+  const double v_old = speed_, a = limits_.max_accel;
+  const double s0 = start_[piece_] + sigma_;  // Arc length from the start (m).
+  // 1 - Speed: up by at most a_max dt; at most the limit of every piece the step reaches and the
+  // end speed of every piece end it passes; and no faster than lets it brake at a_max to the end
+  // speed of every piece end ahead: v^2 = v_end^2 + 2 a (rest - (v_old + v) dt / 2), the
+  // distance of this step included (the trapezoid below), so braking follows the curve exactly.
+  // Which pieces the step reaches depends on v: the answer is the largest v within cap(v).
+  const double v_top = v_old + a * dt;
+  const double horizon = v_top * v_top / (2 * a) + 2 * v_top * dt;  // Nothing binds beyond (m).
+  // reach counts the piece starts and ends the step gets to: cap is smooth while it holds.
+  auto cap = [&](double v, int& reach) {
+    const double s1 = s0 + 0.5 * (v_old + v) * dt;
+    double c_min = v_top;
+    reach = 0;
+    for (std::size_t k = piece_; k < pieces_.size(); ++k) {
+      const Piece& q = pieces_[k];
+      const double end = start_[k] + q.length, rest = end - s0;
+      if (k == piece_ || start_[k] <= s1) c_min = std::min(c_min, q.v_max), ++reach;
+      if (rest > horizon) break;
+      if (end >= s1 || q.stop) {
+        const double c = q.v_end * q.v_end + 2 * a * std::max(0.0, rest) - a * dt * v_old;
+        c_min = std::min(c_min, c > 0 ? 0.5 * (-a * dt + std::sqrt(a * a * dt * dt + 4 * c)) : 0.0);
+      } else {
+        c_min = std::min(c_min, q.v_end);  // Passed within this step.
+        ++reach;
+      }
+      if (q.stop) break;  // A stop is never passed.
+    }
+    return c_min;
+  };
+  int reach_top, reach;
+  double v = v_top;
+  const double c_top = cap(v_top, reach_top);
+  if (c_top < v_top) {
+    v = c_top;  // The binding limit at the top speed: the answer unless the step now reaches
+                // fewer pieces (then a larger speed may be consistent).
+    const bool consistent = cap(v, reach) >= v;
+    if (!consistent || reach != reach_top) {
+      double lo = consistent ? v : 0, hi = v_top;  // Bisect for the largest consistent speed.
+      for (int k = 0; k < 60 && hi - lo > 1e-12; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (cap(mid, reach) >= mid ? lo : hi) = mid;
+      }
+      v = lo;
+    }
+  }
+  speed_ = std::max(0.0, v);
+  // 2 - Distance along the pieces (trapezoid); a stop is not passed.
   sigma_ += 0.5 * (v_old + speed_) * dt;
-  while (piece_ < pieces_.size() && sigma_ >= pieces_[piece_].length) {
-    if (piece_ + 1 == pieces_.size()) break;
+  while (sigma_ >= pieces_[piece_].length) {
+    if (pieces_[piece_].stop) {
+      sigma_ = pieces_[piece_].length;
+      break;
+    }
     sigma_ -= pieces_[piece_].length;
     ++piece_;
   }
-  const Piece& last = pieces_.back();
-  const bool at_end = piece_ + 1 == pieces_.size() && sigma_ >= last.length - 1e-9;
-  if (at_end) sigma_ = last.length;
-  // The cap falls to 0 only at the very end; a speed below 1 mm/s there is the stop.
-  if (at_end || (piece_ + 1 == pieces_.size() && last.length - sigma_ < 1e-4)) {
-    sigma_ = last.length;
-    state_.done = true;
+  // 3 - On a stop (within 0.1 mm of it, slow enough to halt within a_max dt): at rest there; the
+  // last one ends the run, any other sets off along the next piece from the next step.
+  const Piece& q = pieces_[piece_];
+  bool moved_on = false;
+  if (q.stop && q.length - sigma_ < kAtVertex && v_old <= a * dt) {
     speed_ = 0;
+    if (piece_ + 1 == pieces_.size()) {
+      sigma_ = q.length;
+      state_.done = true;
+    } else {
+      ++piece_;
+      sigma_ = 0;
+      moved_on = true;
+    }
   }
-  // 3 - State: position, velocity, tangential and centripetal acceleration.
+  // 4 - State: position, velocity, tangential and centripetal acceleration.
   Vec3 tangent, curvature;
-  geometry(piece_, sigma_, state_.position, tangent, curvature);
+  if (moved_on) {
+    // At rest on the vertex: the tangential change is along the leg just ended.
+    geometry(piece_ - 1, pieces_[piece_ - 1].length, state_.position, tangent, curvature);
+  } else {
+    geometry(piece_, sigma_, state_.position, tangent, curvature);
+  }
   state_.velocity = speed_ * tangent;
   state_.acceleration = ((speed_ - v_old) / dt) * tangent + (speed_ * speed_) * curvature;
   if (state_.done) state_.velocity = state_.acceleration = {};

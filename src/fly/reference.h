@@ -1,15 +1,40 @@
-// The tracker's reference: a point moving along the planned polyline at the cruise speed. Each
-// corner is replaced by a circular arc tangent to both legs (a fillet), of radius v^2 / a_max
-// when the legs are long enough, else smaller with the speed on it lowered to sqrt(a_max r);
-// the speed starts at rest, rises and falls with |dv/dt| <= a_max, and ends at rest on the goal.
+// The tracker's reference: a point moving along the planned polyline, never farther from it than
+// a stated offset, never faster or harder than the airframe's stated limits.
+//
+// Corner law (docs/flight.md): a turn of angle theta at a vertex is
+// - straight through when theta < 1e-6 rad;
+// - a circular arc tangent to both legs (a fillet) when theta <= 120 degrees, of radius
+//     r = min(v_cruise^2 / a_max, e / (1 - cos(theta/2)), (half the shorter leg) / tan(theta/2)),
+//   so it departs from the polyline by r (1 - cos(theta/2)) <= e, and is flown at
+//   sqrt(a_max r) at most (centripetal acceleration <= a_max);
+// - a stop on the vertex when sharper (reversals included): the reference brakes to rest on the
+//   vertex and sets off along the next leg, so it never leaves the polyline there.
+// Speed along each piece is at most the cruise speed, and its vertical part at most the climb or
+// descent rate; it changes by at most a_max (tangential), starts at rest and ends at rest on the
+// last waypoint. Every value is finite for every polyline of finite points.
 #pragma once
 
 #include <vector>
 
 #include "common/vec3.h"
 #include "plan/cost.h"
+#include "scene/scene.h"
 
 namespace swarmsim {
+
+struct ReferenceLimits {
+  double cruise_speed = 15;     // (m/s) > 0
+  double max_accel = 4;         // Tangential and centripetal, each (m/s^2) > 0.
+  double max_climb_rate = 10;   // Upward part of the velocity (m/s) > 0.
+  double max_descent_rate = 6;  // Downward part of the velocity (m/s) > 0.
+  double max_offset = 2.5;      // Largest distance from the polyline (m) > 0.
+};
+
+// The reference limits of a scene's flight: its speeds and acceleration, and half the corridor.
+ReferenceLimits reference_limits(const FlightSettings& settings);
+
+// Turns sharper than this (rad) stop on the vertex instead of taking an arc.
+constexpr double kStopTurn = 2.0943951023931957;  // 120 degrees
 
 struct ReferenceState {
   Vec3 position;      // (m)
@@ -20,9 +45,9 @@ struct ReferenceState {
 
 class Reference {
  public:
-  // waypoints: the polyline (>= 1 point; repeated points are dropped); cruise_speed (m/s) > 0;
-  // max_accel (m/s^2) > 0. A single point is a reference holding still there.
-  Reference(const Path& waypoints, double cruise_speed, double max_accel);
+  // waypoints: the polyline (>= 1 finite point; points closer than 1 um to the previous one are
+  // dropped). A single point is a reference holding still there.
+  Reference(const Path& waypoints, const ReferenceLimits& limits);
 
   // Moves the reference on by dt (s) and returns its new state.
   const ReferenceState& advance(double dt);
@@ -33,6 +58,8 @@ class Reference {
   double duration(double dt) const;
   // Largest distance of the smoothed path from the polyline (m): the fillets' r (1 - cos(θ/2)).
   double max_corner_offset() const { return max_offset_; }
+  int stops() const { return stops_; }  // Vertices where the reference comes to rest.
+  const ReferenceLimits& limits() const { return limits_; }
 
  private:
   struct Piece {
@@ -40,6 +67,7 @@ class Reference {
     double length = 0;      // (m)
     double v_max = 0;       // Speed limit on the piece (m/s).
     double v_end = 0;       // Highest speed at its end that still allows stopping later (m/s).
+    bool stop = false;      // The reference comes to rest at its end (a sharp vertex).
     Vec3 a, u;              // Line: start and unit direction.
     Vec3 center, n, t;      // Arc: centre, unit vector centre -> start is -n, start tangent t.
     double radius = 0;      // Arc radius (m).
@@ -47,8 +75,11 @@ class Reference {
   // Position, unit tangent and curvature vector (1/m) at offset sigma into piece k.
   void geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent, Vec3& curvature) const;
 
+  ReferenceLimits limits_;
   std::vector<Piece> pieces_;
-  double total_ = 0, max_accel_ = 0, max_offset_ = 0;
+  std::vector<double> start_;  // Arc length at the start of each piece (m).
+  double total_ = 0, max_offset_ = 0;
+  int stops_ = 0;
   std::size_t piece_ = 0;   // Current piece.
   double sigma_ = 0;        // Offset into it (m).
   double speed_ = 0;        // (m/s)

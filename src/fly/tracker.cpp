@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "model/mjcf.h"
+#include "model/quadrotor_template.h"
 
 namespace swarmsim {
 namespace {
@@ -14,12 +18,19 @@ int id_of(const mjModel* m, mjtObj type, const std::string& name) {
   return id;
 }
 
+constexpr double kInfinityTorque = std::numeric_limits<double>::infinity();
+
 Eigen::Vector3d clipped(const Eigen::Vector3d& v, double limit) {
   const double n = v.norm();
   return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
 }
 
 }  // namespace
+
+const mjModel* quadrotor_template_model() {
+  static const ModelPtr model = compile_mjcf(quadrotor_template(), "quadrotor.xml");
+  return model.get();
+}
 
 Airframe read_airframe(const mjModel* m, int drone) {
   const std::string name = "drone" + std::to_string(drone);
@@ -30,18 +41,23 @@ Airframe read_airframe(const mjModel* m, int drone) {
   a.qvel = m->jnt_dofadr[joint];
   a.mass = m->body_mass[a.body];
   a.inertia = Eigen::Vector3d(m->body_inertia + 3 * a.body);
+  // Rotors: from the template (the same for every drone), and the model's own actuators when
+  // it has them.
+  const mjModel* t = quadrotor_template_model();
+  const int tbody = id_of(t, mjOBJ_BODY, "drone");
   for (int r = 0; r < 4; ++r) {
-    const int act = id_of(m, mjOBJ_ACTUATOR, name + "_thrust" + std::to_string(r));
-    a.actuator[r] = act;
-    const int site = m->actuator_trnid[2 * act];
+    const std::string thrust = "_thrust" + std::to_string(r);
+    a.actuator[r] = mj_name2id(m, mjOBJ_ACTUATOR, (name + thrust).c_str());
+    const int act = id_of(t, mjOBJ_ACTUATOR, "drone" + thrust);
+    const int site = t->actuator_trnid[2 * act];
     // Site position relative to the centre of mass, in the body frame (m).
-    const double x = m->site_pos[3 * site] - m->body_ipos[3 * a.body];
-    const double y = m->site_pos[3 * site + 1] - m->body_ipos[3 * a.body + 1];
-    const double* gear = m->actuator_gear + 6 * act;  // Force along site z, torque about it.
+    const double x = t->site_pos[3 * site] - t->body_ipos[3 * tbody];
+    const double y = t->site_pos[3 * site + 1] - t->body_ipos[3 * tbody + 1];
+    const double* gear = t->actuator_gear + 6 * act;  // Force along site z, torque about it.
     // Thrust f along body z at (x, y) gives torque (y f, -x f, 0); the yaw moment is gear[5] f.
     a.mix.col(r) << gear[2], y * gear[2], -x * gear[2], gear[5];
-    a.thrust_min = m->actuator_ctrlrange[2 * act];
-    a.thrust_max = m->actuator_ctrlrange[2 * act + 1];
+    a.thrust_min = t->actuator_ctrlrange[2 * act];
+    a.thrust_max = t->actuator_ctrlrange[2 * act + 1];
   }
   a.unmix = a.mix.inverse();
   return a;
@@ -53,6 +69,7 @@ TrackerGains tracker_gains(const Airframe& a, const FlightSettings& s) {
   g.kp = 3 * wp * wp;
   g.kd = 3 * wp;
   g.ki = wp * wp * wp;
+  g.tan_max_tilt = std::tan(g.max_tilt);
   g.kr = a.inertia * (wa * wa);
   g.kw = a.inertia * (2 * wa);
   // Yaw: the rotors' drag moments give little authority (0.0201 N m per N), so its loop is five
@@ -63,56 +80,103 @@ TrackerGains tracker_gains(const Airframe& a, const FlightSettings& s) {
   return g;
 }
 
-Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& tau) {
-  // Rotor thrusts are affine in the yaw torque: u = base + tau_z * per_yaw.
-  const Eigen::Vector4d base = a.unmix * Eigen::Vector4d(f, tau.x(), tau.y(), 0.0);
-  const Eigen::Vector4d per_yaw = a.unmix.col(3);
-  // Yaw is the least urgent axis: keep the largest part s of tau_z, s in [0, 1], that leaves
-  // every rotor in range (when roll and pitch alone allow it), then clamp.
-  double s = 1;
+Eigen::Vector4d rotor_wrench(const Airframe& a, const Eigen::Vector4d& u) { return a.mix * u; }
+
+Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& tau,
+                           MixReport* report) {
+  MixReport rep;
+  // Rotor thrusts are affine in each part: u = per_f f + s w + y per_yaw tau_z, with w the roll
+  // and pitch part; every rotor lifts (per_f > 0).
+  const Eigen::Vector4d per_f = a.unmix.col(0), per_yaw = a.unmix.col(3);
+  const Eigen::Vector4d w = a.unmix.col(1) * tau.x() + a.unmix.col(2) * tau.y();
+  const double lo = a.thrust_min, hi = a.thrust_max;
+  // The collectives that fit roll and pitch scaled by s: [max_r (lo - s w_r) / per_f_r,
+  // min_r (hi - s w_r) / per_f_r]; its width is concave in s and positive at s = 0.
+  auto range = [&](double s, double& f_lo, double& f_hi) {
+    f_lo = -kInfinityTorque, f_hi = kInfinityTorque;
+    for (int r = 0; r < 4; ++r) {
+      f_lo = std::max(f_lo, (lo - s * w[r]) / per_f[r]);
+      f_hi = std::min(f_hi, (hi - s * w[r]) / per_f[r]);
+    }
+  };
+  double f_lo, f_hi, s = 1;
+  range(1, f_lo, f_hi);
+  if (f_lo > f_hi) {  // Roll and pitch alone exceed the rotors: bisect for the largest s.
+    double s_ok = 0, s_bad = 1;
+    for (int k = 0; k < 50; ++k) {
+      const double mid = 0.5 * (s_ok + s_bad);
+      range(mid, f_lo, f_hi);
+      (f_lo <= f_hi ? s_ok : s_bad) = mid;
+    }
+    s = s_ok;
+    range(s, f_lo, f_hi);
+  }
+  rep.attitude_scale = s;
+  const double f_used = std::clamp(f, f_lo, std::max(f_lo, f_hi));
+  rep.collective_limited = f_used != f;
+  const Eigen::Vector4d base = per_f * f_used + s * w;
+  // Yaw is the least urgent axis: the largest part y in [0, 1] of tau_z that leaves every rotor
+  // in range.
+  double y = 1;
   for (int r = 0; r < 4; ++r) {
     const double step = tau.z() * per_yaw[r];
-    if (step > 0 && base[r] + step > a.thrust_max)
-      s = std::min(s, std::max(0.0, (a.thrust_max - base[r]) / step));
-    if (step < 0 && base[r] + step < a.thrust_min)
-      s = std::min(s, std::max(0.0, (a.thrust_min - base[r]) / step));
+    if (step > 0 && base[r] + step > hi) y = std::min(y, std::max(0.0, (hi - base[r]) / step));
+    if (step < 0 && base[r] + step < lo) y = std::min(y, std::max(0.0, (lo - base[r]) / step));
   }
-  const Eigen::Vector4d u = base + (s * tau.z()) * per_yaw;
-  return u.cwiseMax(a.thrust_min).cwiseMin(a.thrust_max);
+  rep.yaw_scale = y;
+  if (report) *report = rep;
+  // The clamp only removes rounding: every rotor is in range by construction.
+  return (base + (y * tau.z()) * per_yaw).cwiseMax(lo).cwiseMin(hi);
 }
 
-void track(const mjModel* m, mjData* d, const Airframe& a, const TrackerGains& g,
-           const ReferenceState& ref, double dt, TrackerState& state) {
-  // 1 - State: position, velocity (world), attitude, angular velocity (body frame).
-  const Eigen::Map<const Eigen::Vector3d> p(d->qpos + a.qpos), v(d->qvel + a.qvel);
-  const Eigen::Map<const Eigen::Vector3d> omega(d->qvel + a.qvel + 3);
+BodyState body_state(const mjData* d, const Airframe& a) {
+  BodyState b;
+  b.position = Eigen::Map<const Eigen::Vector3d>(d->qpos + a.qpos);
+  b.velocity = Eigen::Map<const Eigen::Vector3d>(d->qvel + a.qvel);
+  b.omega = Eigen::Map<const Eigen::Vector3d>(d->qvel + a.qvel + 3);
   const double* q = d->qpos + a.qpos + 3;  // (w, x, y, z)
-  const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  b.R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  return b;
+}
+
+Eigen::Vector4d track(const BodyState& body, double gravity, const Airframe& a,
+                      const TrackerGains& g, const ReferenceState& ref, double dt,
+                      TrackerState& state) {
+  const Eigen::Vector3d& p = body.position;
+  const Eigen::Vector3d& v = body.velocity;
+  const Eigen::Vector3d& omega = body.omega;
+  const Eigen::Matrix3d& R = body.R;
 
   // 2 - Position PD with feed-forward: the acceleration wanted, gravity included (m/s^2).
   const Eigen::Vector3d e_p = clipped(p - Eigen::Vector3d(ref.position.x, ref.position.y, ref.position.z),
                                       g.max_position_error);
   const Eigen::Vector3d e_v = clipped(v - Eigen::Vector3d(ref.velocity.x, ref.velocity.y, ref.velocity.z),
                                       g.max_velocity_error);
-  // Integral trim, held within its bound (no wind-up).
-  state.integral = clipped(state.integral + e_p * dt, g.max_integral_accel / g.ki);
-  const double gravity = -m->opt.gravity[2];  // (m/s^2)
+  // Integral trim, held within its bound, and still while the command is limited (no wind-up).
+  if (!state.saturated)
+    state.integral = clipped(state.integral + e_p * dt, g.max_integral_accel / g.ki);
   Eigen::Vector3d acc = Eigen::Vector3d(ref.acceleration.x, ref.acceleration.y, ref.acceleration.z) -
                         g.kp * e_p - g.kd * e_v - g.ki * state.integral;
   acc.z() += gravity;
 
   // 3 - Thrust vector: keep it at least 0.5 g upward and within max_tilt of vertical, and
   // within what the four rotors can give.
+  bool limited = acc.z() < 0.5 * gravity;
   acc.z() = std::max(acc.z(), 0.5 * gravity);
-  const double horizontal = std::hypot(acc.x(), acc.y());
-  const double max_horizontal = acc.z() * std::tan(g.max_tilt);
+  const double horizontal = std::sqrt(acc.x() * acc.x() + acc.y() * acc.y());
+  const double max_horizontal = acc.z() * g.tan_max_tilt;
   if (horizontal > max_horizontal) {
     acc.x() *= max_horizontal / horizontal;
     acc.y() *= max_horizontal / horizontal;
+    limited = true;
   }
-  const Eigen::Vector3d force = clipped(a.mass * acc, 4 * a.thrust_max);  // (N)
+  // |force| >= 0.5 g m > 0, so its direction below is well defined.
+  const double f_max = 4 * a.thrust_max;  // (N)
+  limited |= a.mass * acc.norm() > f_max;
+  const Eigen::Vector3d force = clipped(a.mass * acc, f_max);
 
-  // 4 - Desired attitude: body z along the force, body x as near world x as it allows.
+  // 4 - Desired attitude: body z along the force, body x as near world x as it allows (b3 is
+  // within max_tilt < 90 degrees of vertical, so never along world x).
   const Eigen::Vector3d b3 = force.normalized();
   const Eigen::Vector3d b2 = b3.cross(Eigen::Vector3d::UnitX()).normalized();
   const Eigen::Vector3d b1 = b2.cross(b3);
@@ -127,8 +191,10 @@ void track(const mjModel* m, mjData* d, const Airframe& a, const TrackerGains& g
 
   // 6 - Thrust along the body axis as it is now, then the mixer.
   const double f = force.dot(R.col(2));
-  const Eigen::Vector4d u = mix_rotors(a, f, tau);
-  for (int r = 0; r < 4; ++r) d->ctrl[a.actuator[r]] = u[r];
+  MixReport mix;
+  const Eigen::Vector4d u = mix_rotors(a, f, tau, &mix);
+  state.saturated = limited || mix.attitude_scale < 1 || mix.collective_limited;
+  return u;
 }
 
 }  // namespace swarmsim

@@ -3,12 +3,16 @@
 //   position PD with velocity and acceleration feed-forward, plus a bounded integral trim for
 //   steady forces (drag, attitude bias) -> desired thrust vector
 //   -> desired attitude (thrust axis along it, yaw held at 0) -> attitude PD on SO(3)
-//   -> body torques -> 4-rotor mixer with per-rotor clamping.
+//   -> body torques -> 4-rotor mixer that saturates attitude first: roll and pitch torque are kept
+//   (scaled down only when no collective fits them), the collective is the nearest that fits,
+//   yaw gets what is left.
 // Gains from bandwidths: the position loop's three poles all at -w_p, (s + w_p)^3, so
 // k_d = 3 w_p (1/s), k_p = 3 w_p^2 (1/s^2), k_i = w_p^3 (1/s^3); the attitude loop critically
 // damped at w_a, k_R = J w_a^2 (N m/rad), k_w = 2 J w_a (N m s/rad) for roll and pitch, and at
 // w_a / 5 for yaw (the rotors' drag moments give yaw little authority).
 #pragma once
+
+#include <cmath>
 
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
@@ -18,11 +22,13 @@
 
 namespace swarmsim {
 
-// The airframe as the tracker knows it, read from the compiled model.
+// The airframe as the tracker knows it: the body from the model flown, the rotors from the
+// template models/quadrotor.xml (the model flown applies their wrench itself and has no
+// actuators; scene.xml and the legacy model have them).
 struct Airframe {
   int body = -1;               // Body id of "drone<i>".
   int qpos = 0, qvel = 0;      // Addresses of its free joint in qpos / qvel.
-  int actuator[4] = {};        // Ids of "drone<i>_thrust<r>".
+  int actuator[4] = {-1, -1, -1, -1};  // Ids of "drone<i>_thrust<r>", -1 when the model has none.
   double mass = 0;             // (kg)
   Eigen::Vector3d inertia;     // Principal moments about the centre of mass (kg m^2).
   double thrust_min = 0, thrust_max = 0;  // Per rotor (N).
@@ -33,11 +39,17 @@ struct Airframe {
 // Reads drone i's airframe. Throws std::runtime_error when the model lacks a part.
 Airframe read_airframe(const mjModel* m, int drone);
 
+// The template models/quadrotor.xml compiled (once, on first use; thread-safe).
+const mjModel* quadrotor_template_model();
+
 struct TrackerGains {
   double kp = 0, kd = 0, ki = 0;  // Position loop (1/s^2, 1/s, 1/s^3).
-  double max_integral_accel = 3;  // Bound on k_i times the integral (m/s^2).
+  // Bound on k_i times the integral (m/s^2): above the 5.65 m/s^2 of drag at 15 m/s cruise
+  // (docs/flight.md), with room for wind.
+  double max_integral_accel = 8;
   Eigen::Vector3d kr, kw;       // Attitude loop (N m/rad, N m s/rad).
   double max_tilt = 0.9;        // Largest commanded tilt of the thrust axis (rad), ~52 deg.
+  double tan_max_tilt = std::tan(0.9);
   double max_position_error = 20;  // Position error used is clipped to this (m).
   double max_velocity_error = 20;  // Velocity error used is clipped to this (m/s).
 };
@@ -47,16 +59,41 @@ TrackerGains tracker_gains(const Airframe& airframe, const FlightSettings& setti
 // What the tracker remembers between updates.
 struct TrackerState {
   Eigen::Vector3d integral = Eigen::Vector3d::Zero();  // Integral of the position error (m s).
+  bool saturated = false;  // The last command was limited (tilt, thrust floor or rotors): the
+                           // integral holds still while it is (no wind-up).
 };
 
-// Sets the drone's four rotor thrusts (d->ctrl, N) for the reference; dt is the time since the
-// last update (s).
-void track(const mjModel* m, mjData* d, const Airframe& airframe, const TrackerGains& gains,
-           const ReferenceState& reference, double dt, TrackerState& state);
+// A drone's state, read once a step from its free joint.
+struct BodyState {
+  Eigen::Vector3d position, velocity;  // Centre of mass, world frame (m, m/s).
+  Eigen::Vector3d omega;               // Angular velocity, body frame (rad/s).
+  Eigen::Matrix3d R;                   // Body -> world rotation.
+};
+BodyState body_state(const mjData* d, const Airframe& airframe);
 
-// Rotor thrusts (N) producing total thrust f (N) and body torque tau (N m), each clamped to
-// [thrust_min, thrust_max]; when a rotor would leave its range the yaw torque is scaled down
-// first (to what fits), then each rotor is clamped.
-Eigen::Vector4d mix_rotors(const Airframe& airframe, double f, const Eigen::Vector3d& tau);
+// The drone's four rotor thrusts (N, each within [thrust_min, thrust_max]) for the reference; dt
+// is the time since the last update (s), gravity the acceleration of gravity (m/s^2, > 0).
+// Finite for every finite state and reference.
+Eigen::Vector4d track(const BodyState& body, double gravity, const Airframe& airframe,
+                      const TrackerGains& gains, const ReferenceState& reference, double dt,
+                      TrackerState& state);
+
+// How the mixer met its limits.
+struct MixReport {
+  double attitude_scale = 1;  // Part of the roll and pitch torque kept, in [0, 1].
+  double yaw_scale = 1;       // Part of the yaw torque kept, in [0, 1].
+  bool collective_limited = false;  // The collective was moved into the range that fits.
+  bool saturated() const { return attitude_scale < 1 || yaw_scale < 1 || collective_limited; }
+};
+
+// Rotor thrusts (N) in [thrust_min, thrust_max] for total thrust f (N) and body torque tau
+// (N m), saturating attitude first: the largest part of the roll and pitch torque for which some
+// collective fits (all of it when possible), then the collective nearest f that fits, then the
+// largest part of the yaw torque that fits.
+Eigen::Vector4d mix_rotors(const Airframe& airframe, double f, const Eigen::Vector3d& tau,
+                           MixReport* report = nullptr);
+
+// Body-frame force along z (N) and torque (N m) of rotor thrusts u: the mix of the airframe.
+Eigen::Vector4d rotor_wrench(const Airframe& airframe, const Eigen::Vector4d& u);
 
 }  // namespace swarmsim

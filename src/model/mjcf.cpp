@@ -46,8 +46,11 @@ std::string capsule_site(const std::string& name, Vec3 a, Vec3 b, double r,
 
 }  // namespace
 
-std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths, bool plan_markers) {
+std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths, MjcfKind kind) {
   const FlightSettings& f = scene.flight;
+  const bool plan_markers = kind == MjcfKind::kSceneFile;
+  const bool actuators = kind != MjcfKind::kFlown;
+  const bool mujoco_drag = f.drag && kind != MjcfKind::kFlown;
   const Vec3 lo = scene.lower, hi = scene.upper, mid = 0.5 * (lo + hi), size = hi - lo;
   const double span = std::max({size.x, size.y, size.z});  // (m)
   // Marker sizes (m): readable at the scene's scale, not physical (docs/flight.md).
@@ -70,8 +73,14 @@ std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths, bool 
     << "<mujoco model=\"swarmsim " << scene.name << "\">\n"
     << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
     << "  <option timestep=\"" << num(f.timestep) << "\" integrator=\"Euler\" density=\""
-    << num(f.drag ? kAirDensity : 0) << "\" viscosity=\"" << num(f.drag ? kAirViscosity : 0)
-    << "\"/>\n"
+    << num(mujoco_drag ? kAirDensity : 0) << "\" viscosity=\""
+    << num(mujoco_drag ? kAirViscosity : 0) << "\" wind=\"" << vec(f.wind) << "\""
+    // The model flown has no actuators, springs, dampers, limits, equalities or friction loss:
+    // MuJoCo skips those stages.
+    << (actuators ? std::string("/>\n")
+                  : std::string(">\n    <flag passive=\"disable\" actuation=\"disable\" "
+                                "clampctrl=\"disable\" limit=\"disable\" equality=\"disable\" "
+                                "frictionloss=\"disable\"/>\n  </option>\n"))
     << "  <statistic extent=\"" << num(extent) << "\" center=\"" << vec(0.5 * (amin + amax))
     << "\"/>\n"
     << "  <visual>\n"
@@ -130,10 +139,15 @@ std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths, bool 
 
   // 5 - The drones, each a copy of the template at its start.
   for (std::size_t i = 0; i < scene.drones.size(); ++i)
-    x << quadrotor_body(static_cast<int>(i), scene.drones[i].start);
-  x << "  </worldbody>\n  <actuator>";
-  for (std::size_t i = 0; i < scene.drones.size(); ++i) x << quadrotor_actuators(static_cast<int>(i));
-  x << "  </actuator>\n</mujoco>\n";
+    x << quadrotor_body(static_cast<int>(i), scene.drones[i].start, actuators);
+  x << "  </worldbody>\n";
+  if (actuators) {
+    x << "  <actuator>";
+    for (std::size_t i = 0; i < scene.drones.size(); ++i)
+      x << quadrotor_actuators(static_cast<int>(i));
+    x << "  </actuator>\n";
+  }
+  x << "</mujoco>\n";
   return x.str();
 }
 

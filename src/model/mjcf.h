@@ -23,12 +23,26 @@ constexpr double kAirViscosity = 1.81e-5;
 constexpr int kDroneContype = 1, kDroneConaffinity = 1;
 constexpr int kWorldContype = 0, kWorldConaffinity = 1;
 
+// Which MJCF of a scene.
+enum class MjcfKind {
+  // scene.xml: every marker, four thrust motors per drone on its rotor sites, MuJoCo's
+  // ellipsoid drag (air density and viscosity in <option>): flyable in mujoco-simulate.
+  kSceneFile,
+  // The model flown: no waypoint, leg or bounds sites (massless: the physics is the same, and
+  // MuJoCo computes every site's pose at every step), no actuators, no drone rotor sites and no
+  // drag geom (models/quadrotor.xml's "drone rotors and drag" block), no MuJoCo fluid: swarmsim
+  // applies each drone's rotor and drag wrench to its free joint (qfrc_applied), O(1) a drone,
+  // where MuJoCo 2.2.2's site actuators and fluid forces cost O(nv) each (docs/flight.md).
+  kFlown,
+  // As kFlown but with the motors and MuJoCo's drag of kSceneFile: the per-rotor model, kept to
+  // check the wrench model against.
+  kFlownActuated,
+};
+
 // MJCF text of the scene, with `paths` (one per drone) drawn as markers. Timestep and drag
-// from scene.flight. With plan_markers false the waypoint, leg and bounds sites are left out
-// (goals stay): they are massless, so the physics is the same, and MuJoCo computes every site's
-// pose at every step (about a quarter of the paper flight's step time).
+// from scene.flight.
 std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths,
-                       bool plan_markers = true);
+                       MjcfKind kind = MjcfKind::kSceneFile);
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }

@@ -32,8 +32,15 @@ std::string renamed(std::string s, int drone) {
 
 }  // namespace
 
-std::string quadrotor_body(int drone, Vec3 start) {
+std::string quadrotor_body(int drone, Vec3 start, bool rotors_and_drag) {
   std::string s = renamed(block("drone body"), drone);
+  if (!rotors_and_drag) {
+    const std::string b = "<!-- BEGIN drone rotors and drag -->", e = "<!-- END drone rotors and drag -->";
+    const std::size_t pb = s.find(b), pe = s.find(e);
+    if (pb == std::string::npos || pe == std::string::npos || pe < pb)
+      throw std::logic_error("models/quadrotor.xml: block 'drone rotors and drag' is not marked");
+    s.erase(pb, pe + e.size() - pb);
+  }
   const std::string pos = "pos=\"0 0 1\"";
   const std::size_t p = s.find(pos);
   if (p == std::string::npos)

@@ -12,8 +12,9 @@ namespace swarmsim {
 const std::string& quadrotor_template();
 
 // The template's drone body renamed "drone<i>" (every "drone_x" name becomes "drone<i>_x") and
-// placed at `start` (m).
-std::string quadrotor_body(int drone, Vec3 start);
+// placed at `start` (m); without its "drone rotors and drag" block (drag geom, rotor, arm and
+// fuselage sites) when rotors_and_drag is false.
+std::string quadrotor_body(int drone, Vec3 start, bool rotors_and_drag = true);
 
 // The template's four thrust actuators for drone i.
 std::string quadrotor_actuators(int drone);

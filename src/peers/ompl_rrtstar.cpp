@@ -32,13 +32,15 @@ constexpr double kEpsilon = 1e-6;
 // The free space of one drone: outside every inflated sphere, at least sd from every prior
 // segment. Counts its checks.
 struct FreeSpace {
-  std::vector<Obstacle> spheres;   // Radii inflated by the drone's radius (m).
+  std::vector<Obstacle> spheres;   // Radii inflated by the certificate's obstacle margin (m).
+  double floor = 0;                // Lowest z a segment may reach: ground + ground margin (m).
   std::vector<std::pair<Vec3, Vec3>> prior_segments;
   double sd = 0;                   // Safety distance (m).
   mutable long long checks = 0;
 
   bool segment_free(Vec3 a, Vec3 b) const {
     ++checks;
+    if (std::min(a.z, b.z) < floor + kEpsilon) return false;
     for (const auto& o : spheres)
       if (point_segment_distance(o.center, a, b) < o.radius + kEpsilon) return false;
     for (const auto& [p, q] : prior_segments)
@@ -126,14 +128,17 @@ DronePlan OmplRrtStar::plan_drone(const Scene& scene, int drone, const std::vect
   // 1 - Seeds, and the drone's free space.
   const std::uint_fast32_t sampler_seed = draw_seed(rng), planner_seed = draw_seed(rng);
   init_ompl_once(sampler_seed);
+  // The certificate's rules (plan/feasibility.h), so that a path found here is certified.
+  const CertificateRules rules = certificate_rules(scene);
   FreeSpace free;
   for (Obstacle o : scene.obstacles) {
-    o.radius += s_.drone_radius;
+    o.radius += rules.obstacle_margin;
     free.spheres.push_back(o);
   }
+  free.floor = scene.lower.z + rules.ground_margin;
   for (const Path& p : prior)
     for (std::size_t j = 0; j + 1 < p.size(); ++j) free.prior_segments.emplace_back(p[j], p[j + 1]);
-  free.sd = s_.safety_distance;
+  free.sd = rules.separation;
 
   // 2 - The box, the checks, start and goal.
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);

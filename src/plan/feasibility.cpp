@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace swarmsim {
@@ -38,25 +39,43 @@ double segment_segment_distance(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
   return distance(p0 + s * d1, q0 + t * d2);
 }
 
+CertificateRules certificate_rules(const Scene& scene) {
+  CertificateRules r;
+  r.drone_radius = std::max(scene.planner.drone_radius, kDroneHullRadius);
+  r.corridor = scene.flight.corridor;
+  r.obstacle_margin = r.ground_margin = r.corridor + r.drone_radius;
+  r.separation = std::max(scene.planner.safety_distance, 2 * (r.corridor + r.drone_radius));
+  return r;
+}
+
 std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
                                                 const std::vector<Path>& paths) {
-  const double margin = scene.planner.drone_radius;
-  const double sd = scene.planner.safety_distance;
+  const CertificateRules rules = certificate_rules(scene);
+  const double ground = scene.lower.z;
   std::vector<DroneFeasibility> out(paths.size());
   for (std::size_t i = 0; i < paths.size(); ++i) {
     DroneFeasibility& f = out[i];
     f.min_clearance = std::numeric_limits<double>::infinity();
+    f.min_ground_clearance = std::numeric_limits<double>::infinity();
     f.min_separation = std::numeric_limits<double>::infinity();
     const Path& p = paths[i];
+    for (const Vec3& w : p) {
+      f.min_ground_clearance = std::min(f.min_ground_clearance, w.z - ground);
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) inside &= w[a] >= scene.lower[a] && w[a] <= scene.upper[a];
+      f.outside_space += !inside;
+    }
     for (std::size_t j = 0; j + 1 < p.size(); ++j) {
       bool crosses = false;
       for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
         const Obstacle& o = scene.obstacles[k];
         const double c = point_segment_distance(o.center, p[j], p[j + 1]) - o.radius;
         if (c < f.min_clearance) f.min_clearance = c, f.clearance_obstacle = static_cast<int>(k);
-        crosses |= c < margin;
+        crosses |= c < rules.obstacle_margin;
       }
       f.obstacle_crossings += crosses;
+      // A segment's lowest point is one of its ends.
+      f.ground_crossings += std::min(p[j].z, p[j + 1].z) - ground < rules.ground_margin;
       for (std::size_t o = 0; o < paths.size(); ++o) {
         if (o == i) continue;
         for (std::size_t m = 0; m + 1 < paths[o].size(); ++m) {
@@ -65,7 +84,21 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
         }
       }
     }
-    f.certified = f.obstacle_crossings == 0 && f.min_separation >= sd;
+    char buf[200] = "";
+    if (f.obstacle_crossings > 0)
+      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of an obstacle (closest %.2f m, obstacle %d)",
+                    f.obstacle_crossings, rules.obstacle_margin, f.min_clearance,
+                    f.clearance_obstacle);
+    else if (f.ground_crossings > 0)
+      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of the ground (lowest %.2f m)",
+                    f.ground_crossings, rules.ground_margin, f.min_ground_clearance);
+    else if (f.outside_space > 0)
+      std::snprintf(buf, sizeof buf, "%d waypoint(s) outside the flying space", f.outside_space);
+    else if (f.min_separation < rules.separation)
+      std::snprintf(buf, sizeof buf, "path within %.2f m of drone %d's (< %.2f m)",
+                    f.min_separation, f.separation_drone, rules.separation);
+    f.why = buf;
+    f.certified = f.why.empty();
   }
   return out;
 }

@@ -34,8 +34,12 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
       return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
     };
     dj["feasibility"] = {{"certified", f.certified},
+                         {"why", f.certified ? nlohmann::ordered_json() : nlohmann::ordered_json(f.why)},
                          {"obstacle_crossings", f.obstacle_crossings},
                          {"min_clearance", finite_or_null(f.min_clearance)},
+                         {"ground_crossings", f.ground_crossings},
+                         {"min_ground_clearance", finite_or_null(f.min_ground_clearance)},
+                         {"outside_space", f.outside_space},
                          {"min_separation", finite_or_null(f.min_separation)}};
     j["drones"].push_back(dj);
   }

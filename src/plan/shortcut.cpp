@@ -1,16 +1,19 @@
 #include "plan/shortcut.h"
 
+#include <algorithm>
+
 #include "plan/feasibility.h"
 
 namespace swarmsim {
 
 bool segment_clear(const Scene& scene, Vec3 a, Vec3 b, const std::vector<Path>& prior) {
+  const CertificateRules rules = certificate_rules(scene);
+  if (std::min(a.z, b.z) - scene.lower.z < rules.ground_margin) return false;
   for (const Obstacle& o : scene.obstacles)
-    if (point_segment_distance(o.center, a, b) - o.radius < scene.planner.drone_radius) return false;
+    if (point_segment_distance(o.center, a, b) - o.radius < rules.obstacle_margin) return false;
   for (const Path& p : prior)
     for (std::size_t m = 0; m + 1 < p.size(); ++m)
-      if (segment_segment_distance(a, b, p[m], p[m + 1]) < scene.planner.safety_distance)
-        return false;
+      if (segment_segment_distance(a, b, p[m], p[m + 1]) < rules.separation) return false;
   return true;
 }
 

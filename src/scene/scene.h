@@ -77,6 +77,16 @@ struct FlightSettings {
   bool check_gains = true;       // Reject gains outside the stable ranges (false only for
                                  // fault-injection tests of a diverging flight).
   double max_time = 0;           // Simulated time limit (s); 0 = from the paths (docs/flight.md).
+  // The corridor: a drone must stay within this distance of its planned polyline (m). The
+  // reference keeps within half of it (corners are taken slowly, not cut); the other half is the
+  // tracking allowance. The certificate (plan/feasibility.h) keeps obstacles, the ground and the
+  // other paths outside it.
+  double corridor = 5.0;
+  double max_climb_rate = 10.0;   // Reference's largest upward speed (m/s).
+  double max_descent_rate = 6.0;  // Reference's largest downward speed (m/s): drag and the
+                                  // tracker's 0.5 g thrust floor allow about 11 (docs/flight.md).
+  double tilt_limit_deg = 70.0;   // The verdict fails a drone tilted beyond this (degrees).
+  Vec3 wind{};                    // Steady wind (m/s, world frame): drag acts on the airspeed.
 };
 
 struct Scene {

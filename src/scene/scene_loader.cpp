@@ -122,6 +122,7 @@ class TableReader {
     for (int i = 0; i < 3; ++i) v[i] = number(key + "[" + std::to_string(i) + "]", *a->get(i));
     return v;
   }
+  Vec3 vec3_or(const std::string& key, Vec3 fallback) { return find(key) ? vec3(key) : fallback; }
   const toml::table* subtable(const std::string& key, bool required) {
     const toml::node* n = required ? &require(key) : find(key);
     if (!n) return nullptr;
@@ -234,6 +235,11 @@ void read_flight(TableReader& r, FlightSettings& f) {
   f.check_gains = r.boolean_or("check_gains", f.check_gains);
   f.attitude_bandwidth = r.number_or("attitude_bandwidth", f.attitude_bandwidth);
   f.max_time = r.number_or("max_time", f.max_time);
+  f.corridor = r.number_or("corridor", f.corridor);
+  f.max_climb_rate = r.number_or("max_climb_rate", f.max_climb_rate);
+  f.max_descent_rate = r.number_or("max_descent_rate", f.max_descent_rate);
+  f.tilt_limit_deg = r.number_or("tilt_limit_deg", f.tilt_limit_deg);
+  f.wind = r.vec3_or("wind", f.wind);
   r.reject_unknown();
 }
 
@@ -402,6 +408,17 @@ void validate_scene(const Scene& s) {
     throw InputError(f, "flight.attitude_bandwidth",
                      "times flight.timestep must be at most 0.5 (stable explicit stepping)");
   if (!(fl.max_time >= 0)) throw InputError(f, "flight.max_time", "must be >= 0 (0 = automatic)");
+  if (!(fl.corridor > 0 && std::isfinite(fl.corridor)))
+    throw InputError(f, "flight.corridor", "must be > 0 m and finite");
+  if (!(fl.max_climb_rate > 0 && fl.max_climb_rate <= 50))
+    throw InputError(f, "flight.max_climb_rate", "must be in (0, 50] m/s");
+  if (!(fl.max_descent_rate > 0 && fl.max_descent_rate <= 11))
+    throw InputError(f, "flight.max_descent_rate",
+                     "must be in (0, 11] m/s (drag and the 0.5 g thrust floor cap the descent)");
+  if (!(norm(fl.wind) <= 30))
+    throw InputError(f, "flight.wind", "must be at most 30 m/s in magnitude");
+  if (!(fl.tilt_limit_deg > 0 && fl.tilt_limit_deg <= 180))
+    throw InputError(f, "flight.tilt_limit_deg", "must be in (0, 180] degrees");
 }
 
 Scene translated(const Scene& scene, Vec3 shift) {
