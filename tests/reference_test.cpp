@@ -313,10 +313,15 @@ TEST(MixerTest, SaturationKeepsAttitudeAndLowersTheCollective) {
   EXPECT_NEAR(rep.attitude_scale, 4.68 / 5, 1e-6);
   EXPECT_LE(big.maxCoeff(), 13.0);
   EXPECT_GE(big.minCoeff(), 0.0);
-  // Too little collective for the torque: raised to what fits (rotors never below 0).
-  const Eigen::Vector4d low = mix_rotors(a, 0, Eigen::Vector3d(0, 0.5, 0), &rep);
-  EXPECT_NEAR(rotor_wrench(a, low)[2], 0.5, 1e-9);
-  EXPECT_GE(low.minCoeff(), 0.0);
+  // Too little collective for the torque: the collective is not raised, the torque is scaled.
+  // Rotors at x = +-0.14 m: pitch 0.5 N m needs +-0.5 / (4 * 0.14) = 0.893 N a rotor, so a
+  // collective of 2 N (0.5 N a rotor) carries s = 0.5 / 0.893 = 0.56 of it.
+  const Eigen::Vector4d low = mix_rotors(a, 2, Eigen::Vector3d(0, 0.5, 0), &rep);
+  const Eigen::Vector4d wl = rotor_wrench(a, low);
+  EXPECT_NEAR(wl[0], 2, 1e-9);
+  EXPECT_NEAR(wl[2], 0.5 * 0.56, 1e-6);
+  EXPECT_NEAR(rep.attitude_scale, 0.56, 1e-6);
+  EXPECT_GE(low.minCoeff(), -1e-12);
 }
 
 }  // namespace

@@ -99,20 +99,28 @@ Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& t
       f_hi = std::min(f_hi, (hi - s * w[r]) / per_f[r]);
     }
   };
+  // The collective is never raised above what was asked (unasked thrust would climb the drone;
+  // PX4's mixer without "airmode" does the same); it is lowered when that keeps the roll and
+  // pitch torque. So: the largest s in [0, 1] for which min(f, f_hi(s)) >= f_lo(s) (concave in
+  // s, true at s = 0), then the collective min(f, f_hi(s)).
   double f_lo, f_hi, s = 1;
-  range(1, f_lo, f_hi);
-  if (f_lo > f_hi) {  // Roll and pitch alone exceed the rotors: bisect for the largest s.
+  range(0, f_lo, f_hi);  // The collectives the rotors can give at all.
+  const double f_asked = std::clamp(f, f_lo, f_hi);
+  auto fits = [&](double scale) {
+    range(scale, f_lo, f_hi);
+    return std::min(f_asked, f_hi) >= f_lo;
+  };
+  if (!fits(1)) {
     double s_ok = 0, s_bad = 1;
     for (int k = 0; k < 50; ++k) {
       const double mid = 0.5 * (s_ok + s_bad);
-      range(mid, f_lo, f_hi);
-      (f_lo <= f_hi ? s_ok : s_bad) = mid;
+      (fits(mid) ? s_ok : s_bad) = mid;
     }
     s = s_ok;
-    range(s, f_lo, f_hi);
+    fits(s);
   }
   rep.attitude_scale = s;
-  const double f_used = std::clamp(f, f_lo, std::max(f_lo, f_hi));
+  const double f_used = std::max(f_lo, std::min(f_asked, f_hi));
   rep.collective_limited = f_used != f;
   const Eigen::Vector4d base = per_f * f_used + s * w;
   // Yaw is the least urgent axis: the largest part y in [0, 1] of tau_z that leaves every rotor

@@ -3,9 +3,9 @@
 //   position PD with velocity and acceleration feed-forward, plus a bounded integral trim for
 //   steady forces (drag, attitude bias) -> desired thrust vector
 //   -> desired attitude (thrust axis along it, yaw held at 0) -> attitude PD on SO(3)
-//   -> body torques -> 4-rotor mixer that saturates attitude first: roll and pitch torque are kept
-//   (scaled down only when no collective fits them), the collective is the nearest that fits,
-//   yaw gets what is left.
+//   -> body torques -> 4-rotor mixer: the collective is never raised above what was asked, and is
+//   lowered when that keeps the roll and pitch torque; roll and pitch are scaled down together
+//   (the torque keeps its direction) only when nothing else fits; yaw gets what is left.
 // Gains from bandwidths: the position loop's three poles all at -w_p, (s + w_p)^3, so
 // k_d = 3 w_p (1/s), k_p = 3 w_p^2 (1/s^2), k_i = w_p^3 (1/s^3); the attitude loop critically
 // damped at w_a, k_R = J w_a^2 (N m/rad), k_w = 2 J w_a (N m s/rad) for roll and pitch, and at
@@ -87,9 +87,9 @@ struct MixReport {
 };
 
 // Rotor thrusts (N) in [thrust_min, thrust_max] for total thrust f (N) and body torque tau
-// (N m), saturating attitude first: the largest part of the roll and pitch torque for which some
-// collective fits (all of it when possible), then the collective nearest f that fits, then the
-// largest part of the yaw torque that fits.
+// (N m): the largest part s of the roll and pitch torque for which a collective no larger than f
+// fits (all of it when possible), the largest such collective, then the largest part of the yaw
+// torque that fits. Unasked thrust is never added (it would climb the drone: docs/flight.md).
 Eigen::Vector4d mix_rotors(const Airframe& airframe, double f, const Eigen::Vector3d& tau,
                            MixReport* report = nullptr);
 

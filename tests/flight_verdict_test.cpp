@@ -1,0 +1,284 @@
+// The flight's verdict against physics on paths that are not nice: reversals (the paper iSCA
+// plan's own), a 1 m zig-zag, a long vertical descent, legs on the ground, corners next to
+// obstacles; the promise that a certified plan never touches anything in a nominal flight, on
+// scenes made to break it; and a seeded property test of full flights on hostile polylines.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/rng.h"
+#include "fly/flight.h"
+#include "fly/metrics.h"
+#include "hostile_paths.h"
+#include "plan/feasibility.h"
+#include "scene/scene.h"
+#include "test_util.h"
+
+namespace swarmsim {
+namespace {
+
+// A scene of `drones` drones in box [lower, upper] with `obstacles`; starts and goals given.
+Scene box_scene(Vec3 lower, Vec3 upper, const std::vector<Path>& paths,
+                const std::vector<Obstacle>& obstacles = {}) {
+  Scene s;
+  s.name = "verdict";
+  s.source = "verdict.toml";
+  s.lower = lower;
+  s.upper = upper;
+  s.obstacles = obstacles;
+  for (const Path& p : paths) s.drones.push_back({p.front(), p.back()});
+  s.planner.waypoints = 3;
+  s.planner.safety_distance = 1;
+  validate_scene(s);
+  return s;
+}
+
+// Every logged value finite.
+bool log_finite(const FlightResult& r) {
+  for (const LogRow& row : r.log) {
+    const double sum = row.position.x + row.position.y + row.position.z + row.velocity.x +
+                       row.velocity.y + row.velocity.z + row.reference.x + row.reference.y +
+                       row.reference.z + row.tracking_error + row.cross_track + row.tilt_deg;
+    if (!std::isfinite(sum)) return false;
+  }
+  return true;
+}
+
+std::string reasons(const FlightResult& r) {
+  std::string out;
+  for (const std::string& s : r.summary.reasons) out += "\n  " + s;
+  return out;
+}
+
+TEST(FlightVerdictTest, ExactReversalIsFlownWithoutLeavingTheLine) {
+  // Out 200 m and back, 100 m up: the reference stops on the vertex; the drone never overshoots
+  // it by more than the corridor and passes.
+  const Path p = {{50, 100, 100}, {250, 100, 100}, {50.001, 100, 100}};
+  const Scene s = box_scene({0, 0, 0}, {300, 200, 200}, {p});
+  const FlightResult r = fly(s, {p}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(log_finite(r));
+  EXPECT_TRUE(r.summary.pass) << reasons(r);
+  double x_max = 0;
+  for (const LogRow& row : r.log) x_max = std::max(x_max, row.position.x);
+  EXPECT_LT(x_max, 250 + s.flight.corridor);
+  EXPECT_GT(x_max, 249);
+  EXPECT_TRUE(r.summary.drones[0].certified);
+}
+
+TEST(FlightVerdictTest, PaperIscaReversalOnTheBoxFacesFliesFinite) {
+  // The 180-degree reversal of `plan scenes/paper.toml --algo isca --seed 3`, drone 5, on the
+  // faces y = z = 16000 of the paper's box (the fillet there used to give NaN rotor commands).
+  Scene s = load_scene(testing::source_path("scenes/paper.toml"));
+  const Path p = {{9626.666184107955, 16000, 16000},
+                  {12085.149864772176, 16000, 16000},
+                  {10192.606012599557, 16000, 16000}};
+  s.drones = {{p.front(), p.back()}};
+  const FlightResult r = fly(s, {p}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(log_finite(r));
+  const DroneSummary& d = r.summary.drones[0];
+  EXPECT_TRUE(d.reached_goal);
+  EXPECT_LT(d.max_cross_track, s.flight.corridor);
+  EXPECT_LT(d.corridor_exit_time, 0);
+  // On the faces, within the corridor: inside the flying space widened by the corridor.
+  EXPECT_LT(d.space_exit_time, 0);
+  EXPECT_TRUE(r.summary.pass) << reasons(r);
+}
+
+TEST(FlightVerdictTest, OneMetreZigZagIsFlownOnThePlan) {
+  // 1 m amplitude, 2 m pitch, 20 corners above 90 degrees: stops at each, within the corridor
+  // (the old reference cut them all and flew a smooth line well off the plan).
+  Path p = {{10, 50, 50}};
+  for (int k = 1; k <= 20; ++k) p.push_back({10 + 2.0 * k, 50 + (k % 2 ? 1.0 : 0.0), 50});
+  const Scene s = box_scene({0, 0, 0}, {100, 100, 100}, {p});
+  const FlightResult r = fly(s, {p}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const DroneSummary& d = r.summary.drones[0];
+  EXPECT_TRUE(r.summary.pass) << reasons(r);
+  EXPECT_LT(d.max_cross_track, 0.5);  // A metre-scale path is flown at metre-scale accuracy.
+}
+
+TEST(FlightVerdictTest, LongVerticalDescentArrivesWithinTheCorridor) {
+  // 500 m straight down at the 6 m/s descent rate: t = 500 / 6 + 6 / 4 = 84.8 s, tracking error
+  // small (the old 15 m/s reference outran the thrust floor by kilometres on such legs).
+  const Path p = {{100, 100, 520}, {100, 100, 20}};
+  const Scene s = box_scene({0, 0, 0}, {200, 200, 600}, {p});
+  const FlightResult r = fly(s, {p}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const DroneSummary& d = r.summary.drones[0];
+  EXPECT_TRUE(r.summary.pass) << reasons(r);
+  EXPECT_NEAR(d.arrival_time, 500 / 6.0 + 6 / 4.0, 3.0);
+  EXPECT_LT(d.max_tracking, 2.0);
+  double vz_min = 0;
+  for (const LogRow& row : r.log) vz_min = std::min(vz_min, row.velocity.z);
+  EXPECT_GT(vz_min, -6.0 * 1.1);
+}
+
+TEST(FlightVerdictTest, GroundLegIsNotCertifiedAndFailsOnTheGround) {
+  // Waypoints on the ground z = 0: the certificate refuses them (ground margin), and the flight
+  // fails for touching the ground, not for physics (no exit 4).
+  const Path p = {{10, 10, 0}, {60, 10, 0}, {60, 60, 0}};
+  const Scene s = box_scene({0, 0, 0}, {100, 100, 50}, {p});
+  const std::vector<DroneFeasibility> f = check_feasibility(s, {p});
+  EXPECT_FALSE(f[0].certified);
+  EXPECT_GT(f[0].ground_crossings, 0);
+  const FlightResult r = fly(s, {p}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_FALSE(r.summary.pass);
+  EXPECT_GT(r.summary.drones[0].contacts.drone_ground, 0);
+  EXPECT_LT(r.summary.drones[0].min_ground_clearance, 0);
+  bool said = false;
+  for (const std::string& why : r.summary.reasons) said |= why.find("touched the ground") != std::string::npos;
+  EXPECT_TRUE(said) << reasons(r);
+}
+
+TEST(FlightVerdictTest, VerdictCatchesACorridorExitItCannotHide) {
+  // A corridor of 0.05 m is below what the tracker holds through a corner at 90 degrees: the
+  // verdict says so, with the time and the drone.
+  const Path p = {{20, 20, 50}, {150, 20, 50}, {150, 150, 50}};
+  Scene s = box_scene({0, 0, 0}, {200, 200, 100}, {p});
+  s.flight.corridor = 0.05;
+  const FlightResult r = fly(s, {p}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const DroneSummary& d = r.summary.drones[0];
+  EXPECT_GT(d.max_cross_track, 0.05);
+  EXPECT_GE(d.corridor_exit_time, 0);
+  EXPECT_FALSE(r.summary.pass);
+  bool said = false;
+  for (const std::string& why : r.summary.reasons)
+    said |= why.find("drone 0 left its 0.05 m corridor at t =") != std::string::npos;
+  EXPECT_TRUE(said) << reasons(r);
+}
+
+// Three drones, each turning a right-angle corner with an obstacle inside the corner at just
+// over the certificate's margin from both legs (and the one at 6.6 m of the old certificate,
+// whose filleted reference cut the corner into the obstacle).
+TEST(FlightVerdictTest, CornerNextToAnObstacleIsNotCut) {
+  std::vector<Path> paths;
+  std::vector<Obstacle> obstacles;
+  const double R = 10;
+  const double margin =
+      certificate_rules(box_scene({0, 0, 0}, {10, 10, 10}, {{{1, 1, 6}, {2, 1, 6}}})).obstacle_margin;
+  for (int i = 0; i < 3; ++i) {
+    const double y0 = 50 + 150 * i;
+    const Vec3 corner{250, y0, 60};
+    paths.push_back({{50, y0, 60}, corner, {250, y0 + 120, 60}});
+    // Inside the corner, at distance R + margin + 0.05 m from both legs.
+    const double gap = R + margin + 0.05;
+    obstacles.push_back({{corner.x - gap, corner.y + gap, 60}, R});
+  }
+  const Scene s = box_scene({0, 0, 0}, {400, 500, 150}, paths, obstacles);
+  for (const DroneFeasibility& f : check_feasibility(s, paths)) EXPECT_TRUE(f.certified) << f.why;
+  const FlightResult r = fly(s, paths, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(r.summary.pass) << reasons(r);
+  EXPECT_EQ(r.summary.contacts.drone_obstacle, 0);
+  for (const DroneSummary& d : r.summary.drones) EXPECT_GT(d.min_clearance, 0);
+}
+
+// The promise, on scenes built to break it: random obstacles, and paths with sharp corners,
+// reversals and vertical legs that the certificate passes with little to spare (clearance
+// within 1 m of the margin); every certified path is flown, and none touches anything.
+TEST(FlightVerdictTest, CertifiedPlansNeverTouchAnythingInNominalFlight) {
+  const std::uint64_t seed = 77;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  Rng rng(seed);
+  int flown = 0, tight = 0;
+  for (int trial = 0; trial < 400 && flown < 40; ++trial) {
+    const Vec3 lower{0, 0, 0}, upper{200, 200, 120};
+    // Three to five waypoints, sharp turns likely.
+    Path p;
+    const int n = 3 + static_cast<int>(rng.below(3));
+    for (int k = 0; k < n; ++k)
+      p.push_back({rng.uniform(20, 180), rng.uniform(20, 180), rng.uniform(8, 110)});
+    if (trial % 4 == 0) p[2] = p[0] + 1e-3 * (p[1] - p[0]);  // a reversal
+    if (trial % 4 == 1) p[1] = {p[0].x, p[0].y, rng.uniform(8, 110)};  // a vertical leg
+    // Obstacles placed against the path: a sphere touching the margin of a segment corner.
+    std::vector<Obstacle> obstacles;
+    const Scene probe = box_scene(lower, upper, {p});
+    const double margin = certificate_rules(probe).obstacle_margin;
+    for (int k = 1; k + 1 < n; ++k) {
+      const double R = rng.uniform(3, 15);
+      // On the inside of corner k, along the bisector, just outside the margin of both legs.
+      const Vec3 u1 = (1 / norm(p[k] - p[k - 1])) * (p[k] - p[k - 1]);
+      const Vec3 u2 = (1 / norm(p[k + 1] - p[k])) * (p[k + 1] - p[k]);
+      Vec3 in = u2 - u1;
+      if (norm(in) < 1e-6) continue;
+      in = (1 / norm(in)) * in;
+      Vec3 c = p[k] + (R + margin) * in;
+      // Push it out until every segment clears the margin, then by a random 0-1 m more.
+      auto clearance = [&](Vec3 centre) {
+        double best = 1e18;
+        for (std::size_t j = 0; j + 1 < p.size(); ++j)
+          best = std::min(best, point_segment_distance(centre, p[j], p[j + 1]) - R);
+        return best;
+      };
+      for (int it = 0; it < 200 && clearance(c) < margin; ++it) c = c + 0.25 * in;
+      c = c + rng.uniform(0, 1.0) * in;
+      if (c.z - R > 0 && clearance(c) >= margin) obstacles.push_back({c, R});
+    }
+    Scene s;
+    try {
+      s = box_scene(lower, upper, {p}, obstacles);
+    } catch (const std::exception&) {
+      continue;  // A start or goal inside an obstacle: not a scene.
+    }
+    const DroneFeasibility f = check_feasibility(s, {p})[0];
+    if (!f.certified) continue;
+    tight += f.min_clearance < margin + 1.0;
+    const FlightResult r = fly(s, {p}, {});
+    ++flown;
+    ASSERT_TRUE(r.error.empty()) << "trial " << trial << ": " << r.error;
+    const DroneSummary& d = r.summary.drones[0];
+    EXPECT_EQ(r.summary.contacts.drone_obstacle + r.summary.contacts.drone_ground, 0)
+        << "trial " << trial << reasons(r);
+    EXPECT_GT(d.min_clearance, 0) << "trial " << trial;
+    EXPECT_GT(d.min_ground_clearance, 0) << "trial " << trial;
+    EXPECT_TRUE(r.summary.pass) << "trial " << trial << reasons(r);
+  }
+  EXPECT_GE(flown, 40);
+  EXPECT_GE(tight, 20);  // Most passed within a metre of the margin: the scenes are tight.
+}
+
+// Full flights of hostile polylines (the reference property test's generator) in small boxes:
+// never a stop for physics, every value finite; a polyline that keeps the ground margin stays in
+// its corridor, arrives and passes; one that does not is failed for the ground, truthfully.
+TEST(FlightVerdictTest, PropertyHostilePolylinesInFullFlight) {
+  const std::uint64_t seed = 4242;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  Rng rng(seed);
+  int certified = 0, flown = 0;
+  for (int trial = 0; trial < 320; ++trial) {
+    const double side = rng.uniform(8, 60);
+    const Vec3 lower{0, 0, 0}, upper{side, side, side};
+    const int kind = trial % 8;
+    // Above the ground margin unless the kind is "faces" (which puts points on the ground).
+    testing::HostileBox box{{0, 0, kind == 6 ? 0.0 : 6.0}, upper};
+    Path p = testing::hostile_polyline(rng, box, kind, 6);
+    // A scene's goal differs from its start: a round trip ends a metre on.
+    if (distance(p.front(), p.back()) < 0.01)
+      p.push_back(p.back() + Vec3{p.back().x + 1 <= side ? 1.0 : -1.0, 0, 0});
+    Scene s = box_scene(lower, upper, {p});
+    s.flight.cruise_speed = rng.uniform(3, 15);
+    const FlightResult r = fly(s, {p}, {});
+    ++flown;
+    const std::string who = "trial " + std::to_string(trial) + " (" + testing::kind_name(kind) + ")";
+    ASSERT_TRUE(r.error.empty()) << who << ": " << r.error;
+    ASSERT_TRUE(log_finite(r)) << who;
+    const DroneSummary& d = r.summary.drones[0];
+    if (d.certified) {
+      ++certified;
+      EXPECT_TRUE(r.summary.pass) << who << reasons(r);
+      EXPECT_LE(d.max_cross_track, s.flight.corridor) << who;
+    } else if (d.contacts.drone_ground > 0) {
+      EXPECT_FALSE(r.summary.pass) << who;
+    }
+  }
+  EXPECT_EQ(flown, 320);
+  std::printf("%d flights, %d certified\n", flown, certified);
+  EXPECT_GE(certified, 200);
+}
+
+}  // namespace
+}  // namespace swarmsim
