@@ -116,6 +116,39 @@ TEST(FlightTest, PathThroughAnObstacleTouchesItAndFails) {
   EXPECT_FALSE(r.summary.pass);
 }
 
+// The O(n) wrench model (rotor and drag wrench written to the free joints by swarmsim) against
+// MuJoCo's per-rotor model (four site motors a drone, MuJoCo's ellipsoid drag): the same flight
+// to rounding. Two drones, a climbing corner and a reversal, with drag and with wind.
+TEST(FlightTest, WrenchModelFliesAsThePerRotorModel) {
+  Scene s = parse_scene(R"(name = "two"
+[space]
+lower = [0, 0, 0]
+upper = [1000, 1000, 1000]
+[[drone]]
+start = [100, 480, 100]
+goal = [300, 480, 100]
+[[drone]]
+start = [100, 560, 100]
+goal = [100.5, 560, 100]
+)" + testing::planner_table() + "[flight]\nwind = [3, -2, 0.5]\n", "two.toml");
+  const std::vector<Path> paths = {{s.drones[0].start, {200, 480, 150}, s.drones[0].goal},
+                                   {s.drones[1].start, {300, 560, 100}, s.drones[1].goal}};
+  FlightOptions actuated;
+  actuated.actuated = true;
+  const FlightResult w = fly(s, paths, {}), a = fly(s, paths, actuated);
+  EXPECT_EQ(w.summary.force_model, "wrench");
+  EXPECT_EQ(a.summary.force_model, "actuators");
+  ASSERT_EQ(w.log.size(), a.log.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < w.log.size(); ++k) {
+    ASSERT_EQ(w.log[k].drone, a.log[k].drone);
+    worst = std::max(worst, distance(w.log[k].position, a.log[k].position));
+  }
+  EXPECT_LT(worst, 1e-6) << "largest difference " << worst << " m";
+  EXPECT_TRUE(w.summary.pass);
+  EXPECT_TRUE(a.summary.pass);
+}
+
 TEST(FlightTest, TwoDronesSameInputSameLog) {
   const Scene s = parse_scene(R"(name = "two"
 [space]

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/mjcf.h"
+#include "plan/feasibility.h"
 #include "scene/scene.h"
 #include "test_util.h"
 
@@ -56,6 +57,25 @@ void expect_counts_match(const Scene& s) {
     EXPECT_NE(kDroneContype & m->geom_conaffinity[g], 0);
   }
   EXPECT_DOUBLE_EQ(m->opt.timestep, s.flight.timestep);
+  // The certificate's drone radius is the hull's bounding radius.
+  const int hull0 = id(m, mjOBJ_GEOM, "drone0_hull");
+  EXPECT_NEAR(m->geom_rbound[hull0], kDroneHullRadius, 1e-12);
+
+  // The model flown: the same bodies and hulls, no actuators, no rotor or drag parts, no
+  // MuJoCo fluid (swarmsim applies rotor and drag wrench itself).
+  const ModelPtr flown = compile_mjcf(scene_mjcf(s, straight_paths(s), MjcfKind::kFlown));
+  EXPECT_EQ(flown->nbody, 1 + n);
+  EXPECT_EQ(flown->nv, 6 * n);
+  EXPECT_EQ(flown->nu, 0);
+  EXPECT_EQ(flown->ngeom, 1 + k + n);  // ground, obstacles, one hull each
+  EXPECT_EQ(flown->nsite, n);          // the goals
+  EXPECT_EQ(flown->opt.density, 0);
+  EXPECT_EQ(flown->opt.viscosity, 0);
+  for (int i = 0; i < n; ++i)
+    EXPECT_DOUBLE_EQ(flown->body_mass[id(flown.get(), mjOBJ_BODY, "drone" + std::to_string(i))], 1.325);
+  const ModelPtr actuated = compile_mjcf(scene_mjcf(s, straight_paths(s), MjcfKind::kFlownActuated));
+  EXPECT_EQ(actuated->nu, 4 * n);
+  EXPECT_EQ(actuated->ngeom, 1 + k + 2 * n);
 }
 
 TEST(MjcfTest, PaperSceneCompilesWithMatchingCounts) {

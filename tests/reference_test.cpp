@@ -183,8 +183,11 @@ struct Violations {
   }
 };
 
-void check_reference(const Path& p, const ReferenceLimits& l, Violations& bad, const std::string& who) {
-  Reference r(p, l);
+// Checks the reference built with `built` against `judged` (the same unless given).
+void check_reference(const Path& p, const ReferenceLimits& built, Violations& bad,
+                     const std::string& who, const ReferenceLimits* judged = nullptr) {
+  const ReferenceLimits& l = judged ? *judged : built;
+  Reference r(p, built);
   Vec3 prev = r.state().position;
   double v_prev = 0;
   if (distance(prev, p.front()) > 1e-12) bad.add(who + ": does not start on the first point");
@@ -252,19 +255,21 @@ TEST(ReferencePropertyTest, ThousandsOfHostilePolylines) {
   EXPECT_EQ(tested, 4000);
 }
 
-TEST(ReferencePropertyTest, CheckerCatchesACutCorner) {
-  // The checker itself: a right angle with a 2.5 m budget passes; the same reference judged
-  // against a 1 m budget is reported off the polyline.
+TEST(ReferencePropertyTest, CheckerCatchesAViolation) {
+  // The checker itself: a right angle with a 2.5 m offset passes; the same reference checked
+  // against limits it does not keep (a 1 m offset, 10 m/s) is caught.
   const Path p = {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}};
-  Violations ok, cut;
+  Violations ok, cut, fast;
   check_reference(p, limits(2.5), ok, "ok");
   EXPECT_EQ(ok.count, 0) << ok.first;
-  ReferenceLimits judged = limits(2.5);
-  Reference r(p, judged);
-  double worst = 0;
-  while (!r.state().done) worst = std::max(worst, polyline_distance(r.advance(kDt).position, p));
-  EXPECT_GT(worst, 1.0);
-  (void)cut;
+  ReferenceLimits tighter = limits(1.0);
+  check_reference(p, limits(2.5), cut, "cut", &tighter);
+  EXPECT_EQ(cut.count, 1);
+  EXPECT_NE(cut.first.find("off the polyline"), std::string::npos) << cut.first;
+  ReferenceLimits slower = limits(2.5);
+  slower.cruise_speed = 10;
+  check_reference(p, limits(2.5), fast, "fast", &slower);
+  EXPECT_NE(fast.first.find("speed"), std::string::npos) << fast.first;
 }
 
 // --- The mixer ---

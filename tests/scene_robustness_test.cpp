@@ -143,6 +143,14 @@ TEST(SceneRobustnessTest, NegativeSizes) {
                   "planner.safety_distance");
   expect_rejected(testing::small_scene() + "drone_radius = -0.1\n", "planner.drone_radius");
   expect_rejected(testing::small_scene() + "[flight]\ncruise_speed = -15\n", "flight.cruise_speed");
+  expect_rejected(testing::small_scene() + "[flight]\ncorridor = -1\n", "flight.corridor");
+  expect_rejected(testing::small_scene() + "[flight]\ncorridor = 0\n", "flight.corridor");
+  expect_rejected(testing::small_scene() + "[flight]\nmax_descent_rate = 20\n",
+                  "flight.max_descent_rate");
+  expect_rejected(testing::small_scene() + "[flight]\nmax_climb_rate = 0\n", "flight.max_climb_rate");
+  expect_rejected(testing::small_scene() + "[flight]\ntilt_limit_deg = 200\n", "flight.tilt_limit_deg");
+  expect_rejected(testing::small_scene() + "[flight]\nwind = [100, 0, 0]\n", "flight.wind");
+  expect_rejected(testing::small_scene() + "[flight]\nwind = [1, 0]\n", "flight.wind");
 }
 
 }  // namespace
