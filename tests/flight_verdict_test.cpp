@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "common/error.h"
 #include "common/rng.h"
 #include "fly/flight.h"
 #include "fly/metrics.h"
@@ -149,6 +150,50 @@ TEST(FlightVerdictTest, VerdictCatchesACorridorExitItCannotHide) {
   for (const std::string& why : r.summary.reasons)
     said |= why.find("drone 0 left its 0.05 m corridor at t =") != std::string::npos;
   EXPECT_TRUE(said) << reasons(r);
+}
+
+TEST(FlightVerdictTest, SettingsBeyondTheAirframeAreBadInput) {
+  // 25 m/s: level drag alone is 15.7 m/s^2, beyond the 9.89 m/s^2 that 80 % of the 0.9 rad
+  // tilt limit gives at hover thrust (g tan 0.9 = 12.36); 12 m/s^2 of braking is beyond it too.
+  const Path p = {{20, 20, 50}, {150, 20, 50}};
+  Scene fast = box_scene({0, 0, 0}, {200, 200, 100}, {p});
+  fast.flight.cruise_speed = 25;
+  try {
+    fly(fast, {p}, {});
+    FAIL() << "25 m/s was flown";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'flight.cruise_speed'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("15.70 m/s^2"), std::string::npos) << e.what();
+  }
+  Scene hard = box_scene({0, 0, 0}, {200, 200, 100}, {p});
+  hard.flight.max_accel = 12;
+  EXPECT_THROW(fly(hard, {p}, {}), InputError);
+  // The defaults fit: 5.65 + 4 = 9.65 m/s^2.
+  Scene nominal = box_scene({0, 0, 0}, {200, 200, 100}, {p});
+  EXPECT_NO_THROW(fly(nominal, {p}, {}));
+}
+
+TEST(FlightVerdictTest, HeadwindIsWaitedForNotCutThrough) {
+  // 12 m/s of headwind on the first leg of a corner with an obstacle inside it at the margin:
+  // the drone falls behind its reference; the governor holds the reference instead of letting
+  // the drone cut the corner to catch up. It arrives late, clear of the obstacle, in corridor.
+  const Path p = {{250, 50, 60}, {50, 50, 60}, {50, 250, 60}};
+  const double margin = certificate_rules(box_scene({0, 0, 0}, {10, 10, 10}, {{{1, 1, 6}, {2, 1, 6}}}))
+                            .obstacle_margin;
+  const double R = 10, gap = R + margin + 0.05;
+  Scene s = box_scene({0, 0, 0}, {300, 300, 120}, {p}, {{{50 + gap, 50 + gap, 60}, R}});
+  s.flight.wind = {12, 0, 0};
+  ASSERT_TRUE(check_feasibility(s, {p})[0].certified);
+  const FlightResult r = fly(s, {p}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const DroneSummary& d = r.summary.drones[0];
+  EXPECT_TRUE(r.summary.pass) << reasons(r);
+  EXPECT_GT(d.min_clearance, 0);
+  EXPECT_LE(d.max_cross_track, s.flight.corridor);
+  Scene calm = s;
+  calm.flight.wind = {0, 0, 0};
+  const FlightResult still = fly(calm, {p}, {});
+  EXPECT_GT(d.arrival_time, still.summary.drones[0].arrival_time + 1) << "no wait in the wind";
 }
 
 // Three drones, each turning a right-angle corner with an obstacle inside the corner at just

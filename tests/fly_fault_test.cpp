@@ -42,11 +42,11 @@ TEST(FlyFaultTest, AbsurdGainIsRejectedAsBadInputByDefault) {
 
 TEST(FlyFaultTest, DivergingFlightStopsWithIncompleteLogAndExitFour) {
   const std::string dir = testing::temp_dir("fault_diverge");
-  // Rotor commands are clamped, so no gain alone can make the physics blow up; a 0.5 s step with
+  // Rotor commands are clamped, so no gain alone can make the physics blow up; a 1 s step with
   // an absurd attitude gain does: the drone tumbles into the ground, whose contact (time
   // constant 0.02 s) the step cannot resolve, and MuJoCo reports a bad acceleration.
   testing::write_text(dir + "/s.toml",
-                      scene("attitude_bandwidth = 5000.0\ntimestep = 0.5\ncheck_gains = false\n"));
+                      scene("attitude_bandwidth = 5000.0\ntimestep = 1.0\ncheck_gains = false\n"));
   testing::write_text(dir + "/p.json", kPaths);
   fs::create_directories(dir + "/o");
   testing::write_text(dir + "/o/flight.csv", "stale file of an earlier run\n");
@@ -64,10 +64,10 @@ TEST(FlyFaultTest, DivergingFlightStopsWithIncompleteLogAndExitFour) {
   EXPECT_EQ(summary["complete"], false);
   EXPECT_EQ(summary["verdict"], "fail");
   EXPECT_TRUE(summary["error"].is_string());
-  // The stop time is that of the failing step, a multiple of 0.5 s, not MuJoCo's reset clock.
+  // The stop time is that of the failing step, a multiple of 1 s, not MuJoCo's reset clock.
   const double t = std::stod(r.output.substr(r.output.find("t = ") + 4));
-  EXPECT_GT(t, 0.6) << r.output;
-  EXPECT_NEAR(std::fmod(t + 1e-9, 0.5), 0.0, 1e-6) << r.output;
+  EXPECT_GT(t, 1.5) << r.output;
+  EXPECT_NEAR(std::fmod(t + 1e-9, 1.0), 0.0, 1e-6) << r.output;
 }
 
 TEST(FlyFaultTest, EncoderDyingMidwayKeepsTheFlightLogs) {

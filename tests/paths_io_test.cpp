@@ -63,6 +63,24 @@ TEST(PathsIoTest, Rejections) {
   expect_error(with("[[100, 100, 100], [900, 100, 100]]", "[[100, 100, 100]]"),
                "at least two waypoints");
   expect_error(with("[500, 800, 500]", "[500, 1e999, 500]"), "malformed JSON");
+  // A second "drones" would silently replace the first: refused, as is a key twice anywhere.
+  expect_error(std::string(kGood).replace(std::string(kGood).rfind('}'), 1,
+                                          R"(, "drones": [])" "}"),
+               "field 'drones': appears twice in one object (duplicate key)");
+  expect_error(with(R"({"waypoints": [[100, 100, 100])",
+                    R"({"waypoints": [[1, 1, 1]], "waypoints": [[100, 100, 100])"),
+               "field 'waypoints': appears twice");
+}
+
+TEST(PathsIoTest, DirectoryIsNotAPathsFile) {
+  const std::string dir = testing::temp_dir("paths_dir");
+  try {
+    read_paths(dir, two_drone_scene());
+    FAIL() << "a directory was read as a paths file";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory, not a paths file"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PathsIoTest, FuzzRegressions) {

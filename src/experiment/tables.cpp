@@ -207,10 +207,11 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
 
   // 8 - Beyond the paper: certified paths (docs/peers.md) and the formation's length.
   o += "\n## Certified paths and formation length (not in the paper)\n\n";
-  o += "Certified: no segment comes within the drone radius of an obstacle and every other path "
-       "is at least sd away (check_feasibility). A certified success is a run whose every path is "
-       "certified and below the failure threshold. Length ratio: the formation's summed path "
-       "length over its summed start-goal distances.\n\n";
+  o += "Certified (check_feasibility, docs/flight.md): every segment at least the corridor plus "
+       "the drone radius from every obstacle surface and above the ground, every waypoint inside "
+       "the flying space, every other path at least max(sd, twice that margin) away. A certified "
+       "success is a run whose every path is certified and below the failure threshold. Length "
+       "ratio: the formation's summed path length over its summed start-goal distances.\n\n";
   o += "| algorithm | certified paths | certified runs | certified successes | length ratio "
        "mean | length ratio max | mean time (s) |\n";
   o += rule(7);

@@ -97,7 +97,39 @@ EllipsoidFluid template_drag(const FlightSettings& fs) {
   return read_ellipsoid_fluid(t, g, fs.drag ? kAirDensity : 0, fs.drag ? kAirViscosity : 0, wind);
 }
 
-std::string fmt(const char* format, double a, double b = 0, double c = 0) {
+std::string fmt(const char* format, double a, double b = 0, double c = 0);
+
+// The reference never asks for more than the airframe gives: at cruise, in still air, drag
+// (level, as the template's model gives it) plus the reference's acceleration must stay within
+// 80 % of what the tracker's tilt limit allows horizontally at hover thrust, g tan(max_tilt)
+// (the rest is the position loop's). Throws InputError naming the setting.
+void check_airframe_can_fly(const Scene& scene, const EllipsoidFluid& drag, const Airframe& a,
+                            const TrackerGains& g, double gravity) {
+  const FlightSettings& fs = scene.flight;
+  EllipsoidFluid still = drag;
+  still.wind[0] = still.wind[1] = still.wind[2] = 0;
+  prepare_ellipsoid_fluid(still);
+  const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {fs.cruise_speed, 0, 0}, w[3] = {0, 0, 0};
+  double f[3], t[3];
+  ellipsoid_fluid_wrench(still, R, v, w, f, t);
+  const double drag_accel = fs.drag ? std::fabs(f[0]) / a.mass : 0.0;  // (m/s^2)
+  const double available = 0.8 * gravity * g.tan_max_tilt;
+  if (fs.max_accel > available)
+    throw InputError(scene.source, "flight.max_accel",
+                     fmt("%.3g m/s^2 asks more than the airframe gives: at most %.2f m/s^2 (80 %% "
+                         "of g tan(max tilt)), less the drag at cruise",
+                         fs.max_accel, available));
+  if (drag_accel + fs.max_accel > available)
+    throw InputError(scene.source, "flight.cruise_speed",
+                     fmt("with flight.max_accel %.3g m/s^2 asks more than the airframe gives: drag "
+                         "at %.3g m/s is ",
+                         fs.max_accel, fs.cruise_speed) +
+                         fmt("%.2f m/s^2, drag + max_accel must be at most %.2f m/s^2 (80 %% of "
+                             "g tan(max tilt))",
+                             drag_accel, available));
+}
+
+std::string fmt(const char* format, double a, double b, double c) {
   char buf[256];
   std::snprintf(buf, sizeof buf, format, a, b, c);
   return buf;
@@ -138,6 +170,8 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
   const double gravity = -m->opt.gravity[2];  // (m/s^2)
   const EllipsoidFluid drag = template_drag(fs);
   const EllipsoidFluid* drag_used = options.actuated || !fs.drag ? nullptr : &drag;
+  check_airframe_can_fly(scene, drag, read_airframe(m, 0), tracker_gains(read_airframe(m, 0), fs),
+                         gravity);
 
   std::vector<Airframe> airframes;
   std::vector<TrackerGains> gains;
@@ -145,6 +179,11 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
   std::vector<TrackerState> tracker_states(n);
   std::vector<GeomRole> roles(m->ngeom);
   const ReferenceLimits limits = reference_limits(fs);
+  // The governor slows a reference that a drone trails by more than a quarter of the corridor,
+  // at least 1 m (so that in a narrow corridor it does not act on the tracker's normal lag),
+  // and holds it at twice that.
+  const double governor_slow = std::max(0.25 * fs.corridor, 1.0), governor_stop = 2 * governor_slow;
+  std::vector<double> pace(n, 1.0);  // Reference time per simulated time, in [0, 1].
   for (int i = 0; i < n; ++i) {
     airframes.push_back(read_airframe(m, i));
     if (options.actuated && airframes.back().actuator[0] < 0)
@@ -161,12 +200,13 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
   // Bounding radius of the hull (m): clearance is measured from this sphere.
   const double drone_radius = m->geom_rbound[mj_name2id(m, mjOBJ_GEOM, "drone0_hull")];
 
-  // 3 - Time limit: the slowest reference plus a minute to arrive and settle, unless given.
+  // 3 - Time limit: the slowest reference, a quarter more for the governor to wait on a drone
+  // held back, plus a minute to arrive and settle, unless given.
   double max_time = options.max_time > 0 ? options.max_time : fs.max_time;
   if (!(max_time > 0)) {
     double longest = 0;
     for (const Reference& r : references) longest = std::max(longest, r.duration(dt));
-    max_time = longest + 60;
+    max_time = 1.25 * longest + 60;
   }
   const long long max_steps = static_cast<long long>(std::ceil(max_time / dt - 1e-9));
   const long long log_every = std::max(1LL, std::llround(options.log_interval / dt));
@@ -370,8 +410,20 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
   while (step < max_steps) {
     for (int i = 0; i < n; ++i) {
       const BodyState body = body_state(d, airframes[i]);
-      const Eigen::Vector4d u = track(body, gravity, airframes[i], gains[i],
-                                      references[i].state(), dt, tracker_states[i]);
+      // The reference governor: a drone far behind (or off) its reference slows the reference,
+      // and farther stops it, so a drone held back by wind or drag is waited for instead of
+      // cutting corners to catch up. Below governor_slow (every nominal flight measured) it
+      // changes nothing.
+      const ReferenceState& ref = references[i].state();
+      const double lag = (body.position - Eigen::Vector3d(ref.position.x, ref.position.y,
+                                                          ref.position.z)).norm();
+      const double k = std::clamp((governor_stop - lag) / (governor_stop - governor_slow), 0.0, 1.0);
+      pace[i] = k;
+      ReferenceState governed = ref;
+      governed.velocity = k * ref.velocity;
+      governed.acceleration = (k * k) * ref.acceleration;
+      const Eigen::Vector4d u =
+          track(body, gravity, airframes[i], gains[i], governed, dt, tracker_states[i]);
       if (options.actuated) {
         for (int r = 0; r < 4; ++r) d->ctrl[airframes[i].actuator[r]] = u[r];
       } else {
@@ -381,7 +433,7 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
     mj_step(m, d);
     ++step;
     if (!check_state(step * dt)) break;
-    for (int i = 0; i < n; ++i) references[i].advance(dt);
+    for (int i = 0; i < n; ++i) references[i].advance(pace[i] * dt);
     record_contacts();
     logged_last = step % log_every == 0;
     measure(true, logged_last);

@@ -148,6 +148,7 @@ const ReferenceState& Reference::advance(double dt) {
     state_.velocity = state_.acceleration = {};
     return state_;
   }
+  if (!(dt > 0)) return state_;  // Held (the flight's governor): nothing moves.
   const double v_old = speed_, a = limits_.max_accel;
   const double s0 = start_[piece_] + sigma_;  // Arc length from the start (m).
   // 1 - Speed: up by at most a_max dt; at most the limit of every piece the step reaches and the

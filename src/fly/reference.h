@@ -49,7 +49,7 @@ class Reference {
   // dropped). A single point is a reference holding still there.
   Reference(const Path& waypoints, const ReferenceLimits& limits);
 
-  // Moves the reference on by dt (s) and returns its new state.
+  // Moves the reference on by dt (s; dt <= 0 holds it where it is) and returns its new state.
   const ReferenceState& advance(double dt);
   const ReferenceState& state() const { return state_; }
 

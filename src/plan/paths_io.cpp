@@ -1,7 +1,9 @@
 #include "plan/paths_io.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -59,8 +61,21 @@ std::string convergence_csv(const SwarmPlan& plan) {
 std::vector<Path> parse_paths(const std::string& text, const std::string& source,
                               const Scene& scene) {
   nlohmann::json j;
+  // JSON allows a key twice in an object and the parser keeps the last: refuse it instead (a
+  // second "drones" would silently replace the first).
+  std::vector<std::set<std::string>> keys;
+  std::string duplicate;
+  auto watch = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) keys.emplace_back();
+    if (event == Event::object_end && !keys.empty()) keys.pop_back();
+    if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second &&
+        duplicate.empty())
+      duplicate = parsed.get<std::string>();
+    return true;
+  };
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::json::parse(text, watch);
   } catch (const nlohmann::json::exception& e) {
     // parse_error, and out_of_range for numbers beyond double (found by fuzz/paths_fuzzer.cpp).
     throw InputError(source, "", std::string("malformed JSON: ") + e.what());
@@ -68,6 +83,7 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
   auto fail = [&](const std::string& field, const std::string& rule) -> void {
     throw InputError(source, field, rule);
   };
+  if (!duplicate.empty()) fail(duplicate, "appears twice in one object (duplicate key)");
   if (!j.is_object()) fail("", "must be a JSON object with a \"drones\" array");
   if (!j.contains("drones") || !j["drones"].is_array()) fail("drones", "must be an array");
   const auto& drones = j["drones"];
@@ -108,6 +124,9 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
 }
 
 std::vector<Path> read_paths(const std::string& file, const Scene& scene) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file, "", "is a directory, not a paths file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "", "cannot open paths file");
   std::ostringstream ss;

@@ -390,7 +390,8 @@ void validate_scene(const Scene& s) {
   rule(p.ipso_mutation_start >= 0 && p.ipso_mutation_start <= 1 && p.ipso_mutation_end >= 0 &&
            p.ipso_mutation_end <= 1,
        "ipso_mutation_start", "mutation rates must be in [0, 1]");
-  if (!(s.flight.cruise_speed > 0)) throw InputError(f, "flight.cruise_speed", "must be > 0");
+  if (!(s.flight.cruise_speed >= 0.5 && s.flight.cruise_speed <= 50))
+    throw InputError(f, "flight.cruise_speed", "must be in [0.5, 50] m/s");
   if (!(s.flight.goal_tolerance > 0)) throw InputError(f, "flight.goal_tolerance", "must be > 0");
   const FlightSettings& fl = s.flight;
   if (!(fl.timestep > 0 && fl.timestep <= 1))
@@ -410,11 +411,11 @@ void validate_scene(const Scene& s) {
   if (!(fl.max_time >= 0)) throw InputError(f, "flight.max_time", "must be >= 0 (0 = automatic)");
   if (!(fl.corridor > 0 && std::isfinite(fl.corridor)))
     throw InputError(f, "flight.corridor", "must be > 0 m and finite");
-  if (!(fl.max_climb_rate > 0 && fl.max_climb_rate <= 50))
-    throw InputError(f, "flight.max_climb_rate", "must be in (0, 50] m/s");
-  if (!(fl.max_descent_rate > 0 && fl.max_descent_rate <= 11))
+  if (!(fl.max_climb_rate >= 0.1 && fl.max_climb_rate <= 50))
+    throw InputError(f, "flight.max_climb_rate", "must be in [0.1, 50] m/s");
+  if (!(fl.max_descent_rate >= 0.1 && fl.max_descent_rate <= 11))
     throw InputError(f, "flight.max_descent_rate",
-                     "must be in (0, 11] m/s (drag and the 0.5 g thrust floor cap the descent)");
+                     "must be in [0.1, 11] m/s (drag and the 0.5 g thrust floor cap the descent)");
   if (!(norm(fl.wind) <= 30))
     throw InputError(f, "flight.wind", "must be at most 30 m/s in magnitude");
   if (!(fl.tilt_limit_deg > 0 && fl.tilt_limit_deg <= 180))
