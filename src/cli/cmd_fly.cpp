@@ -6,6 +6,7 @@
 // that instant as flight.incomplete.csv are written; one line names the time and the drone),
 // 5 a requested video or poster could not be made (the flight's outputs are written; one line says
 // why and how to fix it).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -28,8 +29,9 @@ int run_fly(int argc, char** argv) {
       {"--algo", true, "planner when no --paths is given (default isca; recommended: docs/peers.md)"},
       {"--out", true, "output directory (default renders/fly-SCENE)"},
       {"--strict", false, "exit 3 when the verdict is fail"},
-      {"--no-drag", false, "turn MuJoCo's air drag off (overrides flight.drag)"},
-      {"--max-time", true, "simulated time limit in s (default: the slowest path plus 60 s)"},
+      {"--no-drag", false, "turn air drag off (overrides flight.drag)"},
+      {"--max-time", true,
+       "simulated time limit in s (default: 1.25 x the slowest reference plus 60 s)"},
       {"--video", true, "record the flight as an H.264 MP4 (docs/video.md)"},
       {"--poster", true, "write one PNG of the whole scene with all paths and trails"},
       {"--camera", true, "video camera: overview (default) or chase:N (drone N, 1-based)"},
@@ -96,6 +98,17 @@ int run_fly(int argc, char** argv) {
       recorder->on_frame(m, d, t);
     };
   }
+  // A progress line on stderr every 5 s of wall time, for long flights.
+  const auto wall_start = std::chrono::steady_clock::now();
+  double next_report = 5;  // (s of wall time)
+  options.on_progress = [&](double t, double limit) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (wall < next_report) return;
+    next_report = wall + 5;
+    std::fprintf(stderr, "  flying: t = %.0f s simulated (limit %.0f s), %.0f s elapsed\n", t, limit,
+                 wall);
+  };
   const FlightResult r = fly(scene, paths, options);
 
   // 4 - Outputs, each written whole or not at all.

@@ -432,6 +432,7 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
     }
     mj_step(m, d);
     ++step;
+    if (options.on_progress && step % 2000 == 0) options.on_progress(d->time, max_time);
     if (!check_state(step * dt)) break;
     for (int i = 0; i < n; ++i) references[i].advance(pace[i] * dt);
     record_contacts();

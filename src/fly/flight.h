@@ -46,6 +46,8 @@ struct FlightOptions {
   // the other (docs/flight.md).
   bool actuated = false;
   std::function<void(const mjModel*, const mjData*, double sim_time)> on_frame;
+  // Called every 2000 steps with the simulated time and the time limit (s), for a progress line.
+  std::function<void(double sim_time, double max_time)> on_progress;
 };
 
 struct FlightResult {

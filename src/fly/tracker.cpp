@@ -85,11 +85,17 @@ Eigen::Vector4d rotor_wrench(const Airframe& a, const Eigen::Vector4d& u) { retu
 Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& tau,
                            MixReport* report) {
   MixReport rep;
+  const double lo = a.thrust_min, hi = a.thrust_max;
+  // Within the rotors' range (nearly always): the exact inverse, nothing scaled.
+  const Eigen::Vector4d exact = a.unmix * Eigen::Vector4d(f, tau.x(), tau.y(), tau.z());
+  if (exact.minCoeff() >= lo && exact.maxCoeff() <= hi) {
+    if (report) *report = rep;
+    return exact;
+  }
   // Rotor thrusts are affine in each part: u = per_f f + s w + y per_yaw tau_z, with w the roll
   // and pitch part; every rotor lifts (per_f > 0).
   const Eigen::Vector4d per_f = a.unmix.col(0), per_yaw = a.unmix.col(3);
   const Eigen::Vector4d w = a.unmix.col(1) * tau.x() + a.unmix.col(2) * tau.y();
-  const double lo = a.thrust_min, hi = a.thrust_max;
   // The collectives that fit roll and pitch scaled by s: [max_r (lo - s w_r) / per_f_r,
   // min_r (hi - s w_r) / per_f_r]; its width is concave in s and positive at s = 0.
   auto range = [&](double s, double& f_lo, double& f_hi) {
