@@ -116,21 +116,23 @@ TEST(FlightTest, PathThroughAnObstacleTouchesItAndFails) {
   EXPECT_FALSE(r.summary.pass);
 }
 
+// Two drones in a 1000 m box: drone 0 from (100, 480, 100) to (300, 480, 100), drone 1 from
+// start1 to goal1; `extra` is appended (TOML).
+Scene two_drones(Vec3 start1, Vec3 goal1, const std::string& extra = "") {
+  auto v = [](Vec3 p) {
+    return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + "]";
+  };
+  return parse_scene("name = \"two\"\n[space]\nlower = [0, 0, 0]\nupper = [1000, 1000, 1000]\n"
+                     "[[drone]]\nstart = [100, 480, 100]\ngoal = [300, 480, 100]\n[[drone]]\nstart = " +
+                         v(start1) + "\ngoal = " + v(goal1) + "\n" + testing::planner_table() + extra,
+                     "two.toml");
+}
+
 // The O(n) wrench model (rotor and drag wrench written to the free joints by swarmsim) against
 // MuJoCo's per-rotor model (four site motors a drone, MuJoCo's ellipsoid drag): the same flight
 // to rounding. Two drones, a climbing corner and a reversal, with drag and with wind.
 TEST(FlightTest, WrenchModelFliesAsThePerRotorModel) {
-  Scene s = parse_scene(R"(name = "two"
-[space]
-lower = [0, 0, 0]
-upper = [1000, 1000, 1000]
-[[drone]]
-start = [100, 480, 100]
-goal = [300, 480, 100]
-[[drone]]
-start = [100, 560, 100]
-goal = [100.5, 560, 100]
-)" + testing::planner_table() + "[flight]\nwind = [3, -2, 0.5]\n", "two.toml");
+  const Scene s = two_drones({100, 560, 100}, {100.5, 560, 100}, "[flight]\nwind = [3, -2, 0.5]\n");
   const std::vector<Path> paths = {{s.drones[0].start, {200, 480, 150}, s.drones[0].goal},
                                    {s.drones[1].start, {300, 560, 100}, s.drones[1].goal}};
   FlightOptions actuated;
@@ -150,17 +152,7 @@ goal = [100.5, 560, 100]
 }
 
 TEST(FlightTest, TwoDronesSameInputSameLog) {
-  const Scene s = parse_scene(R"(name = "two"
-[space]
-lower = [0, 0, 0]
-upper = [1000, 1000, 1000]
-[[drone]]
-start = [100, 480, 100]
-goal = [300, 480, 100]
-[[drone]]
-start = [100, 520, 100]
-goal = [300, 520, 110]
-)" + testing::planner_table(), "two.toml");
+  const Scene s = two_drones({100, 520, 100}, {300, 520, 110});
   const std::vector<Path> paths = {{s.drones[0].start, {200, 500, 100}, s.drones[0].goal},
                                    {s.drones[1].start, s.drones[1].goal}};
   const FlightResult a = fly(s, paths, {}), b = fly(s, paths, {});
