@@ -10,13 +10,14 @@
 // - Names in the generated model (0-based indices, as in the scene file's order):
 //     body "drone<i>"        drone i's airframe (free joint "drone<i>_joint")
 //     geom "drone<i>_hull"   its one collision geom (a box covering the rotor discs)
-//     site "drone<i>_rotor<r>", r = 0..3: its rotor discs (in scene.xml the thrust motors act
-//                            on them; the model flown has no actuators: swarmsim applies the
-//                            rotors' and the drag's wrench to the free joint, d->qfrc_applied)
 //     geom "obstacle<k>"     obstacle k, a static sphere in the world body
 //     geom "ground"          the ground plane z = scene.lower.z
 //     site "goal<i>"         drone i's goal marker (visual only)
 //   and, in scene.xml only (the model flown, and given to on_frame, leaves them out for speed):
+//     site "drone<i>_rotor<r>", r = 0..3: its rotor discs, which the thrust motors
+//                            "drone<i>_thrust<r>" act on (the model flown has no actuators:
+//                            swarmsim applies the rotors' and the drag's wrench to the free
+//                            joint, d->qfrc_applied), with the arm, fuselage and drag parts
 //     site "wp<i>_<j>"       waypoint j of drone i's planned path (visual only)
 //     site "leg<i>_<j>"      planned segment from waypoint j to j + 1 (visual only)
 //     site "bounds_edge<e>", e = 0..11: edges of the flying space (visual only)

@@ -86,7 +86,7 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
     }
     char buf[200] = "";
     if (f.obstacle_crossings > 0)
-      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of an obstacle (closest %.2f m, obstacle %d)",
+      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of an obstacle (closest %.2f m, obstacle[%d])",
                     f.obstacle_crossings, rules.obstacle_margin, f.min_clearance,
                     f.clearance_obstacle);
     else if (f.ground_crossings > 0)
@@ -95,7 +95,7 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
     else if (f.outside_space > 0)
       std::snprintf(buf, sizeof buf, "%d waypoint(s) outside the flying space", f.outside_space);
     else if (f.min_separation < rules.separation)
-      std::snprintf(buf, sizeof buf, "path within %.2f m of drone %d's (< %.2f m)",
+      std::snprintf(buf, sizeof buf, "path within %.2f m of drone[%d]'s (< %.2f m)",
                     f.min_separation, f.separation_drone, rules.separation);
     f.why = buf;
     f.certified = f.why.empty();

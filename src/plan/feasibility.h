@@ -49,7 +49,8 @@ struct DroneFeasibility {
   double min_separation = 0;   // Smallest segment-to-segment distance to another path (m).
   int separation_drone = -1;
   bool certified = false;      // Every rule of certificate_rules met.
-  std::string why;             // The first rule broken, empty when certified.
+  std::string why;             // The first rule broken, empty when certified (obstacles and
+                               // drones named by their index in the scene file: obstacle[2]).
 };
 
 // For each drone, under certificate_rules(scene): clearance of its segments to every obstacle,
