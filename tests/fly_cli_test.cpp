@@ -165,5 +165,18 @@ TEST(FlyCliTest, BadPathsExitTwoWithoutOutput) {
   EXPECT_FALSE(fs::exists(dir + "/o/flight.csv"));
 }
 
+TEST(FlyCliTest, SettingsBeyondTheAirframeExitTwoBeforePlanning) {
+  // Without --paths fly plans first: a cruise speed the airframe cannot fly is refused before
+  // the plan, so no paths.json (or anything) is written.
+  const std::string dir = testing::temp_dir("fly_airframe");
+  testing::write_text(dir + "/s.toml", testing::small_scene() + "[flight]\ncruise_speed = 25\n");
+  const auto r = run_swarmsim("fly " + dir + "/s.toml --out " + dir + "/o");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("field 'flight.cruise_speed'"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/o/paths.json"));
+  EXPECT_FALSE(fs::exists(dir + "/o/flight.csv"));
+}
+
 }  // namespace
 }  // namespace swarmsim

@@ -50,6 +50,7 @@ int run_fly(int argc, char** argv) {
   // 1 - Everything is checked before anything is written.
   Scene scene = load_scene_with_overrides(args);
   if (args.has("--no-drag")) scene.flight.drag = false;
+  check_airframe_can_fly(scene);
   FlightOptions options;
   options.max_time = args.get_double("--max-time", 0, 0, 1e7);
   const std::string out = args.get("--out", "renders/fly-" + scene.name);

@@ -97,18 +97,23 @@ EllipsoidFluid template_drag(const FlightSettings& fs) {
   return read_ellipsoid_fluid(t, g, fs.drag ? kAirDensity : 0, fs.drag ? kAirViscosity : 0, wind);
 }
 
-std::string fmt(const char* format, double a, double b = 0, double c = 0);
+std::string fmt(const char* format, double a, double b = 0, double c = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
 
-// The reference never asks for more than the airframe gives: at cruise, in still air, drag
-// (level, as the template's model gives it) plus the reference's acceleration must stay within
-// 80 % of what the tracker's tilt limit allows horizontally at hover thrust, g tan(max_tilt)
-// (the rest is the position loop's). Throws InputError naming the setting.
-void check_airframe_can_fly(const Scene& scene, const EllipsoidFluid& drag, const Airframe& a,
-                            const TrackerGains& g, double gravity) {
+}  // namespace
+
+void check_airframe_can_fly(const Scene& scene) {
   const FlightSettings& fs = scene.flight;
-  EllipsoidFluid still = drag;
-  still.wind[0] = still.wind[1] = still.wind[2] = 0;
-  prepare_ellipsoid_fluid(still);
+  const mjModel* tm = quadrotor_template_model();
+  const Airframe a = read_airframe(tm, -1);
+  const TrackerGains g = tracker_gains(a, fs);
+  const double gravity = -tm->opt.gravity[2];  // (m/s^2)
+  FlightSettings calm = fs;
+  calm.wind = {};
+  const EllipsoidFluid still = template_drag(calm);
   const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {fs.cruise_speed, 0, 0}, w[3] = {0, 0, 0};
   double f[3], t[3];
   ellipsoid_fluid_wrench(still, R, v, w, f, t);
@@ -129,14 +134,6 @@ void check_airframe_can_fly(const Scene& scene, const EllipsoidFluid& drag, cons
                              drag_accel, available));
 }
 
-std::string fmt(const char* format, double a, double b, double c) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, format, a, b, c);
-  return buf;
-}
-
-}  // namespace
-
 FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const FlightOptions& options) {
   const FlightSettings& fs = scene.flight;
   const int n = static_cast<int>(scene.drones.size());
@@ -154,6 +151,7 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
                          "must be finite");
   }
   if (!(options.log_interval > 0)) throw InputError("options", "log_interval", "must be > 0");
+  check_airframe_can_fly(scene);
 
   // 2 - The model and its data.
   FlightResult result;
@@ -170,8 +168,6 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
   const double gravity = -m->opt.gravity[2];  // (m/s^2)
   const EllipsoidFluid drag = template_drag(fs);
   const EllipsoidFluid* drag_used = options.actuated || !fs.drag ? nullptr : &drag;
-  check_airframe_can_fly(scene, drag, read_airframe(m, 0), tracker_gains(read_airframe(m, 0), fs),
-                         gravity);
 
   std::vector<Airframe> airframes;
   std::vector<TrackerGains> gains;

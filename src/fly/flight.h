@@ -64,6 +64,11 @@ struct FlightResult {
   std::string error;
 };
 
+// The airframe rule (docs/flight.md): at the cruise speed in still air, level drag / mass plus
+// max_accel at most 80 % of g tan(the tracker's tilt limit). Throws InputError naming the
+// setting (fly() checks it first; the CLI before it plans).
+void check_airframe_can_fly(const Scene& scene);
+
 // Flies `paths` (one per drone, start to goal) in `scene`. Throws InputError for paths that do
 // not fit the scene (count, ends); an unstable simulation is reported in FlightResult::error.
 FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const FlightOptions& options);

@@ -36,7 +36,8 @@ struct Airframe {
   Eigen::Matrix4d unmix;       // Its inverse.
 };
 
-// Reads drone i's airframe. Throws std::runtime_error when the model lacks a part.
+// Reads drone i's airframe ("drone<i>"; with i < 0 the template's own "drone"). Throws
+// std::runtime_error when the model lacks a part.
 Airframe read_airframe(const mjModel* m, int drone);
 
 // The template models/quadrotor.xml compiled (once, on first use; thread-safe).
