@@ -1,7 +1,6 @@
 #include "fly/flight.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -117,7 +116,7 @@ void check_airframe_can_fly(const Scene& scene) {
   const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {fs.cruise_speed, 0, 0}, w[3] = {0, 0, 0};
   double f[3], t[3];
   ellipsoid_fluid_wrench(still, R, v, w, f, t);
-  const double drag_accel = fs.drag ? std::fabs(f[0]) / a.mass : 0.0;  // (m/s^2)
+  const double drag_accel = std::fabs(f[0]) / a.mass;  // (m/s^2; 0 without drag)
   const double available = 0.8 * gravity * g.tan_max_tilt;
   if (fs.max_accel > available)
     throw InputError(scene.source, "flight.max_accel",
@@ -223,10 +222,9 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
   lim.space_lower = scene.lower - Vec3{fs.corridor, fs.corridor, fs.corridor};
   lim.space_upper = scene.upper + Vec3{fs.corridor, fs.corridor, fs.corridor};
   const double cos_tilt_limit = std::cos(fs.tilt_limit_deg * M_PI / 180);
-  const CertificateRules rules = certificate_rules(scene);
   const std::vector<DroneFeasibility> feasibility = check_feasibility(scene, paths);
-  sum.certificate = {rules.drone_radius, rules.corridor, rules.obstacle_margin,
-                     rules.ground_margin, rules.separation, true};
+  sum.certificate = certificate_rules(scene);
+  sum.all_certified = true;
   sum.drones.resize(n);
   std::vector<Tally> tally(n);
   for (int i = 0; i < n; ++i) {
@@ -234,7 +232,7 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
     s.min_clearance = s.min_separation = s.min_ground_clearance = kInfinity;
     s.certified = feasibility[i].certified;
     s.uncertified_because = feasibility[i].why;
-    sum.certificate.all_certified &= s.certified;
+    sum.all_certified &= s.certified;
     for (std::size_t j = 0; j + 1 < paths[i].size(); ++j)
       s.planned_length += distance(paths[i][j], paths[i][j + 1]);
     tally[i].last = vec(d->qpos + airframes[i].qpos);

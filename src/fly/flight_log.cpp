@@ -61,8 +61,8 @@ std::string summary_json(const FlightSummary& s) {
                          {"tilt_limit_deg", s.limits.tilt_limit_deg},
                          {"space_lower", vec(s.limits.space_lower)},
                          {"space_upper", vec(s.limits.space_upper)}};
-  const CertificateRecord& c = s.certificate;
-  j["certificate"] = {{"all_certified", c.all_certified},
+  const CertificateRules& c = s.certificate;
+  j["certificate"] = {{"all_certified", s.all_certified},
                       {"rules",
                        {{"drone_radius", c.drone_radius},
                         {"corridor", c.corridor},

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/vec3.h"
+#include "plan/feasibility.h"
 
 namespace swarmsim {
 
@@ -79,11 +80,6 @@ struct VerdictLimits {
   Vec3 space_lower, space_upper;  // The flying space, widened by the corridor (m).
 };
 
-// The certificate's rules, as recorded (plan/feasibility.h's CertificateRules).
-struct CertificateRecord {
-  double drone_radius = 0, corridor = 0, obstacle_margin = 0, ground_margin = 0, separation = 0;
-  bool all_certified = false;
-};
 
 struct FlightSummary {
   std::string scene;
@@ -96,7 +92,8 @@ struct FlightSummary {
   double drone_radius = 0;       // Bounding radius of a drone's hull (m): clearance is from it.
   std::string force_model;       // "wrench" (rotor and drag wrench by swarmsim) or "actuators".
   VerdictLimits limits;
-  CertificateRecord certificate;
+  CertificateRules certificate;  // The rules the paths flown were certified by.
+  bool all_certified = false;    // Every path flown is certified.
   std::vector<DroneSummary> drones;
   ContactCounts contacts;        // Whole swarm (a drone-drone contact counted once).
   std::vector<ContactEvent> contact_events;  // The first few (at most 100).

@@ -18,7 +18,7 @@ int id_of(const mjModel* m, mjtObj type, const std::string& name) {
   return id;
 }
 
-constexpr double kInfinityTorque = std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 Eigen::Vector3d clipped(const Eigen::Vector3d& v, double limit) {
   const double n = v.norm();
@@ -99,7 +99,7 @@ Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& t
   // The collectives that fit roll and pitch scaled by s: [max_r (lo - s w_r) / per_f_r,
   // min_r (hi - s w_r) / per_f_r]; its width is concave in s and positive at s = 0.
   auto range = [&](double s, double& f_lo, double& f_hi) {
-    f_lo = -kInfinityTorque, f_hi = kInfinityTorque;
+    f_lo = -kUnbounded, f_hi = kUnbounded;
     for (int r = 0; r < 4; ++r) {
       f_lo = std::max(f_lo, (lo - s * w[r]) / per_f[r]);
       f_hi = std::min(f_hi, (hi - s * w[r]) / per_f[r]);
