@@ -82,8 +82,9 @@ add_library(swarmsim_experiment
   experiment/statistics.cpp
   experiment/summary.cpp
   experiment/tables.cpp
+  experiment/validation.cpp
 )
-target_link_libraries(swarmsim_experiment PUBLIC swarmsim_core Threads::Threads)
+target_link_libraries(swarmsim_experiment PUBLIC swarmsim_core swarmsim_fly Threads::Threads)
 target_compile_options(swarmsim_experiment PRIVATE -Wall -Wextra)
 
 # model + fly: the MuJoCo scene of a plan (MJCF from models/quadrotor.xml, embedded at build
@@ -98,12 +99,16 @@ add_library(swarmsim_fly
   model/mjcf.cpp
   model/quadrotor_body.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/model/quadrotor_template.cpp
+  fly/disturbance.cpp
+  fly/atmosphere.cpp
+  fly/estimator.cpp
   fly/flight.cpp
   fly/flight_log.cpp
   fly/fluid_drag.cpp
   fly/metrics.cpp
   fly/reference.cpp
   fly/tracker.cpp
+  fly/turbulence.cpp
 )
 target_link_libraries(swarmsim_fly PUBLIC swarmsim_core mujoco::mujoco Eigen3::Eigen)
 target_compile_options(swarmsim_fly PRIVATE -Wall -Wextra)
@@ -115,6 +120,7 @@ add_executable(swarmsim
   cli/cmd_plan.cpp
   cli/cmd_fly.cpp
   cli/cmd_bench.cpp
+  cli/cmd_validate.cpp
 )
 target_link_libraries(swarmsim PRIVATE swarmsim_core swarmsim_fly swarmsim_record swarmsim_experiment)
 target_compile_options(swarmsim PRIVATE -Wall -Wextra)

@@ -182,7 +182,7 @@ TEST(FlightVerdictTest, HeadwindIsWaitedForNotCutThrough) {
                             .obstacle_margin;
   const double R = 10, gap = R + margin + 0.05;
   Scene s = box_scene({0, 0, 0}, {300, 300, 120}, {p}, {{{50 + gap, 50 + gap, 60}, R}});
-  s.flight.wind = {12, 0, 0};
+  s.disturbance.wind = {12, 0, 0};
   ASSERT_TRUE(check_feasibility(s, {p})[0].certified);
   const FlightResult r = fly(s, {p}, {});
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -191,7 +191,7 @@ TEST(FlightVerdictTest, HeadwindIsWaitedForNotCutThrough) {
   EXPECT_GT(d.min_clearance, 0);
   EXPECT_LE(d.max_cross_track, s.flight.corridor);
   Scene calm = s;
-  calm.flight.wind = {0, 0, 0};
+  calm.disturbance.wind = {0, 0, 0};
   const FlightResult still = fly(calm, {p}, {});
   EXPECT_GT(d.arrival_time, still.summary.drones[0].arrival_time + 1) << "no wait in the wind";
 }

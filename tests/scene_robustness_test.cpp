@@ -149,8 +149,60 @@ TEST(SceneRobustnessTest, NegativeSizes) {
                   "flight.max_descent_rate");
   expect_rejected(testing::small_scene() + "[flight]\nmax_climb_rate = 0\n", "flight.max_climb_rate");
   expect_rejected(testing::small_scene() + "[flight]\ntilt_limit_deg = 200\n", "flight.tilt_limit_deg");
-  expect_rejected(testing::small_scene() + "[flight]\nwind = [100, 0, 0]\n", "flight.wind");
-  expect_rejected(testing::small_scene() + "[flight]\nwind = [1, 0]\n", "flight.wind");
+  expect_rejected(testing::small_scene() + "[disturbance]\nwind = [100, 0, 0]\n", "disturbance.wind");
+  expect_rejected(testing::small_scene() + "[disturbance]\nwind = [1, 0]\n", "disturbance.wind");
+  // The wind's old place names its new one.
+  expect_rejected(testing::small_scene() + "[flight]\nwind = [1, 0, 0]\n", "flight.wind");
+}
+
+// [disturbance]: every rule of docs/disturbance.md's table, one line naming the field.
+TEST(SceneRobustnessTest, DisturbanceSettingsAreChecked) {
+  const std::string base = testing::small_scene() + "[disturbance]\n";
+  expect_rejected(base + "turbulence = \"stormy\"\n", "disturbance.turbulence");
+  expect_rejected(base + "turbulence = 3\n", "disturbance.turbulence");
+  expect_rejected(base + "turbulence = \"light\"\nturbulence_w20 = 5\n", "disturbance.turbulence_w20");
+  expect_rejected(base + "turbulence_w20 = -1\n", "disturbance.turbulence_w20");
+  expect_rejected(base + "turbulence_w20 = nan\n", "disturbance.turbulence_w20");
+  expect_rejected(base + "turbulence_min_airspeed = 0\n", "disturbance.turbulence_min_airspeed");
+  expect_rejected(base + "motor_time_constant = -0.01\n", "disturbance.motor_time_constant");
+  expect_rejected(base + "motor_time_constant = inf\n", "disturbance.motor_time_constant");
+  expect_rejected(base + "thrust_scatter = -0.1\n", "disturbance.thrust_scatter");
+  expect_rejected(base + "mass_scatter = 0.5\n", "disturbance.mass_scatter");
+  expect_rejected(base + "air_density = \"thin\"\n", "disturbance.air_density");
+  expect_rejected(base + "ground_altitude = 12000\n", "disturbance.ground_altitude");
+  expect_rejected(base + "seed = -3\n", "disturbance.seed");
+  expect_rejected(base + "gusts = 1\n", "disturbance.gusts");
+  expect_rejected(base + "[disturbance.sensor_noise]\nposition = -1\n",
+                  "disturbance.sensor_noise.position");
+  expect_rejected(base + "[disturbance.sensor_noise]\ngnss_rate = 0\n",
+                  "disturbance.sensor_noise.gnss_rate");
+  expect_rejected(base + "[disturbance.sensor_noise]\nrate = nan\n", "disturbance.sensor_noise.rate");
+  expect_rejected(base + "[disturbance.sensor_noise]\nposition_noise = 1\n",
+                  "disturbance.sensor_noise.position_noise");
+  expect_rejected(base + "[disturbance.gust]\namplitude = 5\n", "disturbance.gust.amplitude");
+  expect_rejected(base + "[disturbance.gust]\namplitude = 5\ntimes = [-1]\n",
+                  "disturbance.gust.times[0]");
+  expect_rejected(base + "[disturbance.gust]\namplitude = 5\ntimes = [1]\nrate = 0.1\n",
+                  "disturbance.gust.rate");
+  expect_rejected(base + "[disturbance.gust]\namplitude = 5\nrate = 0.1\nlength = 0\n",
+                  "disturbance.gust.length");
+  // A valid section reads back as written.
+  const Scene s = parse_scene(base + "turbulence = \"moderate\"\nmotor_time_constant = 0.03\n"
+                                     "air_density = \"isa\"\nground_altitude = 400\nseed = 9\n"
+                                     "[disturbance.gust]\namplitude = 6\ntimes = [30, 10]\n"
+                                     "[disturbance.sensor_noise]\nposition = 1.5\n",
+                              "t.toml");
+  EXPECT_DOUBLE_EQ(s.disturbance.turbulence_w20, 30 * 0.514444);
+  EXPECT_EQ(s.disturbance.turbulence, "moderate");
+  EXPECT_DOUBLE_EQ(s.disturbance.motor_time_constant, 0.03);
+  EXPECT_TRUE(s.disturbance.isa_density);
+  EXPECT_EQ(s.disturbance.seed, 9u);
+  ASSERT_EQ(s.disturbance.gust.times.size(), 2u);
+  EXPECT_EQ(s.disturbance.gust.times[0], 10);  // sorted
+  EXPECT_DOUBLE_EQ(s.disturbance.sensor_noise.position, 1.5);
+  EXPECT_TRUE(s.disturbance.random());
+  // Nothing on without the section.
+  EXPECT_FALSE(parse_scene(testing::small_scene(), "t.toml").disturbance.any());
 }
 
 }  // namespace

@@ -39,6 +39,10 @@ int run_fly(int argc, char** argv) {
       {"--width", true, "frame width in pixels (default 1280)"},
       {"--height", true, "frame height in pixels (default 720)"},
       {"--fps", true, "video frames per second (default 30)"},
+      {"--disturbance-seed", true,
+       "seed of the scene's random disturbances (default disturbance.seed); validate's "
+       "trials.csv gives each trial's"},
+      {"--turbulence", true, "none|light|moderate|severe: override disturbance.turbulence"},
       {"--help", false, "this text"}};
   for (auto& s : scene_option_specs()) specs.push_back(s);
   const Args args(argc, argv, 2, specs);
@@ -50,8 +54,10 @@ int run_fly(int argc, char** argv) {
   // 1 - Everything is checked before anything is written.
   Scene scene = load_scene_with_overrides(args);
   if (args.has("--no-drag")) scene.flight.drag = false;
+  if (args.has("--turbulence")) apply_turbulence_level(args.get("--turbulence", ""), scene.disturbance);
   check_airframe_can_fly(scene);
   FlightOptions options;
+  options.disturbance_seed = args.get_seed("--disturbance-seed", scene.disturbance.seed);
   options.max_time = args.get_double("--max-time", 0, 0, 1e7);
   const std::string out = args.get("--out", "renders/fly-" + scene.name);
   std::vector<Path> paths;
@@ -86,9 +92,11 @@ int run_fly(int argc, char** argv) {
   // 3 - Fly.
   const FlightSettings& f = scene.flight;
   std::printf("swarmsim fly: scene %s, %zu drones, cruise %.1f m/s, a_max %.1f m/s^2, "
-              "step %.1f ms (control every step), drag %s\n",
+              "step %.1f ms (control every step), drag %s\n"
+              "  disturbance: %s (seed %llu)\n",
               scene.name.c_str(), scene.drones.size(), f.cruise_speed, f.max_accel,
-              f.timestep * 1e3, f.drag ? "on" : "off");
+              f.timestep * 1e3, f.drag ? "on" : "off", describe(scene.disturbance).c_str(),
+              static_cast<unsigned long long>(*options.disturbance_seed));
   std::fflush(stdout);
   std::unique_ptr<Recorder> recorder;
   if (record.any()) {

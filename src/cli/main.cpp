@@ -15,6 +15,8 @@ const char* kUsage =
     "  plan   plan every drone of the scene with one algorithm (paths.json, convergence.csv)\n"
     "  fly    fly the planned paths in MuJoCo (scene.xml, flight.csv, summary.json, video)\n"
     "  bench  the paper's Monte-Carlo comparison (runs.csv, curves.csv, tables.md, figures)\n"
+    "  validate  fly one plan many times under the scene's disturbances (trials.csv,\n"
+    "         validation.json, figures): the odds of a safe flight\n"
     "Run 'swarmsim COMMAND --help' for a command's options.\n";
 
 }  // namespace
@@ -29,7 +31,8 @@ int main(int argc, char** argv) {
     if (cmd == "plan") return swarmsim::run_plan(argc, argv);
     if (cmd == "fly") return swarmsim::run_fly(argc, argv);
     if (cmd == "bench") return swarmsim::run_bench(argc, argv);
-    std::fprintf(stderr, "swarmsim: unknown command '%s' (plan, fly, bench)\n", cmd.c_str());
+    if (cmd == "validate") return swarmsim::run_validate(argc, argv);
+    std::fprintf(stderr, "swarmsim: unknown command '%s' (plan, fly, bench, validate)\n", cmd.c_str());
     return 2;
   } catch (const swarmsim::InputError& e) {
     std::fprintf(stderr, "swarmsim: error: %s\n", e.what());

@@ -3,6 +3,7 @@
 // depend on the standard library's distributions.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace swarmsim {
@@ -53,10 +54,25 @@ class Rng {
   std::uint64_t below(std::uint64_t n) {
     return static_cast<std::uint64_t>((static_cast<unsigned __int128>(next_u64()) * n) >> 64);
   }
+  // Standard normal N(0, 1): Box-Muller on two open uniforms, the second value of each pair kept
+  // for the next call (so the stream is defined by the call sequence alone).
+  double normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    const double r = std::sqrt(-2 * std::log(uniform_open()));
+    const double a = 2 * M_PI * uniform_open();
+    spare_ = r * std::sin(a);
+    has_spare_ = true;
+    return r * std::cos(a);
+  }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t state_[4];
+  double spare_ = 0;
+  bool has_spare_ = false;
 };
 
 }  // namespace swarmsim

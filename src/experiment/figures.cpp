@@ -218,7 +218,6 @@ std::string script(const Scene& scene, const ProtocolConfig& config,
 FigureOutcome write_figures(const Scene& scene, const ProtocolConfig& config,
                             const std::vector<AlgorithmSummary>& summaries,
                             const ProtocolResult& result, const std::string& dir) {
-  FigureOutcome out;
   ensure_output_dir(dir);
   const fs::path d(dir);
   std::string paths, crossings;
@@ -229,16 +228,22 @@ FigureOutcome write_figures(const Scene& scene, const ProtocolConfig& config,
   write_file_atomic((d / "bars.dat").string(), bars_dat(summaries));
   write_file_atomic((d / "figures.gp").string(), script(scene, config, summaries));
 
-  // 3 - Run gnuplot in the folder; rename the PNGs only when it succeeded.
+  return run_gnuplot(dir, "figures.gp", {"fv_run1", "afv", "paths_2d", "paths_3d", "ami",
+                                         "failures", "running_time"});
+}
+
+FigureOutcome run_gnuplot(const std::string& dir, const std::string& script_name,
+                          const std::vector<std::string>& names) {
+  // Run gnuplot in the folder; rename the PNGs only when it succeeded.
+  FigureOutcome out;
+  const fs::path d(dir);
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
     out.message = "gnuplot not found (Debian package gnuplot-nox); the script is " +
-                  (d / "figures.gp").string();
+                  (d / script_name).string();
     return out;
   }
-  const std::string cmd = "cd " + shell_quoted(fs::absolute(d).string()) +
-                          " && gnuplot figures.gp > gnuplot.log 2>&1";
-  const std::vector<std::string> names = {"fv_run1", "afv", "paths_2d", "paths_3d",
-                                          "ami", "failures", "running_time"};
+  const std::string cmd = "cd " + shell_quoted(fs::absolute(d).string()) + " && gnuplot " +
+                          shell_quoted(script_name) + " > gnuplot.log 2>&1";
   if (std::system(cmd.c_str()) != 0) {
     for (const auto& n : names) fs::remove(d / (n + ".png.part"));
     out.message = "gnuplot failed, see " + (d / "gnuplot.log").string();

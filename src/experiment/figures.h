@@ -26,4 +26,9 @@ FigureOutcome write_figures(const Scene& scene, const ProtocolConfig& config,
                             const std::vector<AlgorithmSummary>& summaries,
                             const ProtocolResult& result, const std::string& dir);
 
+// Runs gnuplot on DIR/script_name in DIR; the script writes NAME.png.part for each of `names`,
+// renamed to NAME.png only when gnuplot succeeded (else none is left).
+FigureOutcome run_gnuplot(const std::string& dir, const std::string& script_name,
+                          const std::vector<std::string>& names);
+
 }  // namespace swarmsim

@@ -19,6 +19,14 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
+Interval wilson_interval(long long k, long long n, double z) {
+  if (n <= 0) return {0, 1};
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn, z2 = z * z;
+  const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
+  const double half = z * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn)) / (1 + z2 / nn);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 int minimum_iteration(const std::vector<double>& curve, int window, double tolerance) {
   for (int t = window; t < static_cast<int>(curve.size()); ++t)
     if (std::abs(curve[t - window] - curve[t]) < tolerance) return t;

@@ -17,6 +17,13 @@ inline double median(const std::vector<double>& v) { return quantile(v, 0.5); }
 // no t <= curve.size() - 1 satisfies it.
 int minimum_iteration(const std::vector<double>& curve, int window = 20, double tolerance = 1e-3);
 
+// Wilson score interval of a binomial proportion: k successes in n >= 1 trials at normal
+// quantile z (1.959964 for 95 %). Returns {lower, upper}, within [0, 1].
+struct Interval {
+  double lower = 0, upper = 1;
+};
+Interval wilson_interval(long long k, long long n, double z = 1.959963984540054);
+
 // Wilcoxon rank-sum (Mann-Whitney U) test of two independent samples.
 struct RankSumResult {
   double u = 0;        // U of sample a: pairs (a_i, b_j) with a_i > b_j, ties counted 1/2.

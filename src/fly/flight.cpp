@@ -6,9 +6,13 @@
 #include <cstdio>
 #include <set>
 #include <string>
+#include <mutex>
+#include <optional>
 #include <utility>
 
 #include "common/error.h"
+#include "fly/atmosphere.h"
+#include "fly/disturbance.h"
 #include "fly/fluid_drag.h"
 #include "fly/metrics.h"
 #include "fly/reference.h"
@@ -19,24 +23,21 @@
 namespace swarmsim {
 namespace {
 
-// MuJoCo's last warning text while a flight runs (it prints to a log file otherwise).
-std::string g_warning_text;
+// MuJoCo's last warning text in this thread while a flight runs (flights run in parallel in
+// `validate`: the handler is installed once for the process and writes to the calling thread's
+// own text; d->warning, which the flight checks, is per mjData anyway).
+thread_local std::string g_warning_text;
 void keep_warning(const char* msg) { g_warning_text = msg; }
 
-// Installs keep_warning for the scope of a flight.
-class WarningCapture {
- public:
-  WarningCapture() : previous_(mju_user_warning) {
-    g_warning_text.clear();
-    mju_user_warning = keep_warning;
-  }
-  ~WarningCapture() { mju_user_warning = previous_; }
-
- private:
-  void (*previous_)(const char*);
-};
+void capture_warnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = keep_warning; });
+  g_warning_text.clear();
+}
 
 Vec3 vec(const double* v) { return {v[0], v[1], v[2]}; }
+
+Eigen::Vector3d eig(Vec3 v) { return {v.x, v.y, v.z}; }
 
 // Running statistics of one drone.
 struct Tally {
@@ -58,8 +59,9 @@ struct GeomRole {
 // rotation about body axes, so a force F (world) at the centre of mass (the body origin) and a
 // torque T (world) give qfrc = [F, R^T T]. O(1) a drone, where MuJoCo's site actuators and
 // mj_applyFT cost O(nv) each.
-void apply_wrench(mjData* d, const Airframe& a, const BodyState& body, const Eigen::Vector4d& u,
-                  const EllipsoidFluid* drag) {
+// Returns the force (N, world): what an accelerometer feels, times the mass.
+Eigen::Vector3d apply_wrench(mjData* d, const Airframe& a, const BodyState& body,
+                             const Eigen::Vector4d& u, const EllipsoidFluid* drag) {
   const Eigen::Matrix3d& R = body.R;
   const Eigen::Vector4d w = rotor_wrench(a, u);  // [thrust along body z; body torque]
   Eigen::Vector3d force = R.col(2) * w[0];
@@ -76,11 +78,12 @@ void apply_wrench(mjData* d, const Airframe& a, const BodyState& body, const Eig
   }
   double* q = d->qfrc_applied + a.qvel;
   for (int k = 0; k < 3; ++k) q[k] = force[k], q[3 + k] = torque_body[k];
+  return force;
 }
 
 // The drag of the template's drag geom, as MuJoCo would apply it with air (or none without
 // drag). Throws when the geom is not at the body origin in the body frame.
-EllipsoidFluid template_drag(const FlightSettings& fs) {
+EllipsoidFluid template_drag(const FlightSettings& fs, Vec3 mean_wind) {
   const mjModel* t = quadrotor_template_model();
   const int g = mj_name2id(t, mjOBJ_GEOM, "drone_drag");
   if (g < 0) throw std::runtime_error("models/quadrotor.xml has no geom 'drone_drag'");
@@ -92,7 +95,7 @@ EllipsoidFluid template_drag(const FlightSettings& fs) {
     throw std::runtime_error(
         "models/quadrotor.xml: 'drone_drag' must sit at the body origin, the centre of mass, "
         "with the body's axes");
-  const double wind[3] = {fs.wind.x, fs.wind.y, fs.wind.z};
+  const double wind[3] = {mean_wind.x, mean_wind.y, mean_wind.z};
   return read_ellipsoid_fluid(t, g, fs.drag ? kAirDensity : 0, fs.drag ? kAirViscosity : 0, wind);
 }
 
@@ -110,9 +113,7 @@ void check_airframe_can_fly(const Scene& scene) {
   const Airframe a = read_airframe(tm, -1);
   const TrackerGains g = tracker_gains(a, fs);
   const double gravity = -tm->opt.gravity[2];  // (m/s^2)
-  FlightSettings calm = fs;
-  calm.wind = {};
-  const EllipsoidFluid still = template_drag(calm);
+  const EllipsoidFluid still = template_drag(fs, {});
   const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {fs.cruise_speed, 0, 0}, w[3] = {0, 0, 0};
   double f[3], t[3];
   ellipsoid_fluid_wrench(still, R, v, w, f, t);
@@ -133,137 +134,273 @@ void check_airframe_can_fly(const Scene& scene) {
                              drag_accel, available));
 }
 
-FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const FlightOptions& options) {
-  const FlightSettings& fs = scene.flight;
-  const int n = static_cast<int>(scene.drones.size());
-  // 1 - Check the input.
-  if (static_cast<int>(paths.size()) != n)
-    throw InputError(scene.source, "drones", "the paths give " + std::to_string(paths.size()) +
-                                                 " drones, the scene has " + std::to_string(n));
-  for (int i = 0; i < n; ++i) {
-    if (paths[i].empty())
-      throw InputError(scene.source, "drones[" + std::to_string(i) + "].waypoints",
-                       "needs at least one waypoint");
-    for (const Vec3& w : paths[i])
-      if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
-        throw InputError(scene.source, "drones[" + std::to_string(i) + "].waypoints",
-                         "must be finite");
-  }
-  if (!(options.log_interval > 0)) throw InputError("options", "log_interval", "must be > 0");
-  check_airframe_can_fly(scene);
+namespace {
 
-  // 2 - The model and its data.
-  FlightResult result;
-  // scene.xml has every marker and the motors; the model flown leaves out the plan's markers
-  // (same physics, faster) and, unless `actuated`, the motors and MuJoCo's drag: the rotor and
-  // drag wrench are applied here, O(1) a drone.
-  result.mjcf = scene_mjcf(scene, paths);
-  const ModelPtr model = compile_mjcf(
-      scene_mjcf(scene, paths, options.actuated ? MjcfKind::kFlownActuated : MjcfKind::kFlown));
-  const mjModel* m = model.get();
-  const DataPtr data(mj_makeData(m));
-  mjData* d = data.get();
-  const double dt = m->opt.timestep;  // (s)
-  const double gravity = -m->opt.gravity[2];  // (m/s^2)
-  const EllipsoidFluid drag = template_drag(fs);
-  const EllipsoidFluid* drag_used = options.actuated || !fs.drag ? nullptr : &drag;
+// One flight, in the steps it takes: check the input, set up the drones, the time limit and the
+// summary, then control, step, check and measure until every drone has settled, then the
+// verdict.
+class Flight {
+ public:
+  Flight(const Scene& scene, const std::vector<Path>& paths, const FlightOptions& options)
+      : scene_(scene), fs_(scene.flight), paths_(paths), options_(options),
+        n_(static_cast<int>(scene.drones.size())) {}
 
-  std::vector<Airframe> airframes;
-  std::vector<TrackerGains> gains;
-  std::vector<Reference> references;
-  std::vector<TrackerState> tracker_states(n);
-  std::vector<GeomRole> roles(m->ngeom);
-  const ReferenceLimits limits = reference_limits(fs);
-  // The governor slows a reference that a drone trails by more than a quarter of the corridor,
-  // at least 1 m (so that in a narrow corridor it does not act on the tracker's normal lag),
-  // and holds it at twice that.
-  const double governor_slow = std::max(0.25 * fs.corridor, 1.0), governor_stop = 2 * governor_slow;
-  std::vector<double> pace(n, 1.0);  // Reference time per simulated time, in [0, 1].
-  for (int i = 0; i < n; ++i) {
-    airframes.push_back(read_airframe(m, i));
-    if (options.actuated && airframes.back().actuator[0] < 0)
-      throw std::logic_error("the actuated model has no thrust actuators");
-    gains.push_back(tracker_gains(airframes.back(), fs));
-    references.emplace_back(paths[i], limits);
-    const int hull = mj_name2id(m, mjOBJ_GEOM, ("drone" + std::to_string(i) + "_hull").c_str());
-    roles[hull] = {GeomRole::kDrone, i};
+  FlightResult run() {
+    check_input();
+    load_model();
+    set_up_drones();
+    set_time_limit();
+    set_up_disturbances();
+    set_up_summary();
+    fly_loop();
+    conclude();
+    return std::move(result_);
   }
-  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
-    roles[mj_name2id(m, mjOBJ_GEOM, ("obstacle" + std::to_string(k)).c_str())] = {
-        GeomRole::kObstacle, static_cast<int>(k)};
-  roles[mj_name2id(m, mjOBJ_GEOM, "ground")] = {GeomRole::kGround, 0};
-  // Bounding radius of the hull (m): clearance is measured from this sphere.
-  const double drone_radius = m->geom_rbound[mj_name2id(m, mjOBJ_GEOM, "drone0_hull")];
 
-  // 3 - Time limit: the slowest reference, a quarter more for the governor to wait on a drone
-  // held back, plus a minute to arrive and settle, unless given.
-  double max_time = options.max_time > 0 ? options.max_time : fs.max_time;
-  if (!(max_time > 0)) {
-    double longest = 0;
-    for (const Reference& r : references) longest = std::max(longest, r.duration(dt));
-    max_time = 1.25 * longest + 60;
+ private:
+  // 1 - The paths must fit the scene, the settings the airframe.
+  void check_input() const {
+    if (static_cast<int>(paths_.size()) != n_)
+      throw InputError(scene_.source, "drones", "the paths give " + std::to_string(paths_.size()) +
+                                                    " drones, the scene has " + std::to_string(n_));
+    for (int i = 0; i < n_; ++i) {
+      if (paths_[i].empty())
+        throw InputError(scene_.source, "drones[" + std::to_string(i) + "].waypoints",
+                         "needs at least one waypoint");
+      for (const Vec3& w : paths_[i])
+        if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
+          throw InputError(scene_.source, "drones[" + std::to_string(i) + "].waypoints",
+                           "must be finite");
+    }
+    if (!(options_.log_interval > 0)) throw InputError("options", "log_interval", "must be > 0");
+    check_airframe_can_fly(scene_);
+    const DisturbanceSettings& ds = scene_.disturbance;
+    if (options_.actuated && (ds.random() || ds.motor_time_constant > 0 || ds.isa_density))
+      throw InputError(scene_.source, "disturbance",
+                       "the per-rotor (actuated) model flies the mean wind only: turbulence, "
+                       "gusts, motor lag, scatter, sensor noise and ISA air need the wrench model");
+    if (ds.isa_density) check_thrust_at_altitude();
   }
-  const long long max_steps = static_cast<long long>(std::ceil(max_time / dt - 1e-9));
-  const long long log_every = std::max(1LL, std::llround(options.log_interval / dt));
-  const bool frames = options.frame_interval > 0 && static_cast<bool>(options.on_frame);
 
-  // 4 - Summary set-up: the verdict's limits and the certificate of the paths flown.
-  FlightSummary& sum = result.summary;
-  sum.scene = scene.name;
-  sum.goal_tolerance = fs.goal_tolerance;
-  sum.timestep = dt;
-  sum.control_interval = dt;
-  sum.drag = fs.drag;
-  sum.drone_radius = drone_radius;
-  sum.force_model = options.actuated ? "actuators" : "wrench";
-  VerdictLimits& lim = sum.limits;
-  lim.corridor = fs.corridor;
-  lim.tilt_limit_deg = fs.tilt_limit_deg;
-  lim.space_lower = scene.lower - Vec3{fs.corridor, fs.corridor, fs.corridor};
-  lim.space_upper = scene.upper + Vec3{fs.corridor, fs.corridor, fs.corridor};
-  const double cos_tilt_limit = std::cos(fs.tilt_limit_deg * M_PI / 180);
-  const std::vector<DroneFeasibility> feasibility = check_feasibility(scene, paths);
-  sum.certificate = certificate_rules(scene);
-  sum.all_certified = true;
-  sum.drones.resize(n);
-  std::vector<Tally> tally(n);
-  for (int i = 0; i < n; ++i) {
-    DroneSummary& s = sum.drones[i];
-    s.min_clearance = s.min_separation = s.min_ground_clearance = kInfinity;
-    s.certified = feasibility[i].certified;
-    s.uncertified_because = feasibility[i].why;
-    sum.all_certified &= s.certified;
-    for (std::size_t j = 0; j + 1 < paths[i].size(); ++j)
-      s.planned_length += distance(paths[i][j], paths[i][j + 1]);
-    tally[i].last = vec(d->qpos + airframes[i].qpos);
+  // With ISA air the rotors lose thrust with height: refuse paths whose highest point leaves
+  // them less than the reference's needs (weight plus max_accel, in the 80 % of the tilt rule).
+  void check_thrust_at_altitude() const {
+    double top = scene_.lower.z;
+    for (const Path& p : paths_)
+      for (const Vec3& w : p) top = std::max(top, w.z);
+    const DisturbanceSettings& ds = scene_.disturbance;
+    const double altitude = ds.ground_altitude + top - scene_.lower.z;
+    if (altitude > 20000)
+      throw InputError(scene_.source, "disturbance.air_density",
+                       fmt("\"isa\" covers altitudes up to 20000 m; the paths reach %.0f m", altitude));
+    const Airframe a = read_airframe(quadrotor_template_model(), -1);
+    const double ratio = isa_atmosphere(altitude).density / kAirDensity;
+    const double gravity = -quadrotor_template_model()->opt.gravity[2];
+    const double need = a.mass * std::hypot(gravity, fs_.max_accel);  // (N)
+    if (4 * a.thrust_max * ratio < need / 0.8)
+      throw InputError(scene_.source, "disturbance.air_density",
+                       fmt("at the paths' highest point (%.0f m above sea level) the ISA density "
+                           "%.3f kg/m^3 leaves the rotors ",
+                           altitude, ratio * kAirDensity) +
+                           fmt("%.1f N, less than the %.1f N the airframe needs there (weight "
+                               "and max_accel, with 20 %% in hand)",
+                               4 * a.thrust_max * ratio, need / 0.8));
   }
-  std::set<std::pair<int, int>> touching, touching_now;  // (geom, geom) pairs in contact.
-  result.log.reserve(static_cast<std::size_t>(
-      std::min<long long>(max_steps / log_every + 2, 2000000 / std::max(1, n)) * n));
+
+  // 2 - The model flown and its data. scene.xml (result.mjcf) has every marker and the motors;
+  // the model flown leaves out the plan's markers (same physics, faster) and, unless
+  // `actuated`, the motors and MuJoCo's drag: the rotor and drag wrench are applied here, O(1)
+  // a drone. A shared model (validate) is used as given, or copied when the drones' masses
+  // are scattered.
+  void load_model() {
+    if (options_.keep_mjcf) result_.mjcf = scene_mjcf(scene_, paths_);
+    if (!options_.model) {
+      owned_model_ = compile_flight_model(scene_, paths_, options_.actuated);
+      model_ = owned_model_.get();
+    } else {
+      model_ = options_.model;
+    }
+    if (scene_.disturbance.mass_scatter > 0 && !owned_model_) {
+      owned_model_.reset(mj_copyModel(nullptr, options_.model));
+      model_ = owned_model_.get();
+    }
+    data_.reset(mj_makeData(model_));
+    d_ = data_.get();
+    dt_ = model_->opt.timestep;
+    gravity_ = -model_->opt.gravity[2];
+  }
+
+  // 3 - Each drone's airframe as the tracker knows it, gains, reference, and collision role.
+  void set_up_drones() {
+    const mjModel* m = model_;
+    roles_.resize(m->ngeom);
+    const double tau = scene_.disturbance.motor_time_constant;
+    for (int i = 0; i < n_; ++i) {
+      airframes_.push_back(read_airframe(m, i));
+      if (options_.actuated && airframes_.back().actuator[0] < 0)
+        throw std::logic_error("the actuated model has no thrust actuators");
+      gains_.push_back(tracker_gains(airframes_.back(), fs_, tau));
+      references_.emplace_back(paths_[i], reference_limits(fs_));
+      const int hull = mj_name2id(m, mjOBJ_GEOM, ("drone" + std::to_string(i) + "_hull").c_str());
+      roles_[hull] = {GeomRole::kDrone, i};
+    }
+    tracker_states_.resize(n_);
+    pace_.assign(n_, 1.0);
+    for (std::size_t k = 0; k < scene_.obstacles.size(); ++k)
+      roles_[mj_name2id(m, mjOBJ_GEOM, ("obstacle" + std::to_string(k)).c_str())] = {
+          GeomRole::kObstacle, static_cast<int>(k)};
+    roles_[mj_name2id(m, mjOBJ_GEOM, "ground")] = {GeomRole::kGround, 0};
+    // Bounding radius of the hull (m): clearance is measured from this sphere.
+    drone_radius_ = m->geom_rbound[mj_name2id(m, mjOBJ_GEOM, "drone0_hull")];
+  }
+
+  // 4 - Time limit: the slowest reference, a quarter more for the governor to wait on a drone
+  // held back, as much more as a headwind of the mean wind's speed slows it, plus a minute to
+  // arrive and settle, unless given.
+  void set_time_limit() {
+    max_time_ = options_.max_time > 0 ? options_.max_time : fs_.max_time;
+    if (!(max_time_ > 0)) {
+      double longest = 0;
+      for (const Reference& r : references_) longest = std::max(longest, r.duration(dt_));
+      const double v = fs_.cruise_speed, w = norm(scene_.disturbance.wind);
+      const double headwind = w > 0 ? v / std::max(v - w, 0.2 * v) : 1.0;
+      max_time_ = 1.25 * longest * headwind + 60;
+    }
+    max_steps_ = static_cast<long long>(std::ceil(max_time_ / dt_ - 1e-9));
+    log_every_ = std::max(1LL, std::llround(options_.log_interval / dt_));
+  }
+
+  // 5 - Disturbances from the scene's [disturbance] and the flight's seed; the drag of each
+  // drone (one shared model in steady, constant air).
+  void set_up_disturbances() {
+    const DisturbanceSettings& ds = scene_.disturbance;
+    seed_ = options_.disturbance_seed ? *options_.disturbance_seed : ds.seed;
+    std::vector<BodyState> initial;
+    for (int i = 0; i < n_; ++i) initial.push_back(body_state(d_, airframes_[i]));
+    const Airframe& a = airframes_[0];
+    disturbances_ = std::make_unique<Disturbances>(scene_, dt_, max_time_, seed_, initial,
+                                                    a.mass * gravity_ / 4);
+    if (ds.mass_scatter > 0)
+      for (int i = 0; i < n_; ++i)
+        owned_model_->body_mass[airframes_[i].body] =
+            airframes_[i].mass * disturbances_->mass_factor(i);
+    for (int i = 0; i < n_; ++i)
+      true_mass_.push_back(model_->body_mass[airframes_[i].body]);
+    shared_drag_ = template_drag(fs_, ds.wind);
+    per_drone_drag_ = fs_.drag && !options_.actuated &&
+                      (disturbances_->varying_wind() || disturbances_->air_from_altitude());
+    if (per_drone_drag_) drags_.assign(n_, shared_drag_);
+    specific_force_.assign(n_, Eigen::Vector3d(0, 0, gravity_));
+  }
+
+  // 6 - Summary set-up: the verdict's limits and the certificate of the paths flown.
+  void set_up_summary() {
+    FlightSummary& sum = result_.summary;
+    sum.scene = scene_.name;
+    sum.goal_tolerance = fs_.goal_tolerance;
+    sum.timestep = dt_;
+    sum.control_interval = dt_;
+    sum.drag = fs_.drag;
+    sum.drone_radius = drone_radius_;
+    sum.force_model = options_.actuated ? "actuators" : "wrench";
+    sum.disturbed = scene_.disturbance.any();
+    sum.disturbance_seed = seed_;
+    sum.disturbance = describe(scene_.disturbance);
+    VerdictLimits& lim = sum.limits;
+    lim.corridor = fs_.corridor;
+    lim.tilt_limit_deg = fs_.tilt_limit_deg;
+    lim.space_lower = scene_.lower - Vec3{fs_.corridor, fs_.corridor, fs_.corridor};
+    lim.space_upper = scene_.upper + Vec3{fs_.corridor, fs_.corridor, fs_.corridor};
+    cos_tilt_limit_ = std::cos(fs_.tilt_limit_deg * M_PI / 180);
+    const std::vector<DroneFeasibility> feasibility = check_feasibility(scene_, paths_);
+    sum.certificate = certificate_rules(scene_);
+    sum.all_certified = true;
+    sum.drones.resize(n_);
+    tally_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      DroneSummary& s = sum.drones[i];
+      s.min_clearance = s.min_separation = s.min_ground_clearance = kInfinity;
+      s.certified = feasibility[i].certified;
+      s.uncertified_because = feasibility[i].why;
+      sum.all_certified &= s.certified;
+      for (std::size_t j = 0; j + 1 < paths_[i].size(); ++j)
+        s.planned_length += distance(paths_[i][j], paths_[i][j + 1]);
+      tally_[i].last = vec(d_->qpos + airframes_[i].qpos);
+      if (options_.profile_bins > 0) s.cross_track_profile.assign(options_.profile_bins, 0.0);
+    }
+    if (options_.keep_log)
+      result_.log.reserve(static_cast<std::size_t>(
+          std::min<long long>(max_steps_ / log_every_ + 2, 2000000 / std::max(1, n_)) * n_));
+    pos_.resize(n_);
+  }
+
+  // 7 - Every drone's command for the coming step: wind at it, what its sensors tell the
+  // tracker, the reference governor, the tracker, the motors, and the wrench.
+  void control() {
+    for (int i = 0; i < n_; ++i) {
+      const Airframe& a = airframes_[i];
+      const BodyState truth = body_state(d_, a);
+      const Vec3 wind = disturbances_->advance_wind(i, truth.position, truth.velocity, dt_);
+      const BodyState& body = disturbances_->sensed(i, truth, specific_force_[i], gravity_);
+      // The reference governor: a drone far behind (or off) its reference slows the reference,
+      // and farther stops it, so a drone held back by wind or drag is waited for instead of
+      // cutting corners to catch up. Below governor_slow (every nominal flight measured) it
+      // changes nothing. It acts on what the drone knows of itself (the estimate).
+      const ReferenceState& ref = references_[i].state();
+      const double lag = (body.position - eig(ref.position)).norm();
+      const double slow = std::max(0.25 * fs_.corridor, 1.0), stop = 2 * slow;
+      const double k = std::clamp((stop - lag) / (stop - slow), 0.0, 1.0);
+      pace_[i] = k;
+      ReferenceState governed = ref;
+      governed.velocity = k * ref.velocity;
+      governed.acceleration = (k * k) * ref.acceleration;
+      const Eigen::Vector4d u = track(body, gravity_, a, gains_[i], governed, dt_, tracker_states_[i]);
+      if (options_.actuated) {
+        for (int r = 0; r < 4; ++r) d_->ctrl[a.actuator[r]] = u[r];
+        continue;
+      }
+      const EllipsoidFluid* drag = nullptr;
+      if (per_drone_drag_) {
+        EllipsoidFluid& f = drags_[i];
+        f.wind[0] = wind.x, f.wind[1] = wind.y, f.wind[2] = wind.z;
+        if (disturbances_->air_from_altitude()) {
+          f.density = disturbances_->density(truth.position.z());
+          f.viscosity = disturbances_->viscosity(truth.position.z());
+          prepare_ellipsoid_fluid(f);
+        }
+        drag = &f;
+      } else if (fs_.drag) {
+        drag = &shared_drag_;
+      }
+      const Eigen::Vector4d thrust = disturbances_->motors_ideal()
+                                         ? u
+                                         : disturbances_->rotor_thrusts(i, u, truth.position.z());
+      specific_force_[i] = apply_wrench(d_, a, truth, thrust, drag) / true_mass_[i];
+    }
+  }
 
   // Measurements of every drone: statistics when `stats` is set, a row when `log` is.
-  std::vector<Vec3> pos(n);
-  NearestDrones nearest;
-  auto measure = [&](bool stats, bool log) {
-    const double t = d->time;
-    for (int i = 0; i < n; ++i) pos[i] = vec(d->qpos + airframes[i].qpos);
-    nearest.update(pos);
-    for (int i = 0; i < n; ++i) {
+  void measure(bool stats, bool log) {
+    const double t = d_->time;
+    FlightSummary& sum = result_.summary;
+    for (int i = 0; i < n_; ++i) pos_[i] = vec(d_->qpos + airframes_[i].qpos);
+    nearest_.update(pos_);
+    for (int i = 0; i < n_; ++i) {
       DroneSummary& s = sum.drones[i];
-      Tally& ty = tally[i];
-      const Vec3 p = pos[i];
-      const ReferenceState& ref = references[i].state();
+      Tally& ty = tally_[i];
+      const Vec3 p = pos_[i];
+      const ReferenceState& ref = references_[i].state();
       const double tracking = distance(p, ref.position);
-      const double cross = polyline_distance(p, paths[i]);
+      const double cross = polyline_distance(p, paths_[i]);
       int obstacle = -1;
-      const double clearance = obstacle_clearance(p, drone_radius, scene.obstacles, &obstacle);
-      const double ground = p.z - scene.lower.z - drone_radius;
-      const double* q = d->qpos + airframes[i].qpos + 3;  // (w, x, y, z)
+      const double clearance = obstacle_clearance(p, drone_radius_, scene_.obstacles, &obstacle);
+      const double ground = p.z - scene_.lower.z - drone_radius_;
+      const double* q = d_->qpos + airframes_[i].qpos + 3;  // (w, x, y, z)
       const double cos_tilt =
           1 - 2 * (q[1] * q[1] + q[2] * q[2]) / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       auto degrees = [](double c) { return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI; };
-      const double separation = nearest.distance()[i];
-      const int other = nearest.drone()[i];
+      const double separation = nearest_.distance()[i];
+      const int other = nearest_.drone()[i];
       if (stats) {
         s.flown_length += distance(p, ty.last);
         ty.last = p;
@@ -281,30 +418,37 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
         if (ground < s.min_ground_clearance) s.min_ground_clearance = ground, s.min_ground_clearance_time = t;
         if (cos_tilt < ty.min_cos_tilt)
           ty.min_cos_tilt = cos_tilt, s.max_tilt_deg = degrees(cos_tilt), s.max_tilt_time = t;
-        if (s.flip_time < 0 && cos_tilt < cos_tilt_limit) s.flip_time = t;
-        if (s.corridor_exit_time < 0 && cross > fs.corridor)
+        if (s.flip_time < 0 && cos_tilt < cos_tilt_limit_) s.flip_time = t;
+        if (s.corridor_exit_time < 0 && cross > fs_.corridor)
           s.corridor_exit_time = t, s.corridor_exit_distance = cross;
+        if (options_.profile_bins > 0) {
+          const double along = polyline_progress(p, paths_[i]) / std::max(s.planned_length, 1e-9);
+          const int bin = std::clamp(static_cast<int>(along * options_.profile_bins), 0,
+                                     options_.profile_bins - 1);
+          s.cross_track_profile[bin] = std::max(s.cross_track_profile[bin], cross);
+        }
         bool inside = true;
-        for (int a = 0; a < 3; ++a) inside &= p[a] >= lim.space_lower[a] && p[a] <= lim.space_upper[a];
+        for (int a = 0; a < 3; ++a)
+          inside &= p[a] >= sum.limits.space_lower[a] && p[a] <= sum.limits.space_upper[a];
         if (s.space_exit_time < 0 && !inside) s.space_exit_time = t, s.space_exit_position = p;
         if (separation < s.min_separation) {
           s.min_separation = separation;
           s.min_separation_time = t;
           s.min_separation_drone = other;
         }
-        const double to_goal = distance(p, scene.drones[i].goal);
+        const double to_goal = distance(p, scene_.drones[i].goal);
         ty.closest_goal = std::min(ty.closest_goal, to_goal);
-        if (!s.reached_goal && to_goal <= fs.goal_tolerance) {
+        if (!s.reached_goal && to_goal <= fs_.goal_tolerance) {
           s.reached_goal = true;
           s.arrival_time = t;
         }
       }
-      if (log) {
+      if (log && options_.keep_log) {
         LogRow row;
         row.time = t;
         row.drone = i;
         row.position = p;
-        row.velocity = vec(d->qvel + airframes[i].qvel);
+        row.velocity = vec(d_->qvel + airframes_[i].qvel);
         row.reference = ref.position;
         row.tracking_error = tracking;
         row.cross_track = cross;
@@ -313,28 +457,31 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
         row.nearest_drone = other;
         row.ground_clearance = ground;
         row.tilt_deg = degrees(cos_tilt);
-        result.log.push_back(row);
+        row.wind = disturbances_->wind(i);
+        row.estimate_error = disturbances_->position_estimate_error(i);
+        result_.log.push_back(row);
       }
     }
-  };
+  }
 
   // Contacts MuJoCo reported in this step: a pair counts once per episode of touching.
-  auto record_contacts = [&]() {
-    touching_now.clear();
-    for (int c = 0; c < d->ncon; ++c) {
-      int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+  void record_contacts() {
+    FlightSummary& sum = result_.summary;
+    touching_now_.clear();
+    for (int c = 0; c < d_->ncon; ++c) {
+      int g1 = d_->contact[c].geom1, g2 = d_->contact[c].geom2;
       if (g1 > g2) std::swap(g1, g2);
-      touching_now.insert({g1, g2});
+      touching_now_.insert({g1, g2});
     }
-    for (const auto& pair : touching_now) {
-      if (touching.count(pair)) continue;
-      GeomRole a = roles[pair.first], b = roles[pair.second];
+    for (const auto& pair : touching_now_) {
+      if (touching_.count(pair)) continue;
+      GeomRole a = roles_[pair.first], b = roles_[pair.second];
       if (a.kind != GeomRole::kDrone) std::swap(a, b);
       if (a.kind != GeomRole::kDrone) continue;
-      ContactEvent ev{d->time, a.index, ""};
+      ContactEvent ev{d_->time, a.index, ""};
       DroneSummary& da = sum.drones[a.index];
       auto first = [&](double& when) {
-        if (when < 0) when = d->time;
+        if (when < 0) when = d_->time;
       };
       if (b.kind == GeomRole::kDrone) {
         ++sum.contacts.drone_drone;
@@ -358,151 +505,221 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
       }
       if (sum.contact_events.size() < 100) sum.contact_events.push_back(ev);
     }
-    std::swap(touching, touching_now);
-  };
+    std::swap(touching_, touching_now_);
+  }
 
   // A MuJoCo warning or a non-finite drone state: the flight stops here. t is the simulated time
   // of the step (s): on a bad-qacc warning MuJoCo resets mjData, so d->time no longer says it.
-  auto check_state = [&](double t) -> bool {
+  bool check_state(double t) {
     static const std::pair<int, const char*> kChecked[] = {
         {mjWARN_BADQACC, "bad qacc"}, {mjWARN_BADQPOS, "bad qpos"}, {mjWARN_BADQVEL, "bad qvel"},
         {mjWARN_BADCTRL, "bad ctrl"}};
     for (const auto& [w, what] : kChecked) {
-      if (d->warning[w].number == 0) continue;
-      const int info = d->warning[w].lastinfo;  // dof, qpos or actuator index.
+      if (d_->warning[w].number == 0) continue;
+      const int info = d_->warning[w].lastinfo;  // dof, qpos or actuator index.
       int drone = -1;
-      for (int i = 0; i < n; ++i) {
-        const int lo = w == mjWARN_BADQPOS ? airframes[i].qpos
-                       : w == mjWARN_BADCTRL ? airframes[i].actuator[0] : airframes[i].qvel;
+      for (int i = 0; i < n_; ++i) {
+        const int lo = w == mjWARN_BADQPOS ? airframes_[i].qpos
+                       : w == mjWARN_BADCTRL ? airframes_[i].actuator[0] : airframes_[i].qvel;
         const int width = w == mjWARN_BADQPOS ? 7 : w == mjWARN_BADCTRL ? 4 : 6;
         if (info >= lo && info < lo + width) drone = i;
       }
-      result.error = fmt("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
-                     "' on drone " + (drone >= 0 ? std::to_string(drone) : "?") +
-                     (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
+      result_.error = fmt("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
+                      "' on drone " + (drone >= 0 ? std::to_string(drone) : "?") +
+                      (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
       return false;
     }
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n_; ++i)
       for (int k = 0; k < 7; ++k)
-        if (!std::isfinite(d->qpos[airframes[i].qpos + k])) {
-          result.error = fmt("flight stopped at t = %.3f s: non-finite state of drone ", t) +
-                         std::to_string(i);
+        if (!std::isfinite(d_->qpos[airframes_[i].qpos + k])) {
+          result_.error = fmt("flight stopped at t = %.3f s: non-finite state of drone ", t) +
+                          std::to_string(i);
           return false;
         }
     return true;
-  };
-
-  // 5 - The loop: control, step, check, measure; frames for the recorder.
-  const WarningCapture capture;
-  mj_forward(m, d);
-  measure(true, true);
-  if (frames) options.on_frame(m, d, d->time);
-  double next_frame = options.frame_interval;
-  const auto wall_start = std::chrono::steady_clock::now();
-  long long step = 0;
-  bool logged_last = true;
-  while (step < max_steps) {
-    for (int i = 0; i < n; ++i) {
-      const BodyState body = body_state(d, airframes[i]);
-      // The reference governor: a drone far behind (or off) its reference slows the reference,
-      // and farther stops it, so a drone held back by wind or drag is waited for instead of
-      // cutting corners to catch up. Below governor_slow (every nominal flight measured) it
-      // changes nothing.
-      const ReferenceState& ref = references[i].state();
-      const double lag = (body.position - Eigen::Vector3d(ref.position.x, ref.position.y,
-                                                          ref.position.z)).norm();
-      const double k = std::clamp((governor_stop - lag) / (governor_stop - governor_slow), 0.0, 1.0);
-      pace[i] = k;
-      ReferenceState governed = ref;
-      governed.velocity = k * ref.velocity;
-      governed.acceleration = (k * k) * ref.acceleration;
-      const Eigen::Vector4d u =
-          track(body, gravity, airframes[i], gains[i], governed, dt, tracker_states[i]);
-      if (options.actuated) {
-        for (int r = 0; r < 4; ++r) d->ctrl[airframes[i].actuator[r]] = u[r];
-      } else {
-        apply_wrench(d, airframes[i], body, u, drag_used);
-      }
-    }
-    mj_step(m, d);
-    ++step;
-    if (options.on_progress && step % 2000 == 0) options.on_progress(d->time, max_time);
-    if (!check_state(step * dt)) break;
-    for (int i = 0; i < n; ++i) references[i].advance(pace[i] * dt);
-    record_contacts();
-    logged_last = step % log_every == 0;
-    measure(true, logged_last);
-    if (frames && d->time >= next_frame - 1e-9) {
-      options.on_frame(m, d, d->time);
-      next_frame += options.frame_interval;
-    }
-    // Done when every drone's reference has stopped and the drone rests within tolerance.
-    bool settled = true;
-    for (int i = 0; i < n && settled; ++i)
-      settled = references[i].state().done &&
-                distance(pos[i], scene.drones[i].goal) <= fs.goal_tolerance &&
-                norm(vec(d->qvel + airframes[i].qvel)) < 0.5;
-    if (settled) break;
   }
-  const auto wall_end = std::chrono::steady_clock::now();
-  if (!logged_last && result.error.empty()) measure(false, true);  // The final state is a row.
-  const bool stopped = !result.error.empty();
-  if (frames && !stopped) options.on_frame(m, d, d->time);
 
-  // 6 - Totals and the verdict (after a stop, the time of the last good step).
-  result.sim_time = sum.sim_time = stopped ? (step - 1) * dt : d->time;
-  result.steps = step;
-  result.wall_seconds = sum.wall_seconds =
-      std::chrono::duration<double>(wall_end - wall_start).count();
-  sum.error = result.error;
-  for (int i = 0; i < n; ++i) {
-    DroneSummary& s = sum.drones[i];
-    const Tally& ty = tally[i];
-    s.rms_tracking = std::sqrt(ty.sum_tracking2 / std::max(1LL, ty.samples));
-    s.rms_cross_track = std::sqrt(ty.sum_cross2 / std::max(1LL, ty.samples));
-    s.closest_goal_distance = ty.closest_goal;
+  // Done when every drone's reference has stopped and the drone rests within tolerance.
+  bool settled() const {
+    for (int i = 0; i < n_; ++i)
+      if (!(references_[i].state().done &&
+            distance(pos_[i], scene_.drones[i].goal) <= fs_.goal_tolerance &&
+            norm(vec(d_->qvel + airframes_[i].qvel)) < 0.5))
+        return false;
+    return true;
+  }
+
+  // 8 - The loop: control, step, check, measure; frames for the recorder.
+  void fly_loop() {
+    const bool frames = options_.frame_interval > 0 && static_cast<bool>(options_.on_frame);
+    capture_warnings();
+    mj_forward(model_, d_);
+    measure(true, true);
+    if (frames) options_.on_frame(model_, d_, d_->time);
+    double next_frame = options_.frame_interval;
+    const auto wall_start = std::chrono::steady_clock::now();
+    long long step = 0;
+    bool logged_last = true;
+    while (step < max_steps_) {
+      if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
+        result_.error = fmt("flight cancelled at t = %.3f s", d_->time);
+        break;
+      }
+      control();
+      mj_step(model_, d_);
+      ++step;
+      if (options_.on_progress && step % 2000 == 0) options_.on_progress(d_->time, max_time_);
+      if (!check_state(step * dt_)) break;
+      for (int i = 0; i < n_; ++i) references_[i].advance(pace_[i] * dt_);
+      record_contacts();
+      logged_last = step % log_every_ == 0;
+      measure(true, logged_last);
+      if (frames && d_->time >= next_frame - 1e-9) {
+        options_.on_frame(model_, d_, d_->time);
+        next_frame += options_.frame_interval;
+      }
+      if (settled()) break;
+    }
+    const auto wall_end = std::chrono::steady_clock::now();
+    if (!logged_last && result_.error.empty()) measure(false, true);  // The final state is a row.
+    stopped_ = !result_.error.empty();
+    if (frames && !stopped_) options_.on_frame(model_, d_, d_->time);
+    steps_ = step;
+    wall_seconds_ = std::chrono::duration<double>(wall_end - wall_start).count();
+  }
+
+  // 9 - Totals and the verdict (after a stop, the time of the last good step).
+  void conclude() {
+    FlightSummary& sum = result_.summary;
+    result_.sim_time = sum.sim_time = stopped_ ? (steps_ - 1) * dt_ : d_->time;
+    result_.steps = steps_;
+    result_.wall_seconds = sum.wall_seconds = wall_seconds_;
+    sum.error = result_.error;
+    for (int i = 0; i < n_; ++i) {
+      DroneSummary& s = sum.drones[i];
+      const Tally& ty = tally_[i];
+      s.rms_tracking = std::sqrt(ty.sum_tracking2 / std::max(1LL, ty.samples));
+      s.rms_cross_track = std::sqrt(ty.sum_cross2 / std::max(1LL, ty.samples));
+      s.closest_goal_distance = ty.closest_goal;
+      verdict_reasons(i, s, sum.reasons);
+    }
+    if (!result_.error.empty()) sum.reasons.insert(sum.reasons.begin(), result_.error);
+    sum.pass = sum.reasons.empty();
+  }
+
+  // The verdict's reasons for drone i (text, appended to `why`) and its failure codes.
+  void verdict_reasons(int i, DroneSummary& s, std::vector<std::string>& why) const {
     const std::string who = "drone " + std::to_string(i);
-    std::vector<std::string>& why = sum.reasons;
+    auto code = [&](const char* c) { s.failures.push_back(c); };
     if (s.contacts.drone_obstacle > 0)
-      why.push_back(who + fmt(" touched an obstacle at t = %.2f s", s.first_obstacle_contact) +
+      code("obstacle_contact"), why.push_back(who + fmt(" touched an obstacle at t = %.2f s", s.first_obstacle_contact) +
                     " (" + std::to_string(s.contacts.drone_obstacle) + " contact episode(s))");
     if (s.contacts.drone_ground > 0)
-      why.push_back(who + fmt(" touched the ground at t = %.2f s", s.first_ground_contact) + " (" +
+      code("ground_contact"), why.push_back(who + fmt(" touched the ground at t = %.2f s", s.first_ground_contact) + " (" +
                     std::to_string(s.contacts.drone_ground) + " contact episode(s))");
     if (s.contacts.drone_drone > 0)
-      why.push_back(who + fmt(" touched another drone at t = %.2f s", s.first_drone_contact) +
+      code("drone_contact"), why.push_back(who + fmt(" touched another drone at t = %.2f s", s.first_drone_contact) +
                     " (" + std::to_string(s.contacts.drone_drone) + " contact episode(s))");
     if (s.min_clearance < 0)
-      why.push_back(who + fmt(" clearance %.2f m < 0 at t = %.2f s", s.min_clearance,
+      code("clearance"), why.push_back(who + fmt(" clearance %.2f m < 0 at t = %.2f s", s.min_clearance,
                               s.min_clearance_time) +
                     " (obstacle " + std::to_string(s.min_clearance_obstacle) + ")");
     if (s.min_ground_clearance < 0)
-      why.push_back(who + fmt(" ground clearance %.2f m < 0 at t = %.2f s",
+      code("ground_clearance"), why.push_back(who + fmt(" ground clearance %.2f m < 0 at t = %.2f s",
                               s.min_ground_clearance, s.min_ground_clearance_time));
     if (s.flip_time >= 0)
-      why.push_back(who + fmt(" tilted beyond %.0f degrees at t = %.2f s (at most %.1f degrees)",
-                              fs.tilt_limit_deg, s.flip_time, s.max_tilt_deg));
+      code("tilt"), why.push_back(who + fmt(" tilted beyond %.0f degrees at t = %.2f s (at most %.1f degrees)",
+                              fs_.tilt_limit_deg, s.flip_time, s.max_tilt_deg));
     if (s.corridor_exit_time >= 0)
-      why.push_back(who + fmt(" left its %.2f m corridor at t = %.2f s", fs.corridor,
+      code("corridor"), why.push_back(who + fmt(" left its %.2f m corridor at t = %.2f s", fs_.corridor,
                               s.corridor_exit_time) +
                     fmt(" (cross-track %.2f m, at most %.2f m)", s.corridor_exit_distance,
                         s.max_cross_track));
     if (s.space_exit_time >= 0)
-      why.push_back(who + fmt(" left the flying space at t = %.2f s", s.space_exit_time) +
+      code("space"), why.push_back(who + fmt(" left the flying space at t = %.2f s", s.space_exit_time) +
                     fmt(" at (%.1f, %.1f, ", s.space_exit_position.x, s.space_exit_position.y) +
                     fmt("%.1f) m", s.space_exit_position.z));
-    if (s.min_separation_drone > i && s.min_separation < 2 * drone_radius)
+    if (s.min_separation < 2 * drone_radius_) code("separation");
+    if (s.min_separation_drone > i && s.min_separation < 2 * drone_radius_)
       why.push_back(who + " and drone " + std::to_string(s.min_separation_drone) +
                     fmt(" came %.2f m apart (< %.2f m, two drone radii) at t = %.2f s",
-                        s.min_separation, 2 * drone_radius, s.min_separation_time));
+                        s.min_separation, 2 * drone_radius_, s.min_separation_time));
     if (!s.reached_goal)
-      why.push_back(who + fmt(" did not reach its goal by t = %.1f s (closest %.2f m, tolerance ",
-                              sum.sim_time, ty.closest_goal) +
-                    fmt("%.2f m)", fs.goal_tolerance));
+      code("not_arrived"), why.push_back(who + fmt(" did not reach its goal by t = %.1f s (closest %.2f m, tolerance ",
+                              result_.summary.sim_time, s.closest_goal_distance) +
+                    fmt("%.2f m)", fs_.goal_tolerance));
   }
-  if (!result.error.empty()) sum.reasons.insert(sum.reasons.begin(), result.error);
-  sum.pass = sum.reasons.empty();
-  return result;
+
+  const Scene& scene_;
+  const FlightSettings& fs_;
+  const std::vector<Path>& paths_;
+  const FlightOptions& options_;
+  const int n_;
+  FlightResult result_;
+
+  ModelPtr owned_model_;
+  const mjModel* model_ = nullptr;
+  DataPtr data_;
+  mjData* d_ = nullptr;
+  double dt_ = 0, gravity_ = 0;  // (s, m/s^2)
+
+  std::vector<Airframe> airframes_;
+  std::vector<TrackerGains> gains_;
+  std::vector<Reference> references_;
+  std::vector<TrackerState> tracker_states_;
+  std::vector<double> pace_;  // Reference time per simulated time, in [0, 1].
+  std::vector<GeomRole> roles_;
+  double drone_radius_ = 0;
+
+  double max_time_ = 0;
+  long long max_steps_ = 0, log_every_ = 1, steps_ = 0;
+  double wall_seconds_ = 0;
+  bool stopped_ = false;
+
+  std::uint64_t seed_ = 0;
+  std::unique_ptr<Disturbances> disturbances_;
+  EllipsoidFluid shared_drag_;
+  bool per_drone_drag_ = false;
+  std::vector<EllipsoidFluid> drags_;
+  std::vector<double> true_mass_;
+  std::vector<Eigen::Vector3d> specific_force_;  // Of the last step (m/s^2, world).
+
+  double cos_tilt_limit_ = -1;
+  std::vector<Tally> tally_;
+  std::vector<Vec3> pos_;
+  NearestDrones nearest_;
+  std::set<std::pair<int, int>> touching_, touching_now_;  // (geom, geom) pairs in contact.
+};
+
+}  // namespace
+
+ModelPtr compile_flight_model(const Scene& scene, const std::vector<Path>& paths, bool actuated) {
+  return compile_mjcf(
+      scene_mjcf(scene, paths, actuated ? MjcfKind::kFlownActuated : MjcfKind::kFlown));
+}
+
+FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const FlightOptions& options) {
+  return Flight(scene, paths, options).run();
+}
+
+std::string describe(const DisturbanceSettings& d) {
+  std::string out;
+  auto add = [&](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+  if (norm(d.wind) > 0)
+    add(fmt("mean wind (%.3g, %.3g, ", d.wind.x, d.wind.y) + fmt("%.3g) m/s", d.wind.z));
+  if (d.turbulence_w20 > 0)
+    add((d.turbulence == "w20" ? std::string("Dryden turbulence") : d.turbulence + " Dryden turbulence") +
+        fmt(" (W20 %.3g m/s)", d.turbulence_w20));
+  if (d.gust.amplitude > 0)
+    add(fmt("1-cosine gusts of %.3g m/s over %.3g m", d.gust.amplitude, d.gust.length) +
+        (d.gust.rate > 0 ? fmt(" at %.3g per s", d.gust.rate)
+                         : " at " + std::to_string(d.gust.times.size()) + " time(s)"));
+  if (d.motor_time_constant > 0) add(fmt("motor lag %.3g s", d.motor_time_constant));
+  if (d.thrust_scatter > 0) add(fmt("thrust scatter %.3g", d.thrust_scatter));
+  if (d.mass_scatter > 0) add(fmt("mass scatter %.3g", d.mass_scatter));
+  if (d.sensor_noise.any()) add("sensor noise");
+  if (d.isa_density) add(fmt("ISA air from %.0f m", d.ground_altitude));
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace swarmsim

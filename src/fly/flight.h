@@ -26,13 +26,17 @@
 // - Positions are in metres in the scene's own frame (the MJCF world frame is the scene frame).
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <mujoco/mujoco.h>
 
 #include "fly/flight_log.h"
+#include "model/mjcf.h"
 #include "plan/cost.h"
 #include "scene/scene.h"
 
@@ -49,6 +53,16 @@ struct FlightOptions {
   std::function<void(const mjModel*, const mjData*, double sim_time)> on_frame;
   // Called every 2000 steps with the simulated time and the time limit (s), for a progress line.
   std::function<void(double sim_time, double max_time)> on_progress;
+  // Seed of the scene's random disturbances (docs/disturbance.md); unset = [disturbance] seed.
+  std::optional<std::uint64_t> disturbance_seed;
+  bool keep_log = true;   // Fill FlightResult::log (flight.csv); validate needs only the summary.
+  bool keep_mjcf = true;  // Fill FlightResult::mjcf (scene.xml).
+  int profile_bins = 0;   // > 0: fill DroneSummary::cross_track_profile with this many bins.
+  // The model flown, compiled once by compile_flight_model(scene, paths, actuated) for many
+  // flights of the same scene and paths (validate); null = fly compiles it. Only read.
+  const mjModel* model = nullptr;
+  // When set and true, the flight stops at the next step with FlightResult::error "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct FlightResult {
@@ -68,6 +82,12 @@ struct FlightResult {
 // max_accel at most 80 % of g tan(the tracker's tilt limit). Throws InputError naming the
 // setting (fly() checks it first; the CLI before it plans).
 void check_airframe_can_fly(const Scene& scene);
+
+// The model fly() flies for `scene` and `paths` (FlightOptions::model).
+ModelPtr compile_flight_model(const Scene& scene, const std::vector<Path>& paths, bool actuated);
+
+// One line naming what of `d` is on ("none" when nothing).
+std::string describe(const DisturbanceSettings& d);
 
 // Flies `paths` (one per drone, start to goal) in `scene`. Throws InputError for paths that do
 // not fit the scene (count, ends); an unstable simulation is reported in FlightResult::error.

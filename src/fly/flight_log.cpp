@@ -26,16 +26,18 @@ nlohmann::ordered_json counts(const ContactCounts& c) {
 std::string flight_csv(const FlightLog& log) {
   std::string out =
       "time,drone,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,tracking_error,cross_track,clearance,"
-      "separation,nearest_drone,ground_clearance,tilt_deg\n";
+      "separation,nearest_drone,ground_clearance,tilt_deg,wind_x,wind_y,wind_z,estimate_error\n";
   out.reserve(out.size() + log.size() * 160);
   char buf[512];
   for (const LogRow& r : log) {
     std::snprintf(buf, sizeof buf,
-                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%.3f\n",
+                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%.3f,"
+                  "%.4f,%.4f,%.4f,%.4f\n",
                   r.time, r.drone, r.position.x, r.position.y, r.position.z, r.velocity.x,
                   r.velocity.y, r.velocity.z, r.reference.x, r.reference.y, r.reference.z,
                   r.tracking_error, r.cross_track, r.clearance, r.separation, r.nearest_drone,
-                  r.ground_clearance, r.tilt_deg);
+                  r.ground_clearance, r.tilt_deg, r.wind.x, r.wind.y, r.wind.z,
+                  r.estimate_error);
     out += buf;
   }
   return out;
@@ -57,6 +59,9 @@ std::string summary_json(const FlightSummary& s) {
   j["goal_tolerance"] = s.goal_tolerance;
   j["drone_radius"] = s.drone_radius;
   j["force_model"] = s.force_model;
+  j["disturbance"] = {{"on", s.disturbed},
+                      {"seed", std::to_string(s.disturbance_seed)},
+                      {"what", s.disturbance}};
   j["verdict_limits"] = {{"corridor", s.limits.corridor},
                          {"tilt_limit_deg", s.limits.tilt_limit_deg},
                          {"space_lower", vec(s.limits.space_lower)},

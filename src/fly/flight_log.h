@@ -2,6 +2,7 @@
 // drone with the physical contacts and a verdict (summary.json).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct LogRow {
   int nearest_drone = -1;     // That drone, -1 when alone.
   double ground_clearance = 0;  // Height above the ground less the drone radius (m).
   double tilt_deg = 0;          // Angle of the body z axis from vertical (degrees).
+  Vec3 wind;                    // Wind at the drone: mean + turbulence + gusts (m/s, world).
+  double estimate_error = 0;    // |position - the tracker's estimate of it| (m), 0 with ideal
+                                // sensors.
 };
 
 using FlightLog = std::vector<LogRow>;
@@ -71,6 +75,12 @@ struct DroneSummary {
   // The plan's certificate (plan/feasibility.h) of the path flown.
   bool certified = false;
   std::string uncertified_because;  // The first rule it breaks, empty when certified.
+  // The verdict's rules this drone broke, as codes: obstacle_contact, ground_contact,
+  // drone_contact, clearance, ground_clearance, tilt, corridor, space, separation, not_arrived.
+  std::vector<std::string> failures;
+  // Largest cross-track error (m) in each of FlightOptions::profile_bins equal parts of the
+  // planned path's length, by the nearest point of the path; empty unless asked for.
+  std::vector<double> cross_track_profile;
 };
 
 // The rules the verdict applies (docs/flight.md).
@@ -91,6 +101,9 @@ struct FlightSummary {
   bool drag = true;
   double drone_radius = 0;       // Bounding radius of a drone's hull (m): clearance is from it.
   std::string force_model;       // "wrench" (rotor and drag wrench by swarmsim) or "actuators".
+  bool disturbed = false;        // The scene's [disturbance] has anything on.
+  std::uint64_t disturbance_seed = 0;  // The seed its random parts were drawn from.
+  std::string disturbance;       // One line naming what was on ("none" when nothing).
   VerdictLimits limits;
   CertificateRules certificate;  // The rules the paths flown were certified by.
   bool all_certified = false;    // Every path flown is certified.

@@ -1,6 +1,7 @@
 #include "fly/metrics.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swarmsim {
 
@@ -11,6 +12,19 @@ double polyline_distance(Vec3 p, const Path& polyline) {
   for (std::size_t j = 0; j + 1 < polyline.size(); ++j)
     best = std::min(best, point_segment_distance(p, polyline[j], polyline[j + 1]));
   return best;
+}
+
+double polyline_progress(Vec3 p, const Path& polyline) {
+  double best = kInfinity, arc = 0, at = 0;
+  for (std::size_t j = 0; j + 1 < polyline.size(); ++j) {
+    const Vec3 a = polyline[j], ab = polyline[j + 1] - a;
+    const double len2 = dot(ab, ab), len = std::sqrt(len2);
+    const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const double dist = distance(p, a + t * ab);
+    if (dist < best) best = dist, at = arc + t * len;
+    arc += len;
+  }
+  return at;
 }
 
 double obstacle_clearance(Vec3 p, double drone_radius, const std::vector<Obstacle>& obstacles,

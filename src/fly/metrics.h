@@ -15,6 +15,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Distance from p to the polyline (a single point when it has one).
 double polyline_distance(Vec3 p, const Path& polyline);
 
+// Arc length (m) from the polyline's start to its point nearest p (the first such point).
+double polyline_progress(Vec3 p, const Path& polyline);
+
 // Gap between a drone's bounding sphere (centre p, radius drone_radius) and the nearest obstacle
 // surface: |p - c| - R - drone_radius, negative when they overlap; +inf without obstacles.
 // `nearest` receives that obstacle's index (-1 without obstacles).

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <vector>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -19,6 +21,10 @@ int id_of(const mjModel* m, mjtObj type, const std::string& name) {
 }
 
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+// The mixer may raise a collective too low for the roll and pitch torque by up to this part of
+// the weight (docs/flight.md, "Mixer").
+constexpr double kAirmodeRaise = 0.3;
 
 Eigen::Vector3d clipped(const Eigen::Vector3d& v, double limit) {
   const double n = v.norm();
@@ -63,9 +69,131 @@ Airframe read_airframe(const mjModel* m, int drone) {
   return a;
 }
 
-TrackerGains tracker_gains(const Airframe& a, const FlightSettings& s) {
+namespace {
+
+using Complex = std::complex<double>;
+
+// The attitude loop's open-loop response at s = jw (bandwidth wa, rotor lag tau, delay).
+Complex attitude_loop(double w, double wa, double tau, double delay) {
+  const Complex s(0, w);
+  return wa * wa * (1.0 + 2.0 * s / wa) / (s * s) / (1.0 + tau * s) * std::exp(-s * delay);
+}
+
+// The position loop's open-loop response: PID of the (s + wp)^3 design through the closed
+// attitude loop.
+Complex position_loop(double w, double wp, double wa, double tau, double delay) {
+  const Complex s(0, w);
+  const Complex la = attitude_loop(w, wa, tau, delay);
+  return (wp * wp * wp + 3 * wp * wp * s + 3 * wp * s * s) / (s * s * s) * (la / (1.0 + la));
+}
+
+// Margins of a loop from its response on a logarithmic sweep, refined by bisection: the phase
+// margin at the highest gain crossover, the gain margin at the phase crossovers above it.
+template <typename F>
+LoopMargins margins(F loop) {
+  constexpr int kPoints = 6000;
+  constexpr double kLo = 1e-3, kHi = 1e4;  // (rad/s)
+  std::vector<double> w(kPoints), gain(kPoints), phase(kPoints);
+  for (int k = 0; k < kPoints; ++k) {
+    w[k] = kLo * std::pow(kHi / kLo, k / (kPoints - 1.0));
+    const Complex l = loop(w[k]);
+    gain[k] = std::abs(l);
+    phase[k] = std::arg(l);
+    if (k > 0)  // Unwrap.
+      while (phase[k] - phase[k - 1] > M_PI) phase[k] -= 2 * M_PI;
+    if (k > 0)
+      while (phase[k] - phase[k - 1] < -M_PI) phase[k] += 2 * M_PI;
+  }
+  auto refine = [&](int k, auto above) {  // Bisection on [w[k], w[k+1]] in log w.
+    double a = std::log(w[k]), b = std::log(w[k + 1]);
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (a + b);
+      (above(std::exp(mid)) ? a : b) = mid;
+    }
+    return std::exp(0.5 * (a + b));
+  };
+  LoopMargins out;
+  out.gain_margin_db = std::numeric_limits<double>::infinity();
+  int kc = -1;
+  for (int k = 0; k + 1 < kPoints; ++k)
+    if (gain[k] >= 1 && gain[k + 1] < 1) kc = k;
+  if (kc < 0) return out;
+  out.crossover = refine(kc, [&](double x) { return std::abs(loop(x)) >= 1; });
+  // Phase at the crossover, continued from the unwrapped sweep.
+  double ph = std::arg(loop(out.crossover));
+  while (ph - phase[kc] > M_PI) ph -= 2 * M_PI;
+  while (ph - phase[kc] < -M_PI) ph += 2 * M_PI;
+  double pm = 180 + ph * 180 / M_PI;
+  while (pm > 180) pm -= 360;
+  while (pm <= -180) pm += 360;
+  out.phase_margin_deg = pm;
+  for (int k = kc; k + 1 < kPoints; ++k) {
+    // A crossing of -180 degrees (mod 360) between k and k + 1.
+    const double a = (phase[k] + M_PI) / (2 * M_PI), b = (phase[k + 1] + M_PI) / (2 * M_PI);
+    if (std::floor(a) == std::floor(b)) continue;
+    const double target = 2 * M_PI * std::max(std::floor(a), std::floor(b)) - M_PI;
+    const double wx = refine(k, [&](double x) {
+      double p = std::arg(loop(x));
+      while (p - phase[k] > M_PI) p -= 2 * M_PI;
+      while (p - phase[k] < -M_PI) p += 2 * M_PI;
+      return (p - target) * (phase[k] - target) > 0;
+    });
+    out.gain_margin_db = std::min(out.gain_margin_db, -20 * std::log10(std::abs(loop(wx))));
+  }
+  return out;
+}
+
+// The margins the tracker keeps under rotor lag (docs/disturbance.md).
+constexpr double kMinPhaseMarginDeg = 45, kMinGainMarginDb = 6;
+
+bool attitude_margins_ok(double wa, double tau, double delay) {
+  const LoopMargins m = margins([&](double w) { return attitude_loop(w, wa, tau, delay); });
+  return m.phase_margin_deg >= kMinPhaseMarginDeg && m.gain_margin_db >= kMinGainMarginDb;
+}
+
+// The attitude bandwidth used: as asked when the margins hold there (always without lag), else
+// the largest lower one that keeps them.
+double attitude_bandwidth_used(double wa, double tau, double delay) {
+  if (tau <= 0) return wa;
+  // Remembered per thread for the last settings: every drone of a flight, and every flight of a
+  // validation, asks the same.
+  thread_local double last[4] = {-1, -1, -1, -1};
+  if (last[0] == wa && last[1] == tau && last[2] == delay) return last[3];
+  double used = wa;
+  if (!attitude_margins_ok(wa, tau, delay)) {
+    double ok = 0, bad = wa;
+    for (int k = 0; k < 40; ++k) {
+      const double mid = 0.5 * (ok + bad);
+      (attitude_margins_ok(mid, tau, delay) ? ok : bad) = mid;
+    }
+    used = ok;
+  }
+  last[0] = wa, last[1] = tau, last[2] = delay, last[3] = used;
+  return used;
+}
+
+}  // namespace
+
+TrackerMargins tracker_margins(double attitude_bandwidth, double position_bandwidth,
+                               double motor_time_constant, double dt) {
+  TrackerMargins out;
+  const double delay = dt / 2, tau = motor_time_constant;
+  const double wa = attitude_bandwidth_used(attitude_bandwidth, tau, delay);
+  const double wp = tau > 0 ? std::min(position_bandwidth, wa / 5) : position_bandwidth;
+  out.attitude_bandwidth = wa;
+  out.position_bandwidth = wp;
+  out.attitude = margins([&](double w) { return attitude_loop(w, wa, tau, delay); });
+  out.position = margins([&](double w) { return position_loop(w, wp, wa, tau, delay); });
+  return out;
+}
+
+TrackerGains tracker_gains(const Airframe& a, const FlightSettings& s, double motor_time_constant) {
   TrackerGains g;
-  const double wp = s.position_bandwidth, wa = s.attitude_bandwidth;  // (rad/s)
+  double wp = s.position_bandwidth, wa = s.attitude_bandwidth;  // (rad/s)
+  if (motor_time_constant > 0) {
+    wa = attitude_bandwidth_used(wa, motor_time_constant, s.timestep / 2);
+    wp = std::min(wp, wa / 5);
+  }
   g.kp = 3 * wp * wp;
   g.kd = 3 * wp;
   g.ki = wp * wp * wp;
@@ -83,7 +211,7 @@ TrackerGains tracker_gains(const Airframe& a, const FlightSettings& s) {
 Eigen::Vector4d rotor_wrench(const Airframe& a, const Eigen::Vector4d& u) { return a.mix * u; }
 
 Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& tau,
-                           MixReport* report) {
+                           MixReport* report, double max_raise) {
   MixReport rep;
   const double lo = a.thrust_min, hi = a.thrust_max;
   // Within the rotors' range (nearly always): the exact inverse, nothing scaled.
@@ -110,6 +238,16 @@ Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& t
   // pitch torque. So: the largest s in [0, 1] for which min(f, f_hi(s)) >= f_lo(s) (concave in
   // s, true at s = 0), then the collective min(f, f_hi(s)).
   double f_lo, f_hi, s = 1;
+  if (max_raise > 0) {
+    // Bounded "airmode": a collective too low for the whole roll and pitch torque is raised
+    // towards the lowest one that gives it, by at most max_raise.
+    range(1, f_lo, f_hi);
+    if (f < f_lo && f_lo <= f_hi) {
+      const double raised = std::min(f_lo, f + max_raise);
+      rep.collective_raised = raised - f;
+      f = raised;
+    }
+  }
   range(0, f_lo, f_hi);  // The collectives the rotors can give at all.
   const double f_asked = std::clamp(f, f_lo, f_hi);
   auto fits = [&](double scale) {
@@ -206,7 +344,7 @@ Eigen::Vector4d track(const BodyState& body, double gravity, const Airframe& a,
   // 6 - Thrust along the body axis as it is now, then the mixer.
   const double f = force.dot(R.col(2));
   MixReport mix;
-  const Eigen::Vector4d u = mix_rotors(a, f, tau, &mix);
+  const Eigen::Vector4d u = mix_rotors(a, f, tau, &mix, kAirmodeRaise * a.mass * gravity);
   state.saturated = limited || mix.attitude_scale < 1 || mix.collective_limited;
   return u;
 }

@@ -55,7 +55,27 @@ struct TrackerGains {
   double max_velocity_error = 20;  // Velocity error used is clipped to this (m/s).
 };
 
-TrackerGains tracker_gains(const Airframe& airframe, const FlightSettings& settings);
+// Gains from the settings' bandwidths. With a rotor lag of time constant motor_time_constant
+// (s) the attitude bandwidth is lowered to keep the margins of tracker_margins (docs/
+// disturbance.md), and the position bandwidth to at most a fifth of it.
+TrackerGains tracker_gains(const Airframe& airframe, const FlightSettings& settings,
+                           double motor_time_constant = 0);
+
+// Stability margins of the tracker's loops, from their linearised frequency responses at hover:
+// the attitude loop J s^2 against k_R + k_w s through the rotor lag 1 / (tau s + 1) and the
+// half-step delay e^{-s dt/2} of a command held over a step; the position loop
+// (k_i + k_p s + k_d s^2) / s^3 through the closed attitude loop.
+struct LoopMargins {
+  double phase_margin_deg = 0;  // 180 + phase at the gain crossover (degrees).
+  double gain_margin_db = 0;    // -20 log10 |L| at the phase crossover (dB); +inf when none.
+  double crossover = 0;         // Gain crossover frequency (rad/s).
+};
+struct TrackerMargins {
+  LoopMargins attitude, position;
+  double attitude_bandwidth = 0, position_bandwidth = 0;  // As used (rad/s).
+};
+TrackerMargins tracker_margins(double attitude_bandwidth, double position_bandwidth,
+                               double motor_time_constant, double dt);
 
 // What the tracker remembers between updates.
 struct TrackerState {
@@ -84,6 +104,7 @@ struct MixReport {
   double attitude_scale = 1;  // Part of the roll and pitch torque kept, in [0, 1].
   double yaw_scale = 1;       // Part of the yaw torque kept, in [0, 1].
   bool collective_limited = false;  // The collective was moved into the range that fits.
+  double collective_raised = 0;     // By the bounded airmode (N).
   bool saturated() const { return attitude_scale < 1 || yaw_scale < 1 || collective_limited; }
 };
 
@@ -91,8 +112,10 @@ struct MixReport {
 // (N m): the largest part s of the roll and pitch torque for which a collective no larger than f
 // fits (all of it when possible), the largest such collective, then the largest part of the yaw
 // torque that fits. Unasked thrust is never added (it would climb the drone: docs/flight.md).
+// With max_raise > 0 (N), a collective f too low for the whole roll and pitch torque is first
+// raised towards the lowest that gives it, by at most max_raise (a bounded "airmode").
 Eigen::Vector4d mix_rotors(const Airframe& airframe, double f, const Eigen::Vector3d& tau,
-                           MixReport* report = nullptr);
+                           MixReport* report = nullptr, double max_raise = 0);
 
 // Body-frame force along z (N) and torque (N m) of rotor thrusts u: the mix of the airframe.
 Eigen::Vector4d rotor_wrench(const Airframe& airframe, const Eigen::Vector4d& u);

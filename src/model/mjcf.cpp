@@ -74,7 +74,7 @@ std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths, MjcfK
     << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
     << "  <option timestep=\"" << num(f.timestep) << "\" integrator=\"Euler\" density=\""
     << num(mujoco_drag ? kAirDensity : 0) << "\" viscosity=\""
-    << num(mujoco_drag ? kAirViscosity : 0) << "\" wind=\"" << vec(f.wind) << "\""
+    << num(mujoco_drag ? kAirViscosity : 0) << "\" wind=\"" << vec(scene.disturbance.wind) << "\""
     // The model flown has no actuators, springs, dampers, limits, equalities or friction loss:
     // MuJoCo skips those stages.
     << (actuators ? std::string("/>\n")

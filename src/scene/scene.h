@@ -86,7 +86,61 @@ struct FlightSettings {
   double max_descent_rate = 6.0;  // Reference's largest downward speed (m/s): drag and the
                                   // tracker's 0.5 g thrust floor allow about 11 (docs/flight.md).
   double tilt_limit_deg = 70.0;   // The verdict fails a drone tilted beyond this (degrees).
-  Vec3 wind{};                    // Steady wind (m/s, world frame): drag acts on the airspeed.
+};
+
+// Discrete 1-cosine gusts (MIL-F-8785C), shared by the formation: at each start time every drone
+// meets a gust of this amplitude and gradient length along `direction`.
+struct GustSettings {
+  double amplitude = 0;        // Peak gust speed (m/s); 0 = no gusts.
+  double length = 50;          // Gradient distance (m): it rises over this, falls over the same.
+  std::vector<double> times;   // Start times (s), or
+  double rate = 0;             // gusts per second, Poisson arrivals from the disturbance seed.
+  Vec3 direction{};            // World direction; zero = a random horizontal one per gust.
+};
+
+// Noise of what the tracker's sensors see (src/fly/estimator.h has the models). All zero =
+// perfect sensors.
+struct SensorNoiseSettings {
+  double position = 0;            // GNSS position white noise per sample, each axis (m).
+  double velocity = 0;            // GNSS velocity white noise per sample, each axis (m/s).
+  double position_bias_walk = 0;  // Random walk of the GNSS position bias (m/sqrt(s)).
+  double gnss_rate = 10;          // GNSS samples per second (Hz).
+  double accel = 0;               // Accelerometer white noise density (m/s^2/sqrt(Hz)).
+  double rate = 0;                // Gyro white noise density (rad/s/sqrt(Hz)).
+  double rate_bias_walk = 0;      // Gyro bias random walk (rad/s/sqrt(s)).
+  double attitude = 0;            // Attitude aid white noise per sample, each axis (rad).
+  bool any() const {
+    return position > 0 || velocity > 0 || position_bias_walk > 0 || accel > 0 || rate > 0 ||
+           rate_bias_walk > 0 || attitude > 0;
+  }
+};
+
+// What the world does to a flight beyond still air and perfect hardware (docs/disturbance.md).
+// All off by default: a scene without [disturbance] flies nominally.
+struct DisturbanceSettings {
+  Vec3 wind{};                   // Mean wind (m/s, world frame): drag acts on the airspeed.
+  // Dryden turbulence: the level's name ("none", "light", "moderate", "severe", or "w20" when
+  // turbulence_w20 was given) and its wind speed at 20 ft (m/s), 0 = none.
+  std::string turbulence = "none";
+  double turbulence_w20 = 0;
+  double turbulence_min_airspeed = 2;  // Floor on the frozen-field airspeed (m/s), > 0.
+  GustSettings gust;
+  double motor_time_constant = 0;  // First-order rotor thrust lag (s), 0 = none.
+  double thrust_scatter = 0;       // Standard deviation of each rotor's thrust factor (fraction).
+  double mass_scatter = 0;         // Standard deviation of each drone's mass factor (fraction).
+  SensorNoiseSettings sensor_noise;
+  bool isa_density = false;        // Air density (drag and rotor thrust) from the ISA at altitude.
+  double ground_altitude = 0;      // Altitude above sea level of z = space.lower.z (m).
+  std::uint64_t seed = 1;          // Default disturbance seed (--disturbance-seed overrides it).
+  // Whether anything random or altitude-dependent is on (the mean wind alone is not random).
+  bool random() const {
+    return turbulence_w20 > 0 || gust.amplitude > 0 || thrust_scatter > 0 || mass_scatter > 0 ||
+           sensor_noise.any();
+  }
+  bool any() const {
+    return random() || wind.x != 0 || wind.y != 0 || wind.z != 0 || motor_time_constant > 0 ||
+           isa_density;
+  }
 };
 
 struct Scene {
@@ -97,6 +151,7 @@ struct Scene {
   std::vector<Drone> drones;
   PlannerSettings planner;
   FlightSettings flight;
+  DisturbanceSettings disturbance;
 };
 
 // Reads and validates a scene file. Throws InputError naming file, field, line and rule.

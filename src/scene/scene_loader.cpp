@@ -42,6 +42,7 @@ class TableReader {
   TableReader(const toml::table& table, std::string path, std::string file)
       : table_(table), path_(std::move(path)), file_(std::move(file)) {}
 
+  const std::string& file() const { return file_; }
   std::string field(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
   }
@@ -239,7 +240,108 @@ void read_flight(TableReader& r, FlightSettings& f) {
   f.max_climb_rate = r.number_or("max_climb_rate", f.max_climb_rate);
   f.max_descent_rate = r.number_or("max_descent_rate", f.max_descent_rate);
   f.tilt_limit_deg = r.number_or("tilt_limit_deg", f.tilt_limit_deg);
-  f.wind = r.vec3_or("wind", f.wind);
+  if (const toml::node* n = r.find("wind"))
+    r.fail("wind", "has moved to [disturbance] wind (docs/disturbance.md)", n);
+  r.reject_unknown();
+}
+
+// A number that must be >= 0 (and at most `hi`): noise levels, time constants, scatters.
+double nonnegative_or(TableReader& r, const std::string& key, double fallback, double hi,
+                      const char* unit) {
+  const double v = r.number_or(key, fallback);
+  if (!(v >= 0 && v <= hi)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "must be in [0, %g]%s%s", hi, *unit ? " " : "", unit);
+    r.fail(key, buf, r.find(key));
+  }
+  return v;
+}
+
+void read_sensor_noise(TableReader& r, SensorNoiseSettings& s) {
+  s.position = nonnegative_or(r, "position", s.position, 100, "m");
+  s.velocity = nonnegative_or(r, "velocity", s.velocity, 10, "m/s");
+  s.position_bias_walk = nonnegative_or(r, "position_bias_walk", s.position_bias_walk, 10, "m/sqrt(s)");
+  s.gnss_rate = r.number_or("gnss_rate", s.gnss_rate);
+  if (!(s.gnss_rate >= 0.1 && s.gnss_rate <= 1000))
+    r.fail("gnss_rate", "must be in [0.1, 1000] Hz", r.find("gnss_rate"));
+  s.accel = nonnegative_or(r, "accel", s.accel, 10, "m/s^2/sqrt(Hz)");
+  s.rate = nonnegative_or(r, "rate", s.rate, 1, "rad/s/sqrt(Hz)");
+  s.rate_bias_walk = nonnegative_or(r, "rate_bias_walk", s.rate_bias_walk, 1, "rad/s/sqrt(s)");
+  s.attitude = nonnegative_or(r, "attitude", s.attitude, 0.5, "rad");
+  r.reject_unknown();
+}
+
+void read_gust(TableReader& r, GustSettings& g) {
+  g.amplitude = nonnegative_or(r, "amplitude", g.amplitude, 30, "m/s");
+  g.length = r.number_or("length", g.length);
+  if (!(g.length > 0 && g.length <= 10000)) r.fail("length", "must be in (0, 10000] m", r.find("length"));
+  if (const toml::node* n = r.find("times")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("times", "must be an array of start times (s)", n);
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      const std::string key = "times[" + std::to_string(k) + "]";
+      const double t = r.number(key, *a->get(k));
+      if (!(t >= 0)) r.fail(key, "must be >= 0 s", a->get(k));
+      g.times.push_back(t);
+    }
+    std::sort(g.times.begin(), g.times.end());
+  }
+  g.rate = nonnegative_or(r, "rate", g.rate, 10, "gusts/s");
+  if (g.rate > 0 && !g.times.empty())
+    r.fail("rate", "give either times or rate, not both", r.find("rate"));
+  if (g.amplitude > 0 && g.rate == 0 && g.times.empty())
+    r.fail("amplitude", "needs times = [...] or rate > 0 (when the gusts come)", r.find("amplitude"));
+  g.direction = r.vec3_or("direction", g.direction);
+  r.reject_unknown();
+}
+
+void read_disturbance(TableReader& r, DisturbanceSettings& d) {
+  d.wind = r.vec3_or("wind", d.wind);
+  if (!(norm(d.wind) <= 30)) r.fail("wind", "must be at most 30 m/s in magnitude", r.find("wind"));
+  const toml::node* level = r.find("turbulence");
+  const toml::node* w20 = r.find("turbulence_w20");
+  if (level && w20) r.fail("turbulence_w20", "give either turbulence or turbulence_w20, not both", w20);
+  if (level) {
+    d.turbulence = r.string_or("turbulence", "none");
+    // W20 of the specification's levels: 15, 30, 45 kt (MIL-HDBK-1797).
+    const double kt = 0.514444;
+    if (d.turbulence == "none") d.turbulence_w20 = 0;
+    else if (d.turbulence == "light") d.turbulence_w20 = 15 * kt;
+    else if (d.turbulence == "moderate") d.turbulence_w20 = 30 * kt;
+    else if (d.turbulence == "severe") d.turbulence_w20 = 45 * kt;
+    else
+      r.fail("turbulence", "must be \"none\", \"light\", \"moderate\" or \"severe\", got \"" +
+                               d.turbulence + "\"", level);
+  }
+  if (w20) {
+    d.turbulence_w20 = nonnegative_or(r, "turbulence_w20", 0, 40, "m/s (wind at 20 ft)");
+    d.turbulence = d.turbulence_w20 > 0 ? "w20" : "none";
+  }
+  d.turbulence_min_airspeed = r.number_or("turbulence_min_airspeed", d.turbulence_min_airspeed);
+  if (!(d.turbulence_min_airspeed >= 0.1 && d.turbulence_min_airspeed <= 50))
+    r.fail("turbulence_min_airspeed", "must be in [0.1, 50] m/s", r.find("turbulence_min_airspeed"));
+  if (const toml::table* g = r.subtable("gust", false)) {
+    TableReader gr(*g, r.field("gust"), r.file());
+    read_gust(gr, d.gust);
+  }
+  d.motor_time_constant = nonnegative_or(r, "motor_time_constant", d.motor_time_constant, 0.5, "s");
+  d.thrust_scatter = nonnegative_or(r, "thrust_scatter", d.thrust_scatter, 0.2, "(fraction)");
+  d.mass_scatter = nonnegative_or(r, "mass_scatter", d.mass_scatter, 0.3, "(fraction)");
+  if (const toml::table* sn = r.subtable("sensor_noise", false)) {
+    TableReader sr(*sn, r.field("sensor_noise"), r.file());
+    read_sensor_noise(sr, d.sensor_noise);
+  }
+  const std::string density = r.string_or("air_density", "constant");
+  if (density == "isa") d.isa_density = true;
+  else if (density != "constant")
+    r.fail("air_density", "must be \"constant\" (1.204 kg/m^3) or \"isa\", got \"" + density + "\"",
+           r.find("air_density"));
+  d.ground_altitude = r.number_or("ground_altitude", d.ground_altitude);
+  if (!(d.ground_altitude >= -500 && d.ground_altitude <= 9000))
+    r.fail("ground_altitude", "must be in [-500, 9000] m above sea level", r.find("ground_altitude"));
+  const long long seed = r.integer_or("seed", static_cast<long long>(d.seed));
+  if (seed < 0) r.fail("seed", "must be >= 0", r.find("seed"));
+  d.seed = static_cast<std::uint64_t>(seed);
   r.reject_unknown();
 }
 
@@ -330,6 +432,10 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     TableReader f(*flight, "flight", source);
     read_flight(f, s.flight);
   }
+  if (const toml::table* dist = top.subtable("disturbance", false)) {
+    TableReader r(*dist, "disturbance", source);
+    read_disturbance(r, s.disturbance);
+  }
   top.reject_unknown();
   validate_scene(s);
   return s;
@@ -416,8 +522,13 @@ void validate_scene(const Scene& s) {
   if (!(fl.max_descent_rate >= 0.1 && fl.max_descent_rate <= 11))
     throw InputError(f, "flight.max_descent_rate",
                      "must be in [0.1, 11] m/s (drag and the 0.5 g thrust floor cap the descent)");
-  if (!(norm(fl.wind) <= 30))
-    throw InputError(f, "flight.wind", "must be at most 30 m/s in magnitude");
+  const DisturbanceSettings& ds = s.disturbance;
+  if (!(norm(ds.wind) <= 30))
+    throw InputError(f, "disturbance.wind", "must be at most 30 m/s in magnitude");
+  if (ds.isa_density && !(ds.ground_altitude + s.upper.z - s.lower.z <= 20000))
+    throw InputError(f, "disturbance.air_density",
+                     "\"isa\" covers altitudes up to 20000 m; ground_altitude plus the space's "
+                     "height goes beyond");
   if (!(fl.tilt_limit_deg > 0 && fl.tilt_limit_deg <= 180))
     throw InputError(f, "flight.tilt_limit_deg", "must be in (0, 180] degrees");
 }

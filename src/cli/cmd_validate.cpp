@@ -1,0 +1,143 @@
+// swarmsim validate SCENE [--paths P] [--algo A] [--trials K] [--seed S] [--threads N]
+//                         [--turbulence LEVEL] [--out DIR]
+// K flights of one plan under the scene's [disturbance], each with its own seed (docs/
+// disturbance.md). Exit codes: 0 done, 2 bad input (nothing written), 130 interrupted (Ctrl-C:
+// the finished trials are written, validation.json says "complete": false).
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/scene_options.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "experiment/validation.h"
+#include "fly/flight.h"
+#include "plan/algorithm.h"
+#include "plan/paths_io.h"
+#include "plan/swarm_planner.h"
+
+namespace swarmsim {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+}  // namespace
+
+// The turbulence level named on the command line, applied to the scene's [disturbance].
+void apply_turbulence_level(const std::string& level, DisturbanceSettings& d) {
+  const double kt = 0.514444;  // m/s per knot
+  if (level == "none") d.turbulence_w20 = 0;
+  else if (level == "light") d.turbulence_w20 = 15 * kt;
+  else if (level == "moderate") d.turbulence_w20 = 30 * kt;
+  else if (level == "severe") d.turbulence_w20 = 45 * kt;
+  else
+    throw InputError("command line", "--turbulence",
+                     "must be none, light, moderate or severe, got '" + level + "'");
+  d.turbulence = level;
+}
+
+int run_validate(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = {
+      {"--paths", true, "paths.json to validate (default: plan first with --algo, written to --out)"},
+      {"--algo", true, "planner when no --paths is given (default recommended)"},
+      {"--trials", true, "number of flights K (default 100)"},
+      {"--seed", true, "base disturbance seed S; trial k flies with a seed derived from S and k "
+                       "(default: the scene's disturbance.seed)"},
+      {"--threads", true, "worker threads (default: every core); results do not depend on it"},
+      {"--turbulence", true, "none|light|moderate|severe: override disturbance.turbulence"},
+      {"--out", true, "output directory (default renders/validate-SCENE)"},
+      {"--help", false, "this text"},
+      {"-h", false, "this text"}};
+  const Args args(argc, argv, 2, specs);
+  if (args.has("--help") || args.has("-h")) {
+    std::fputs(usage("swarmsim validate SCENE [options]", specs).c_str(), stdout);
+    return 0;
+  }
+  namespace fs = std::filesystem;
+  // 1 - Everything is checked before anything is written.
+  if (args.positional().size() != 1)
+    throw InputError("command line", "SCENE", "exactly one scene file is expected, got " +
+                                                  std::to_string(args.positional().size()));
+  Scene scene = load_scene(args.positional()[0]);
+  if (args.has("--turbulence")) apply_turbulence_level(args.get("--turbulence", ""), scene.disturbance);
+  check_airframe_can_fly(scene);
+  ValidationOptions options;
+  options.trials = static_cast<int>(args.get_int("--trials", 100, 1, 1000000));
+  options.seed = args.get_seed("--seed", scene.disturbance.seed);
+  options.threads = static_cast<int>(args.get_int("--threads", 0, 0, 1024));
+  const std::string out = args.get("--out", "renders/validate-" + scene.name);
+  const bool planned_here = !args.has("--paths");
+  const std::string algo_name = args.get("--algo", "recommended");
+  const auto algorithm = make_algorithm(algo_name, scene.planner);
+  std::vector<Path> paths;
+  std::string paths_file = args.get("--paths", "");
+  if (!planned_here) paths = read_paths(paths_file, scene);
+  ensure_output_dir(out);
+
+  // 2 - Without --paths: plan with the scene's planner seed.
+  if (planned_here) {
+    const std::uint64_t seed = scene.planner.seed;
+    std::printf("swarmsim validate: planning scene %s with %s, seed %llu\n", scene.name.c_str(),
+                algo_name.c_str(), static_cast<unsigned long long>(seed));
+    const SwarmPlan plan = plan_swarm(scene, *algorithm, seed);
+    paths = plan.paths();
+    paths_file = (fs::path(out) / "paths.json").string();
+    write_file_atomic(paths_file, paths_json(plan, scene));
+  }
+
+  // 3 - The trials, with a progress line on stderr and Ctrl-C keeping the finished ones.
+  std::printf("swarmsim validate: scene %s, %zu drones, %d trials, base seed %llu, disturbance: "
+              "%s\n",
+              scene.name.c_str(), scene.drones.size(), options.trials,
+              static_cast<unsigned long long>(options.seed), describe(scene.disturbance).c_str());
+  std::fflush(stdout);
+  const auto wall_start = std::chrono::steady_clock::now();
+  double next_report = 0;
+  options.on_progress = [&](int done, int total, int failed) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (wall < next_report && done < total) return;
+    next_report = wall + 2;
+    const double left = done > 0 ? wall / done * (total - done) : 0;
+    std::fprintf(stderr, "  validating: %d of %d trials, %d failed, %.0f s elapsed, ~%.0f s left\n",
+                 done, total, failed, wall, left);
+  };
+  options.cancel = &g_interrupted;
+  g_interrupted.store(false);
+  auto previous = std::signal(SIGINT, on_interrupt);
+  ValidationRun run;
+  try {
+    run = validate_plan(scene, paths, options);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+
+  // 4 - Outputs, each written whole or not at all.
+  write_file_atomic((fs::path(out) / "trials.csv").string(), trials_csv(run));
+  write_file_atomic((fs::path(out) / "validation.json").string(),
+                    validation_json(scene, run, options, paths_file));
+  const FigureOutcome figures = write_validation_figures(run, options, out);
+  std::printf("  %zu trials in %.1f s on %d thread(s): %.2f flights/s\n", run.trials.size(),
+              run.wall_seconds, run.threads,
+              run.wall_seconds > 0 ? run.trials.size() / run.wall_seconds : 0.0);
+  std::fputs(validation_text(scene, run).c_str(), stdout);
+  std::printf("  wrote %s/{%strials.csv, validation.json%s}\n", out.c_str(),
+              planned_here ? "paths.json, " : "",
+              figures.drawn ? ", clearance_cdf.png, cross_track_envelope.png" : "");
+  if (!figures.drawn) std::printf("  figures not drawn: %s\n", figures.message.c_str());
+  if (run.cancelled) {
+    std::fprintf(stderr, "swarmsim validate: interrupted: kept %zu of %d trials\n",
+                 run.trials.size(), options.trials);
+    return 130;
+  }
+  return 0;
+}
+
+}  // namespace swarmsim

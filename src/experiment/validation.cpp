@@ -1,0 +1,373 @@
+#include "experiment/validation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/rng.h"
+#include "experiment/statistics.h"
+#include "fly/flight.h"
+
+namespace swarmsim {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kNone = std::numeric_limits<double>::infinity();
+
+std::string fmt(const char* format, double a, double b = 0, double c = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+// Numbers for CSV: full precision, empty for "none" (+inf: no obstacle or no other drone).
+std::string num(double v) { return std::isfinite(v) ? fmt("%.10g", v) : std::string(); }
+
+bool any_contact(const DroneSummary& d) {
+  return d.contacts.drone_obstacle + d.contacts.drone_ground + d.contacts.drone_drone > 0;
+}
+
+// What a trial tells of one drone (or, combined, of the formation).
+struct Outcome {
+  bool reached = false, contact = false, close = false, crowded = false, pass = false;
+};
+
+Outcome outcome(const DroneSummary& d, double drone_radius, double safety_distance) {
+  Outcome o;
+  o.reached = d.reached_goal;
+  o.contact = any_contact(d);
+  o.close = d.min_clearance < drone_radius;
+  o.crowded = d.min_separation < safety_distance;
+  o.pass = d.failures.empty();
+  return o;
+}
+
+// The clearance a trial is ranked by: the smallest obstacle clearance of its drones, or the
+// smallest ground clearance in a scene without obstacles.
+double trial_clearance(const TrialRecord& t, bool obstacles) {
+  double c = kNone;
+  for (const DroneSummary& d : t.drones)
+    c = std::min(c, obstacles ? d.min_clearance : d.min_ground_clearance);
+  return c;
+}
+
+}  // namespace
+
+std::uint64_t trial_seed(std::uint64_t base, int trial) {
+  return derive_seed(base, static_cast<std::uint64_t>(trial));
+}
+
+ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
+                            const ValidationOptions& options) {
+  if (options.trials < 1) throw InputError("options", "--trials", "must be >= 1");
+  ValidationRun run;
+  run.asked = options.trials;
+  // The model is compiled once and shared read-only; the first flight checks the input (it
+  // throws before any thread starts).
+  const ModelPtr model = compile_flight_model(scene, paths, false);
+  run.drone_radius = model->geom_rbound[mj_name2id(model.get(), mjOBJ_GEOM, "drone0_hull")];
+  check_airframe_can_fly(scene);
+  int threads = options.threads > 0 ? options.threads
+                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, options.trials);
+  run.threads = threads;
+
+  std::vector<TrialRecord> records(options.trials);
+  std::atomic<int> next{0};
+  std::mutex progress;
+  int done = 0, failed = 0;
+  std::exception_ptr first_error;
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto worker = [&]() {
+    for (;;) {
+      if (options.cancel && options.cancel->load()) return;
+      const int k = next.fetch_add(1);
+      if (k >= options.trials) return;
+      FlightOptions fo;
+      fo.disturbance_seed = trial_seed(options.seed, k);
+      fo.keep_log = false;
+      fo.keep_mjcf = false;
+      fo.model = model.get();
+      fo.profile_bins = options.profile_bins;
+      fo.cancel = options.cancel;
+      TrialRecord& t = records[k];
+      t.trial = k;
+      t.seed = *fo.disturbance_seed;
+      try {
+        FlightResult r = fly(scene, paths, fo);
+        if (options.cancel && options.cancel->load()) return;  // Stopped part-way: not kept.
+        t.finished = true;
+        t.pass = r.summary.pass;
+        t.error = r.error;
+        t.sim_time = r.sim_time;
+        t.wall_seconds = r.wall_seconds;
+        t.drones = std::move(r.summary.drones);
+        t.reasons = std::move(r.summary.reasons);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(progress);
+        if (!first_error) first_error = std::current_exception();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(progress);
+      ++done;
+      failed += t.pass ? 0 : 1;
+      if (options.on_progress) options.on_progress(done, options.trials, failed);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < threads; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (first_error) std::rethrow_exception(first_error);
+  run.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  for (TrialRecord& t : records)
+    if (t.finished) run.trials.push_back(std::move(t));
+  run.cancelled = static_cast<int>(run.trials.size()) < options.trials;
+  return run;
+}
+
+std::string trials_csv(const ValidationRun& run) {
+  std::string o =
+      "trial,seed,drone,reached,arrival_time,min_clearance,min_ground_clearance,min_separation,"
+      "max_cross_track,max_tilt_deg,contacts,verdict,reasons\n";
+  for (const TrialRecord& t : run.trials)
+    for (std::size_t i = 0; i < t.drones.size(); ++i) {
+      const DroneSummary& d = t.drones[i];
+      std::string reasons;
+      for (const std::string& c : d.failures) reasons += (reasons.empty() ? "" : ";") + c;
+      o += std::to_string(t.trial) + "," + std::to_string(t.seed) + "," + std::to_string(i) + "," +
+           (d.reached_goal ? "1" : "0") + "," + (d.reached_goal ? num(d.arrival_time) : "") + "," +
+           num(d.min_clearance) + "," + num(d.min_ground_clearance) + "," +
+           num(d.min_separation) + "," + num(d.max_cross_track) + "," + num(d.max_tilt_deg) + "," +
+           std::to_string(d.contacts.drone_obstacle + d.contacts.drone_ground +
+                          d.contacts.drone_drone) +
+           "," + (d.failures.empty() ? "pass" : "fail") + "," + reasons + "\n";
+    }
+  return o;
+}
+
+namespace {
+
+nlohmann::ordered_json proportion(long long k, long long n) {
+  const Interval ci = wilson_interval(k, n);
+  return {{"value", n > 0 ? static_cast<double>(k) / n : 0.0},
+          {"count", k},
+          {"of", n},
+          {"ci95", {ci.lower, ci.upper}}};
+}
+
+nlohmann::ordered_json percentiles(std::vector<double> v) {
+  std::vector<double> finite;
+  for (double x : v)
+    if (std::isfinite(x)) finite.push_back(x);
+  if (finite.empty()) return nullptr;
+  return {{"min", *std::min_element(finite.begin(), finite.end())},
+          {"p1", quantile(finite, 0.01)},
+          {"p5", quantile(finite, 0.05)},
+          {"p50", quantile(finite, 0.50)},
+          {"p95", quantile(finite, 0.95)}};
+}
+
+}  // namespace
+
+std::string validation_json(const Scene& scene, const ValidationRun& run,
+                            const ValidationOptions& options, const std::string& paths_file) {
+  const int n = static_cast<int>(scene.drones.size());
+  const long long trials = static_cast<long long>(run.trials.size());
+  const double sd = scene.planner.safety_distance;
+  nlohmann::ordered_json j;
+  j["scene"] = scene.name;
+  j["paths"] = paths_file;
+  j["disturbance"] = describe(scene.disturbance);
+  j["seed"] = std::to_string(options.seed);
+  j["trials_asked"] = run.asked;
+  j["trials_finished"] = trials;
+  j["complete"] = !run.cancelled;
+  j["threads"] = run.threads;
+  j["wall_seconds"] = run.wall_seconds;
+  double drone_seconds = 0;
+  for (const TrialRecord& t : run.trials) drone_seconds += t.sim_time * n;
+  j["flights_per_second"] = run.wall_seconds > 0 ? trials / run.wall_seconds : 0.0;
+  j["drone_seconds_per_second"] = run.wall_seconds > 0 ? drone_seconds / run.wall_seconds : 0.0;
+  j["drone_radius"] = run.drone_radius;
+  j["safety_distance"] = sd;
+  j["definitions"] = {
+      {"reach_goal", "came within flight.goal_tolerance of the goal"},
+      {"contact", "MuJoCo reported a contact with an obstacle, the ground or another drone"},
+      {"clearance_below_radius", "minimum obstacle clearance (hull sphere to surface) < drone_radius"},
+      {"separation_below_sd", "minimum distance to another drone < planner.safety_distance"},
+      {"pass", "the flight verdict passed (docs/flight.md)"}};
+
+  auto block = [&](auto&& take) {
+    long long reached = 0, contact = 0, close = 0, crowded = 0, pass = 0;
+    std::vector<double> clearance, ground;
+    for (const TrialRecord& t : run.trials) {
+      Outcome o;
+      double c = kNone, gc = kNone;
+      take(t, o, c, gc);
+      reached += o.reached, contact += o.contact, close += o.close, crowded += o.crowded,
+          pass += o.pass;
+      clearance.push_back(c);
+      ground.push_back(gc);
+    }
+    return nlohmann::ordered_json{{"p_reach_goal", proportion(reached, trials)},
+                                  {"p_contact", proportion(contact, trials)},
+                                  {"p_clearance_below_radius", proportion(close, trials)},
+                                  {"p_separation_below_sd", proportion(crowded, trials)},
+                                  {"p_pass", proportion(pass, trials)},
+                                  {"min_clearance", percentiles(clearance)},
+                                  {"min_ground_clearance", percentiles(ground)}};
+  };
+  j["formation"] = block([&](const TrialRecord& t, Outcome& o, double& c, double& gc) {
+    o.reached = o.pass = true;
+    for (const DroneSummary& d : t.drones) {
+      const Outcome od = outcome(d, run.drone_radius, sd);
+      o.reached &= od.reached, o.contact |= od.contact, o.close |= od.close,
+          o.crowded |= od.crowded, o.pass &= od.pass;
+      c = std::min(c, d.min_clearance), gc = std::min(gc, d.min_ground_clearance);
+    }
+    o.pass &= t.error.empty();
+  });
+  j["drones"] = nlohmann::ordered_json::array();
+  for (int i = 0; i < n; ++i) {
+    nlohmann::ordered_json b = block([&](const TrialRecord& t, Outcome& o, double& c, double& gc) {
+      o = outcome(t.drones[i], run.drone_radius, sd);
+      c = t.drones[i].min_clearance, gc = t.drones[i].min_ground_clearance;
+    });
+    b["drone"] = i;
+    j["drones"].push_back(b);
+  }
+  // The worst trial: failed ones first, then by the smallest clearance.
+  const bool obstacles = !scene.obstacles.empty();
+  const TrialRecord* worst = nullptr;
+  for (const TrialRecord& t : run.trials) {
+    if (!worst) {
+      worst = &t;
+      continue;
+    }
+    if (t.pass != worst->pass) {
+      if (!t.pass) worst = &t;
+      continue;
+    }
+    if (trial_clearance(t, obstacles) < trial_clearance(*worst, obstacles)) worst = &t;
+  }
+  if (worst) {
+    int drone = 0;
+    for (int i = 0; i < n; ++i)
+      if ((obstacles ? worst->drones[i].min_clearance : worst->drones[i].min_ground_clearance) <
+          (obstacles ? worst->drones[drone].min_clearance : worst->drones[drone].min_ground_clearance))
+        drone = i;
+    const double c = trial_clearance(*worst, obstacles);
+    j["worst_trial"] = {
+        {"trial", worst->trial},
+        {"seed", std::to_string(worst->seed)},
+        {"ranked_by", obstacles ? "min_clearance" : "min_ground_clearance"},
+        {"clearance", std::isfinite(c) ? nlohmann::ordered_json(c) : nlohmann::ordered_json(nullptr)},
+        {"drone", drone},
+        {"verdict", worst->pass ? "pass" : "fail"},
+        {"reasons", worst->reasons},
+        {"replay", "swarmsim fly " + scene.source + " --paths " + paths_file +
+                       " --disturbance-seed " + std::to_string(worst->seed)}};
+  }
+  nlohmann::ordered_json failed = nlohmann::ordered_json::array();
+  for (const TrialRecord& t : run.trials)
+    if (!t.pass && failed.size() < 50)
+      failed.push_back({{"trial", t.trial}, {"seed", std::to_string(t.seed)}});
+  j["failed_trials"] = failed;
+  return j.dump(2) + "\n";
+}
+
+std::string validation_text(const Scene& scene, const ValidationRun& run) {
+  const long long trials = static_cast<long long>(run.trials.size());
+  long long pass = 0, reached = 0, contact = 0;
+  for (const TrialRecord& t : run.trials) {
+    bool all = true, touched = false;
+    for (const DroneSummary& d : t.drones) all &= d.reached_goal, touched |= any_contact(d);
+    pass += t.pass, reached += all, contact += touched;
+  }
+  auto line = [&](const char* what, long long k) {
+    const Interval ci = wilson_interval(k, trials);
+    return std::string("  ") + what + ": " + std::to_string(k) + " of " + std::to_string(trials) +
+           fmt(" (%.1f %%; 95 %% CI %.1f-%.1f %%)\n", trials > 0 ? 100.0 * k / trials : 0.0,
+               100 * ci.lower, 100 * ci.upper);
+  };
+  std::string o = "  " + std::to_string(trials) + " trial(s) of " + scene.name + " (" +
+                  describe(scene.disturbance) + ")\n";
+  o += line("formation passes the verdict", pass);
+  o += line("every drone reaches its goal", reached);
+  o += line("any contact", contact);
+  return o;
+}
+
+FigureOutcome write_validation_figures(const ValidationRun& run, const ValidationOptions& options,
+                                       const std::string& dir) {
+  ensure_output_dir(dir);
+  const fs::path d(dir);
+  const int n = run.trials.empty() ? 0 : static_cast<int>(run.trials[0].drones.size());
+  // 1 - Data: one block per drone.
+  std::string cdf, env;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> c;
+    for (const TrialRecord& t : run.trials)
+      if (std::isfinite(t.drones[i].min_clearance)) c.push_back(t.drones[i].min_clearance);
+    std::sort(c.begin(), c.end());
+    cdf += "# drone " + std::to_string(i) + ": min clearance (m), fraction of trials <= it\n";
+    for (std::size_t k = 0; k < c.size(); ++k)
+      cdf += fmt("%.6g %.6g\n", c[k], static_cast<double>(k + 1) / c.size());
+    if (c.empty()) cdf += "0 0\n";
+    cdf += "\n\n";
+    env += "# drone " + std::to_string(i) +
+           ": fraction of path length, median, 95th percentile, largest cross-track (m)\n";
+    for (int b = 0; b < options.profile_bins; ++b) {
+      std::vector<double> v;
+      for (const TrialRecord& t : run.trials)
+        if (static_cast<int>(t.drones[i].cross_track_profile.size()) == options.profile_bins)
+          v.push_back(t.drones[i].cross_track_profile[b]);
+      if (v.empty()) continue;
+      env += fmt("%.6g %.6g ", (b + 0.5) / options.profile_bins, quantile(v, 0.5)) +
+             fmt("%.6g %.6g\n", quantile(v, 0.95), *std::max_element(v.begin(), v.end()));
+    }
+    env += "\n\n";
+  }
+  write_file_atomic((d / "clearance_cdf.dat").string(), cdf);
+  write_file_atomic((d / "cross_track_envelope.dat").string(), env);
+  // 2 - The script; drone colours as in the videos (src/common/palette.h).
+  std::string o = "# Generated by swarmsim validate; run `gnuplot validation.gp` in this folder.\n";
+  o += "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { set terminal pngcairo size 1200,700 "
+       "font 'Sans,11' } else { set terminal png size 1200,700 }\n";
+  o += "set grid\nset key outside right\n";
+  o += "array C[8] = ['#ff8c00', '#1acbff', '#ff40cc', '#d4c400', '#4fcf2a', '#b380ff', '#555555', "
+       "'#4073ff']\n";
+  o += "D = " + std::to_string(n) + "\n";
+  const std::string k = std::to_string(run.trials.size());
+  o += "set output 'clearance_cdf.png.part'\n"
+       "set title 'Minimum obstacle clearance per drone over " + k + " trials (CDF)'\n"
+       "set xlabel 'minimum clearance, hull sphere to obstacle surface (m)'\n"
+       "set ylabel 'fraction of trials'\nset yrange [0:1.02]\n"
+       "plot for [d=0:D-1] 'clearance_cdf.dat' index d using 1:2 with steps lw 2 lc rgb C[d%8+1] "
+       "title sprintf('drone %d', d)\n";
+  o += "set output 'cross_track_envelope.png.part'\n"
+       "set title 'Cross-track error along the path over " + k +
+       " trials: median (thick), 95th percentile (thin), largest (dashed)'\n"
+       "set xlabel 'fraction of the planned path length'\nset ylabel 'cross-track error (m)'\n"
+       "set yrange [0:*]\n"
+       "plot for [d=0:D-1] 'cross_track_envelope.dat' index d using 1:2 with lines lw 3 "
+       "lc rgb C[d%8+1] title sprintf('drone %d', d), "
+       "for [d=0:D-1] '' index d using 1:3 with lines lw 1 lc rgb C[d%8+1] notitle, "
+       "for [d=0:D-1] '' index d using 1:4 with lines lw 1 dt 2 lc rgb C[d%8+1] notitle\n";
+  o += "unset output\n";
+  write_file_atomic((d / "validation.gp").string(), o);
+  return run_gnuplot(dir, "validation.gp", {"clearance_cdf", "cross_track_envelope"});
+}
+
+}  // namespace swarmsim
