@@ -122,7 +122,8 @@ void print_reasons_once(const char* what, int n, const FlightSummary& sum) {
 
 void swarm_scaling(benchmark::State& state, bool actuated) {
   const int n = static_cast<int>(state.range(0));
-  const Scene s = swarm_scene(n);
+  Scene s = swarm_scene(n);
+  s.flight.added_mass_moment = true;  // The per-rotor model is MuJoCo's drag, which has it.
   const std::vector<Path> paths = swarm_paths(s);
   FlightOptions options;
   options.actuated = actuated;
@@ -164,7 +165,8 @@ BENCHMARK(BM_SwarmScalingActuated)
 // same drone at the same logged time, over the whole flight (rows logged by one flight only,
 // after the other ended, are not compared), and the largest difference of a drone's arrival.
 void BM_ModelsAgree(benchmark::State& state) {
-  const Scene s = paper();
+  Scene s = paper();
+  s.flight.added_mass_moment = true;  // MuJoCo's drag always applies it.
   const std::vector<Path> paths = arch_paths(s);
   const double dt = s.flight.timestep;
   FlightOptions wrench_options, actuated_options;

@@ -1,12 +1,14 @@
 // The sensor models and state estimator (fly/estimator.h): perfect sensors pass the truth bit for
-// bit (all of them or one at a time); a hovering body's GNSS-only Kalman filter against its
-// covariance solved here from the documented model; the attitude filter's aid-noise response
-// worked out by hand and its gyro-bias estimate; no bias on an accelerating, spinning body;
-// determinism; bad values.
+// bit (all of them or one at a time); the Kalman gains and predicted errors against the
+// documented model solved here step by step, and a hovering body's GNSS-only errors against that
+// covariance; the attitude filter's aid-noise response worked out by hand and its gyro-bias
+// estimate; a perfect IMU's prediction is the physics' Euler step; no bias on an accelerating,
+// spinning body; stable gains for extreme noise; determinism; bad values.
 #include "fly/estimator.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -50,7 +52,8 @@ struct Wobble {
     body.velocity += a * kDt;
     body.position += body.velocity * kDt;
     body.omega = Vector3d(0.4 * std::cos(t), -0.7 * std::sin(1.3 * t), 0.2);
-    body.R = body.R * Eigen::AngleAxisd(body.omega.norm() * kDt, body.omega.normalized()).toRotationMatrix();
+    body.R = body.R * Eigen::AngleAxisd(body.omega.norm() * kDt, body.omega.normalized())
+                          .toRotationMatrix();
   }
 };
 
@@ -118,41 +121,68 @@ TEST(Estimator, GnssIntervalIsRoundedToWholeSteps) {
   EXPECT_EQ(StateEstimator(z, 0.005, 1, b).gnss_interval(), 1);  // faster than the physics
 }
 
-// Hovering, GNSS 0.5 m / 0.1 m/s at 10 Hz, perfect IMU and attitude. The filter's model, solved
-// here from the header's description: per step F1 = [1 dt; 0 1], noise (q0 / dt) G G^T with
-// G = [dt^2; dt] and only the floor q0 = (1e-3)^2 (m/s^2)^2/Hz; 20 steps, then the update with
-// R = diag(0.25, 0.01). The body's real process noise is zero (a = R f - g e_z = 0 exactly), so
-// the error of this filter has covariance P -> F1 P F1^T each step and (I - K) P (I - K)^T +
-// K R K^T at each sample; its mean over a GNSS interval is what the samples below should show.
+// The header's filter model solved by brute force, step by step: per step F1 = [1 dt; 0 1] and
+// noise (q / dt) G G^T with G = [dt^2; dt]; n steps, then the update with R = diag(rp^2, rv^2).
+// The gain from the Riccati recursion with the model's density q_model, cycle after cycle; then
+// the error covariance of that gain when the real density is q_real, P -> F1 P F1^T + noise each
+// step and (I - K) P (I - K)^T + K R K^T at each sample, averaged over the n steps of a cycle.
+struct Solved {
+  Matrix2d gain;
+  double sd_p = 0, sd_v = 0;  // (m, m/s)
+};
+Solved solve_by_hand(double q_model, double q_real, double rp, double rv, int n, double dt) {
+  Matrix2d F1;
+  F1 << 1, dt, 0, 1;
+  const Eigen::Vector2d G(dt * dt, dt);
+  const Matrix2d R = Eigen::Vector2d(rp * rp, rv * rv).asDiagonal(), I = Matrix2d::Identity();
+  const int cycles = std::max(2000, 60000 / n);  // 300 s or more: ~20 time constants here.
+  Matrix2d P = Matrix2d::Zero(), K = Matrix2d::Zero();
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    for (int j = 0; j < n; ++j) P = F1 * P * F1.transpose() + (q_model / dt) * G * G.transpose();
+    K = P * (P + R).inverse();
+    P = (I - K) * P;
+  }
+  Matrix2d E = Matrix2d::Zero(), mean = Matrix2d::Zero();
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    E = (I - K) * E * (I - K).transpose() + K * R * K.transpose();
+    for (int j = 0; j < n; ++j) {
+      if (cycle == cycles - 1) mean += E / n;
+      E = F1 * E * F1.transpose() + (q_real / dt) * G * G.transpose();
+    }
+  }
+  return {K, std::sqrt(mean(0, 0)), std::sqrt(mean(1, 1))};
+}
+
+// The gains and predicted errors against the brute force, with accelerometer noise (the tilt
+// allowance is zero with a perfect aid, so q_real = accel^2, q_model = accel^2 + 1e-6).
+TEST(Estimator, SteadyStateMatchesTheModelSolvedByHand) {
+  for (const auto& [rate, dt] : {std::pair{10.0, 0.005}, std::pair{7.0, 0.01}, {200.0, 0.005}}) {
+    SensorNoise z;
+    z.position = 1.5;
+    z.velocity = 0.1;
+    z.accel = 0.02;
+    z.gnss_rate = rate;
+    const StateEstimator e(z, dt, 0, at_rest());
+    const Solved h = solve_by_hand(4e-4 + 1e-6, 4e-4, 1.5, 0.1, e.gnss_interval(), dt);
+    const SteadyStateError& s = e.steady_state();
+    EXPECT_NEAR((s.gnss_gain - h.gain).norm() / h.gain.norm(), 0, 1e-9) << rate;
+    EXPECT_NEAR(s.position, h.sd_p, 1e-8 * h.sd_p) << rate;
+    EXPECT_NEAR(s.velocity, h.sd_v, 1e-8 * h.sd_v) << rate;
+  }
+}
+
+// Hovering, GNSS 0.5 m / 0.1 m/s at 10 Hz, perfect IMU and attitude: the model's density is the
+// floor q0 = (1e-3)^2 (m/s^2)^2/Hz alone, and the body's real process noise is zero (a = R f -
+// g e_z = 0 exactly). The error's spread over many drones should be what the covariance of this
+// filter, solved by hand, says.
 TEST(Estimator, HoveringGnssFilterMatchesItsCovariance) {
   SensorNoise z;
   z.position = 0.5;
   z.velocity = 0.1;
-  const int n = 20;
-  Matrix2d F1;
-  F1 << 1, kDt, 0, 1;
-  const Eigen::Vector2d G(kDt * kDt, kDt);
-  const double q0 = 1e-6;
-  const Matrix2d R = Eigen::Vector2d(0.25, 0.01).asDiagonal(), I = Matrix2d::Identity();
-  Matrix2d P = Matrix2d::Zero(), K = Matrix2d::Zero();
-  for (int cycle = 0; cycle < 10000; ++cycle) {
-    for (int j = 0; j < n; ++j) P = F1 * P * F1.transpose() + (q0 / kDt) * G * G.transpose();
-    K = P * (P + R).inverse();
-    P = (I - K) * P;
-  }
+  const Solved h = solve_by_hand(1e-6, 0, 0.5, 0.1, 20, kDt);
+  const double sd_p = h.sd_p, sd_v = h.sd_v;
   const StateEstimator probe(z, kDt, 0, at_rest());
-  const Matrix2d& gain = probe.steady_state().gnss_gain;
-  EXPECT_NEAR((gain - K).norm() / K.norm(), 0, 1e-9) << gain << "\n" << K;
-  // This filter's error with no process noise.
-  Matrix2d E = Matrix2d::Zero(), mean = Matrix2d::Zero();
-  for (int cycle = 0; cycle < 10000; ++cycle) {
-    E = (I - K) * E * (I - K).transpose() + K * R * K.transpose();
-    for (int j = 0; j < n; ++j) {
-      if (cycle == 9999) mean += E / n;
-      E = F1 * E * F1.transpose();
-    }
-  }
-  const double sd_p = std::sqrt(mean(0, 0)), sd_v = std::sqrt(mean(1, 1));
+  EXPECT_NEAR((probe.steady_state().gnss_gain - h.gain).norm() / h.gain.norm(), 0, 1e-9);
   EXPECT_NEAR(probe.steady_state().position, sd_p, 1e-6 * sd_p);
   EXPECT_NEAR(probe.steady_state().velocity, sd_v, 1e-6 * sd_v);
   EXPECT_EQ(probe.steady_state().attitude, 0);
@@ -313,6 +343,26 @@ TEST(Estimator, GainsAreFiniteAndStableForExtremeNoise) {
               EXPECT_LT(std::abs(A.trace()), 1 + A.determinant()) << what;
             }
   EXPECT_EQ(filters, 4 * 4 * 2 * 3 * 2 * 2 - 1 * 3 * 2 * 2);
+}
+
+// A perfect IMU and attitude make the prediction the physics' own semi-implicit Euler step, so on
+// an accelerating, turning body with GNSS noise of 1e-6 m and 1e-6 m/s the error stays at that
+// level (a prediction off by a dt^2 / 2 a step would be ~1e-4 m off between samples).
+TEST(Estimator, PerfectImuPredictsTheEulerStepExactly) {
+  SensorNoise z;
+  z.position = 1e-6;
+  z.velocity = 1e-6;
+  Wobble w;
+  StateEstimator e(z, kDt, 2, w.body);
+  double worst_p = 0, worst_v = 0;
+  for (int k = 0; k < 4000; ++k) {
+    w.step();
+    e.update(w.body, w.force, kG);
+    worst_p = std::max(worst_p, e.position_error().norm());
+    worst_v = std::max(worst_v, e.velocity_error().norm());
+  }
+  EXPECT_LT(worst_p, 1e-5);
+  EXPECT_LT(worst_v, 1e-5);
 }
 
 TEST(Estimator, SameSeedSameSequence) {

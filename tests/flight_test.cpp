@@ -132,7 +132,7 @@ Scene two_drones(Vec3 start1, Vec3 goal1, const std::string& extra = "") {
 // MuJoCo's per-rotor model (four site motors a drone, MuJoCo's ellipsoid drag): the same flight
 // to rounding. Two drones, a climbing corner and a reversal, with drag and with wind.
 TEST(FlightTest, WrenchModelFliesAsThePerRotorModel) {
-  const Scene s = two_drones({100, 560, 100}, {100.5, 560, 100}, "[disturbance]\nwind = [3, -2, 0.5]\n");
+  const Scene s = two_drones({100, 560, 100}, {100.5, 560, 100}, "[flight]\nadded_mass_moment = true\n[disturbance]\nwind = [3, -2, 0.5]\n");
   const std::vector<Path> paths = {{s.drones[0].start, {200, 480, 150}, s.drones[0].goal},
                                    {s.drones[1].start, {300, 560, 100}, s.drones[1].goal}};
   FlightOptions actuated;

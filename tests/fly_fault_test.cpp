@@ -17,12 +17,12 @@ namespace {
 namespace fs = std::filesystem;
 
 // One drone, a 500 m leg; `flight_extra` goes into [flight].
-std::string scene(const std::string& flight_extra) {
+std::string scene(const std::string& flight_extra, const std::string& obstacles = "") {
   return R"(name = "fault"
 [space]
 lower = [0, 0, 0]
 upper = [1000, 1000, 1000]
-[[drone]]
+)" + obstacles + R"([[drone]]
 start = [100, 500, 50]
 goal = [600, 500, 50]
 )" + testing::planner_table() + "[flight]\nmax_time = 60\n" + flight_extra;
@@ -43,10 +43,12 @@ TEST(FlyFaultTest, AbsurdGainIsRejectedAsBadInputByDefault) {
 TEST(FlyFaultTest, DivergingFlightStopsWithIncompleteLogAndExitFour) {
   const std::string dir = testing::temp_dir("fault_diverge");
   // Rotor commands are clamped, so no gain alone can make the physics blow up; a 1 s step with
-  // an absurd attitude gain does: the drone tumbles into the ground, whose contact (time
-  // constant 0.02 s) the step cannot resolve, and MuJoCo reports a bad acceleration.
+  // an absurd attitude gain does: the drone tumbles onto an obstacle below its start, whose
+  // contact (time constant 0.02 s) the step cannot resolve, and MuJoCo reports a bad
+  // acceleration. (On the ground alone it would come to rest, be disarmed, and the flight end.)
   testing::write_text(dir + "/s.toml",
-                      scene("attitude_bandwidth = 5000.0\ntimestep = 1.0\ncheck_gains = false\n"));
+                      scene("attitude_bandwidth = 5000.0\ntimestep = 1.0\ncheck_gains = false\n",
+                            "[[obstacle]]\ncenter = [100, 500, 0]\nradius = 45\n"));
   testing::write_text(dir + "/p.json", kPaths);
   fs::create_directories(dir + "/o");
   testing::write_text(dir + "/o/flight.csv", "stale file of an earlier run\n");

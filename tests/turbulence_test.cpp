@@ -502,17 +502,29 @@ TEST(GustTest, EnteredWithinAStepAndFloored) {
   EXPECT_NEAR(v[299].x, 4 * (1 - std::cos(M_PI * 9.95 / 50)), 1e-9);  // t = 3 s, x = 9.95 m
 }
 
-TEST(GustTest, GustsAddUpInAnyOrder) {
+// Gusts are met one at a time, in order of their start: a (entered at 1 s, 2 x 20 m at 8 m/s:
+// until 6 s), then c, due at 1 s too (6 to 11 s), then b, due at 1.5 s (from 11 s). The wind
+// never exceeds the largest amplitude (overlapping gusts added up once reached 15 times it).
+TEST(GustTest, GustsComeOneAtATime) {
   const Gust a{1, 3, 20, {1, 0, 0}}, b{1.5, -2, 40, {0, 0, 1}}, c{1, 3, 20, {1, 0, 0}};
   GustField together({b, a, c}, 1);
-  GustField alone_a({a}, 1), alone_b({b}, 1);
-  for (int k = 0; k < 1000; ++k) {
+  GustField alone_a({a}, 1);
+  double peak_b_time = -1, peak_b = 0, largest = 0;
+  for (int k = 0; k < 3000; ++k) {
     const Vec3 air{8, 0, 0};
-    const Vec3 s = together.step(air, 0.01), ga = alone_a.step(air, 0.01),
-               gb = alone_b.step(air, 0.01);
-    EXPECT_NEAR(s.x, 2 * ga.x + gb.x, 1e-12) << k;
-    EXPECT_NEAR(s.z, ga.z * 2 + gb.z, 1e-12) << k;
+    const double t = (k + 1) * 0.01;
+    const Vec3 s = together.step(air, 0.01), ga = alone_a.step(air, 0.01);
+    largest = std::max(largest, norm(s));
+    if (t < 5.99) {
+      EXPECT_EQ(s.x, ga.x) << t;  // Only a.
+      EXPECT_EQ(s.z, 0) << t;
+    }
+    if (-s.z > peak_b) peak_b = -s.z, peak_b_time = t;
   }
+  EXPECT_LE(largest, 3 + 1e-12);
+  // b entered at 11 s, peaks 40 m = 5 s later, at its full amplitude.
+  EXPECT_NEAR(peak_b_time, 16, 0.02);
+  EXPECT_NEAR(peak_b, 2, 1e-3);
 }
 
 TEST(GustTest, Schedule) {

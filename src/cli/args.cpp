@@ -14,6 +14,7 @@ const char* kCli = "command line";
 Args::Args(int argc, char** argv, int first, const std::vector<OptionSpec>& specs) {
   for (int i = first; i < argc; ++i) {
     std::string a = argv[i];
+    if (a == "-h") a = "--help";  // Every command's short help.
     if (a.size() < 2 || a.rfind("--", 0) != 0) {
       if (!a.empty() && a[0] == '-' && a.size() > 1)
         throw InputError(kCli, a, "unknown option (options are spelled --name)");

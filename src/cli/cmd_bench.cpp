@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -21,6 +24,9 @@
 #include "experiment/protocol.h"
 #include "experiment/summary.h"
 #include "experiment/tables.h"
+#include "experiment/statistics.h"
+#include "experiment/validation.h"
+#include "fly/flight.h"
 #include "plan/algorithm.h"
 #include "plan/paths_io.h"
 
@@ -89,6 +95,75 @@ class ProgressLine {
   double printed_at_ = -1;
 };
 
+// bench --fly: every run's plan flown once, run r under the disturbance seed
+// trial_seed(fly_seed, r - 1) for every algorithm (common random numbers); flown.csv and
+// flown.md with the pass rate and its 95 % Wilson interval per algorithm.
+void fly_bench_plans(const Scene& scene, const ProtocolConfig& config, const ProtocolResult& result,
+                     std::uint64_t fly_seed, const fs::path& dir, const std::string& level) {
+  std::vector<std::vector<Path>> plans;
+  std::vector<std::uint64_t> seeds;
+  for (const RunRecord& r : result.records) {
+    plans.push_back(r.plan.paths());
+    seeds.push_back(trial_seed(fly_seed, r.run - 1));
+  }
+  std::printf("  flying %zu plans under %s turbulence (%s), base seed %llu\n", plans.size(),
+              level.c_str(), describe(scene.disturbance).c_str(),
+              static_cast<unsigned long long>(fly_seed));
+  std::fflush(stdout);
+  ProgressLine line;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<TrialRecord> flown = fly_plans(
+      scene, plans, seeds, config.threads, [&](int done, int total, int) {
+        line(done, total, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      });
+  line.end_line();
+  std::string csv = "algorithm,run,seed,certified,verdict,min_clearance,reasons\n";
+  std::string md = "# Plans flown under " + level + " turbulence\n\nScene " + scene.name +
+                   ", disturbance: " + describe(scene.disturbance) + "; base seed " +
+                   std::to_string(fly_seed) +
+                   ". Each run's plan flown once; run r flies the same disturbance for every "
+                   "algorithm.\n\n| algorithm | plans | certified | flown pass | pass rate (95 % "
+                   "CI) |\n|---|---:|---:|---:|---|\n";
+  std::printf("  algorithm     certified  flown pass  pass rate (95 %% CI)\n");
+  for (std::size_t a = 0; a < config.algorithms.size(); ++a) {
+    int pass = 0, certified = 0, n = 0;
+    for (std::size_t k = 0; k < flown.size(); ++k) {
+      const RunRecord& r = result.records[k];
+      if (r.algorithm != static_cast<int>(a)) continue;
+      const TrialRecord& t = flown[k];
+      bool all_certified = true;
+      for (bool c : r.certified) all_certified &= c;
+      double clearance = std::numeric_limits<double>::infinity();
+      std::string reasons;
+      for (const DroneSummary& d : t.drones) {
+        clearance = std::min(clearance, d.min_clearance);
+        for (const std::string& c : d.failures)
+          if (reasons.find(c) == std::string::npos) reasons += (reasons.empty() ? "" : ";") + c;
+      }
+      if (!t.error.empty()) reasons += (reasons.empty() ? "" : ";") + std::string("stopped");
+      ++n;
+      pass += t.pass;
+      certified += all_certified;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6g", clearance);
+      csv += config.algorithms[a] + "," + std::to_string(r.run) + "," + std::to_string(t.seed) +
+             "," + (all_certified ? "1" : "0") + "," + (t.pass ? "pass" : "fail") + "," +
+             (std::isfinite(clearance) ? buf : "") + "," + reasons + "\n";
+    }
+    const Interval ci = wilson_interval(pass, n);
+    char row[256];
+    std::snprintf(row, sizeof row, "| %s | %d | %d | %d | %.2f (%.2f-%.2f) |\n",
+                  config.algorithms[a].c_str(), n, certified, pass, n ? double(pass) / n : 0.0,
+                  ci.lower, ci.upper);
+    md += row;
+    std::printf("  %-12s  %4d/%-4d  %4d/%-4d   %.2f (%.2f-%.2f)\n", config.algorithms[a].c_str(),
+                certified, n, pass, n, n ? double(pass) / n : 0.0, ci.lower, ci.upper);
+  }
+  write_file_atomic((dir / "flown.csv").string(), csv);
+  write_file_atomic((dir / "flown.md").string(), md);
+  std::printf("  wrote %s/flown.csv, flown.md\n", dir.string().c_str());
+}
+
 }  // namespace
 
 int run_bench(int argc, char** argv) {
@@ -98,6 +173,11 @@ int run_bench(int argc, char** argv) {
       {"--threads", true, "worker threads (default: the number of cores)"},
       {"--out", true, "output directory (default renders/bench-SCENE)"},
       {"--no-figures", false, "skip the gnuplot figures"},
+      {"--fly", true,
+       "none|light|moderate|severe: also fly every run's plan once under this turbulence (and "
+       "the scene's other disturbances) and report the flown pass rate (flown.csv, flown.md)"},
+      {"--fly-seed", true, "base disturbance seed of --fly: run r flies with a seed derived from "
+                           "it and r, the same for every algorithm (default disturbance.seed)"},
       {"--help", false, "this text"}};
   for (auto& s : scene_option_specs()) specs.push_back(s);
   const Args args(argc, argv, 2, specs);
@@ -107,6 +187,13 @@ int run_bench(int argc, char** argv) {
   }
   // 1 - Everything is checked before anything runs or is written.
   const Scene scene = load_scene_with_overrides(args);
+  Scene flown_scene = scene;
+  const bool fly_plans_too = args.has("--fly");
+  if (fly_plans_too) {
+    apply_turbulence_level(args.get("--fly", ""), flown_scene.disturbance);
+    check_airframe_can_fly(flown_scene);
+  }
+  const std::uint64_t fly_seed = args.get_seed("--fly-seed", scene.disturbance.seed);
   ProtocolConfig config;
   std::string default_algos;
   for (const auto& n : algorithm_names()) default_algos += (default_algos.empty() ? "" : ",") + n;
@@ -179,6 +266,7 @@ int run_bench(int argc, char** argv) {
   std::printf("  %lld evaluations, wall time %.2f s on %d threads\n", evaluations, result.seconds,
               config.threads);
   std::printf("  wrote %s/runs.csv, curves.csv, tables.md, paths-run1-*.json\n", out.c_str());
+  if (fly_plans_too) fly_bench_plans(flown_scene, config, result, fly_seed, dir, args.get("--fly", ""));
   if (!args.has("--no-figures")) {
     const FigureOutcome f = write_figures(scene, config, summaries, result, (dir / "figures").string());
     if (f.drawn)

@@ -65,9 +65,10 @@ int run_plan(int argc, char** argv) {
     if (!feas[d].certified) uncertified += "\n    drone " + std::to_string(d + 1) + ": " + feas[d].why;
   }
   const CertificateRules rules = certificate_rules(scene);
-  std::printf("  certified (segments >= %.2f m from obstacles and the ground, inside the space, paths "
-              ">= %.1f m apart): %d of %zu%s\n",
-              rules.obstacle_margin, rules.separation, certified, feas.size(), uncertified.c_str());
+  std::printf("  certified (segments >= %.2f m from obstacles, >= %.2f m above the ground, inside the "
+              "space, paths >= %.1f m apart): %d of %zu%s\n",
+              rules.obstacle_margin, rules.ground_margin, rules.separation, certified, feas.size(),
+              uncertified.c_str());
 
   // 3 - Outputs, each written whole or not at all.
   namespace fs = std::filesystem;

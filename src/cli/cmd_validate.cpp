@@ -51,10 +51,9 @@ int run_validate(int argc, char** argv) {
       {"--threads", true, "worker threads (default: every core); results do not depend on it"},
       {"--turbulence", true, "none|light|moderate|severe: override disturbance.turbulence"},
       {"--out", true, "output directory (default renders/validate-SCENE)"},
-      {"--help", false, "this text"},
-      {"-h", false, "this text"}};
+      {"--help", false, "this text (also -h)"}};
   const Args args(argc, argv, 2, specs);
-  if (args.has("--help") || args.has("-h")) {
+  if (args.has("--help")) {
     std::fputs(usage("swarmsim validate SCENE [options]", specs).c_str(), stdout);
     return 0;
   }

@@ -30,7 +30,7 @@ std::string fmt(const char* format, double a, double b = 0, double c = 0) {
 }
 
 // Numbers for CSV: full precision, empty for "none" (+inf: no obstacle or no other drone).
-std::string num(double v) { return std::isfinite(v) ? fmt("%.10g", v) : std::string(); }
+std::string num(double v) { return std::isfinite(v) ? fmt("%.15g", v) : std::string(); }
 
 bool any_contact(const DroneSummary& d) {
   return d.contacts.drone_obstacle + d.contacts.drone_ground + d.contacts.drone_drone > 0;
@@ -66,45 +66,39 @@ std::uint64_t trial_seed(std::uint64_t base, int trial) {
   return derive_seed(base, static_cast<std::uint64_t>(trial));
 }
 
-ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
-                            const ValidationOptions& options) {
-  if (options.trials < 1) throw InputError("options", "--trials", "must be >= 1");
-  ValidationRun run;
-  run.asked = options.trials;
-  // The model is compiled once and shared read-only; the first flight checks the input (it
-  // throws before any thread starts).
-  const ModelPtr model = compile_flight_model(scene, paths, false);
-  run.drone_radius = model->geom_rbound[mj_name2id(model.get(), mjOBJ_GEOM, "drone0_hull")];
-  check_airframe_can_fly(scene);
-  int threads = options.threads > 0 ? options.threads
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, options.trials);
-  run.threads = threads;
+namespace {
 
-  std::vector<TrialRecord> records(options.trials);
+// Flies jobs 0..count-1 on `threads` workers: job k flies paths_of(k) with seed_of(k) (with the
+// shared `model` when given). Finished jobs in order; the rest (cancelled) are left unfinished.
+std::vector<TrialRecord> run_flights(const Scene& scene, int count,
+                                     const std::function<const std::vector<Path>&(int)>& paths_of,
+                                     const std::function<std::uint64_t(int)>& seed_of,
+                                     const mjModel* model, int threads, int profile_bins,
+                                     const std::function<void(int, int, int)>& on_progress,
+                                     const std::atomic<bool>* cancel) {
+  std::vector<TrialRecord> records(count);
   std::atomic<int> next{0};
   std::mutex progress;
   int done = 0, failed = 0;
   std::exception_ptr first_error;
-  const auto wall_start = std::chrono::steady_clock::now();
   auto worker = [&]() {
     for (;;) {
-      if (options.cancel && options.cancel->load()) return;
+      if (cancel && cancel->load()) return;
       const int k = next.fetch_add(1);
-      if (k >= options.trials) return;
+      if (k >= count) return;
       FlightOptions fo;
-      fo.disturbance_seed = trial_seed(options.seed, k);
+      fo.disturbance_seed = seed_of(k);
       fo.keep_log = false;
       fo.keep_mjcf = false;
-      fo.model = model.get();
-      fo.profile_bins = options.profile_bins;
-      fo.cancel = options.cancel;
+      fo.model = model;
+      fo.profile_bins = profile_bins;
+      fo.cancel = cancel;
       TrialRecord& t = records[k];
       t.trial = k;
       t.seed = *fo.disturbance_seed;
       try {
-        FlightResult r = fly(scene, paths, fo);
-        if (options.cancel && options.cancel->load()) return;  // Stopped part-way: not kept.
+        FlightResult r = fly(scene, paths_of(k), fo);
+        if (cancel && cancel->load()) return;  // Stopped part-way: not kept.
         t.finished = true;
         t.pass = r.summary.pass;
         t.error = r.error;
@@ -120,7 +114,7 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
       std::lock_guard<std::mutex> lock(progress);
       ++done;
       failed += t.pass ? 0 : 1;
-      if (options.on_progress) options.on_progress(done, options.trials, failed);
+      if (on_progress) on_progress(done, count, failed);
     }
   };
   std::vector<std::thread> pool;
@@ -128,12 +122,52 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
   worker();
   for (auto& th : pool) th.join();
   if (first_error) std::rethrow_exception(first_error);
+  return records;
+}
+
+int worker_count(int asked, int jobs) {
+  const int threads =
+      asked > 0 ? asked : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(threads, jobs));
+}
+
+}  // namespace
+
+ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
+                            const ValidationOptions& options) {
+  if (options.trials < 1) throw InputError("options", "--trials", "must be >= 1");
+  ValidationRun run;
+  run.asked = options.trials;
+  // The model is compiled once and shared read-only; the input is checked before any thread
+  // starts.
+  const ModelPtr model = compile_flight_model(scene, paths, false);
+  run.drone_radius = model->geom_rbound[mj_name2id(model.get(), mjOBJ_GEOM, "drone0_hull")];
+  check_airframe_can_fly(scene);
+  run.threads = worker_count(options.threads, options.trials);
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::vector<TrialRecord> records = run_flights(
+      scene, options.trials, [&](int) -> const std::vector<Path>& { return paths; },
+      [&](int k) { return trial_seed(options.seed, k); }, model.get(), run.threads,
+      options.profile_bins, options.on_progress, options.cancel);
   run.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (TrialRecord& t : records)
     if (t.finished) run.trials.push_back(std::move(t));
   run.cancelled = static_cast<int>(run.trials.size()) < options.trials;
   return run;
+}
+
+std::vector<TrialRecord> fly_plans(const Scene& scene, const std::vector<std::vector<Path>>& plans,
+                                   const std::vector<std::uint64_t>& seeds, int threads,
+                                   const std::function<void(int, int, int)>& on_progress,
+                                   const std::atomic<bool>* cancel) {
+  if (plans.size() != seeds.size()) throw std::logic_error("fly_plans: one seed per plan");
+  check_airframe_can_fly(scene);
+  const int count = static_cast<int>(plans.size());
+  return run_flights(
+      scene, count, [&](int k) -> const std::vector<Path>& { return plans[k]; },
+      [&](int k) { return seeds[k]; }, nullptr, worker_count(threads, count), 0, on_progress,
+      cancel);
 }
 
 std::string trials_csv(const ValidationRun& run) {

@@ -25,7 +25,8 @@ constexpr double kMeasurementFloor = 1e-6;
 }
 
 void check_noise(const char* field, double value) {
-  if (!(value >= 0) || !std::isfinite(value)) bad(std::string("SensorNoise.") + field, "finite and >= 0", value);
+  if (!(value >= 0) || !std::isfinite(value))
+    bad(std::string("SensorNoise.") + field, "finite and >= 0", value);
 }
 
 // Three standard normals, drawn in order (a constructor's arguments would be evaluated in an
@@ -119,11 +120,11 @@ Matrix2d interval_mean(const Matrix2d& P, double q, double h, double n) {
 
 // The steady-state prediction covariance X of the Kalman filter x+ = F x + w (cov Q), measured
 // whole (H = I) with noise cov R: X = F X (I + R^-1 X)^-1 F^T + Q, by the structure-preserving
-// doubling algorithm (Chu, Fan, Lin, "A structure-preserving doubling algorithm for
-// continuous-time algebraic Riccati equations", Linear Algebra Appl. 396, 2005, in its discrete
-// form): A0 = F^T, G0 = R^-1, H0 = Q; W = I + G H; A <- A W^-1 A, G <- G + A W^-1 G A^T,
-// H <- H + A^T H W^-1 A; H converges quadratically to X (a slow filter, whose plain Riccati
-// iteration would take 1e5 steps, needs ~20). Then a few plain iterations polish rounding.
+// doubling algorithm for the discrete Riccati equation (E. K.-W. Chu, H.-Y. Fan, W.-W. Lin et
+// al., 2004-2005): A0 = F^T, G0 = R^-1, H0 = Q; W = I + G H; A <- A W^-1 A,
+// G <- G + A W^-1 G A^T, H <- H + A^T H W^-1 A (all from the previous values); H converges
+// quadratically to X (a slow filter, whose plain Riccati iteration would take 1e5 steps, needs
+// ~20). Then a few plain iterations polish rounding.
 Matrix2d prediction_riccati(const Matrix2d& F, const Matrix2d& Q, const Matrix2d& R) {
   const Matrix2d I = Matrix2d::Identity();
   Matrix2d A = F.transpose(), G = R.inverse(), H = Q;
@@ -164,7 +165,8 @@ Gains compute_gains(const SensorNoise& z, double h, int interval, bool gyro, boo
     A << lam, -lam * h, ki * h, 1 - ki * h * h;
     Eigen::Matrix<double, 2, 3> B;  // Columns: n_g, n_bg, n_att.
     B << lam * h, lam * h, kp * h, ki * h * h, ki * h * h - 1, -ki * h;
-    const Vector3d var(gyro ? z.rate * z.rate / h : 0, gyro ? z.rate_bias_walk * z.rate_bias_walk * h : 0,
+    const Vector3d var(gyro ? z.rate * z.rate / h : 0,
+                       gyro ? z.rate_bias_walk * z.rate_bias_walk * h : 0,
                        aid ? z.attitude * z.attitude : 0);
     const Matrix2d P = lyapunov(A, B * var.asDiagonal() * B.transpose());
     s.attitude = aid ? std::sqrt(P(0, 0)) : 0;  // A perfect aid: the estimate is the truth.
@@ -181,7 +183,8 @@ Gains compute_gains(const SensorNoise& z, double h, int interval, bool gyro, boo
     Matrix2d F;
     F << 1, n * h, 0, 1;
     const Matrix2d Q = interval_noise(q_model, h, n);
-    const double rp = std::max(z.position, kMeasurementFloor), rv = std::max(z.velocity, kMeasurementFloor);
+    const double rp = std::max(z.position, kMeasurementFloor);
+    const double rv = std::max(z.velocity, kMeasurementFloor);
     const Matrix2d R = Eigen::Vector2d(rp * rp, rv * rv).asDiagonal();
     const Matrix2d I = Matrix2d::Identity();
     const Matrix2d Pm = prediction_riccati(F, Q, R);  // Just before an update.
@@ -191,9 +194,11 @@ Gains compute_gains(const SensorNoise& z, double h, int interval, bool gyro, boo
     s.model_covariance = P;
     // The error of this filter for the stated noise (no floor): right after an update, then
     // averaged over the interval.
-    const Matrix2d Ra = Eigen::Vector2d(z.position * z.position, z.velocity * z.velocity).asDiagonal();
+    const Matrix2d Ra =
+        Eigen::Vector2d(z.position * z.position, z.velocity * z.velocity).asDiagonal();
     const Matrix2d Qa = interval_noise(q_real, h, n);
-    const Matrix2d Pa = lyapunov((I - K) * F, (I - K) * Qa * (I - K).transpose() + K * Ra * K.transpose());
+    const Matrix2d Pa =
+        lyapunov((I - K) * F, (I - K) * Qa * (I - K).transpose() + K * Ra * K.transpose());
     const Matrix2d mean = interval_mean(Pa, q_real, h, n);
     s.position = position_exact ? 0 : std::sqrt(std::max(0.0, mean(0, 0)));
     s.velocity = velocity_exact ? 0 : std::sqrt(std::max(0.0, mean(1, 1)));
@@ -284,8 +289,8 @@ StateEstimator::StateEstimator(const SensorNoise& noise, double dt, std::uint64_
   v_hat_ = initial.velocity;
 }
 
-const BodyState& StateEstimator::update(const BodyState& truth, const Vector3d& specific_force_world,
-                                        double gravity) {
+const BodyState& StateEstimator::update(const BodyState& truth,
+                                        const Vector3d& specific_force_world, double gravity) {
   ++steps_;
   truth_ = truth;
   // 1 - Attitude and rate.
@@ -295,7 +300,8 @@ const BodyState& StateEstimator::update(const BodyState& truth, const Vector3d& 
   } else {
     Vector3d w_m = truth.omega;  // The gyro (rad/s, body).
     if (gyro_) {
-      if (noise_.rate_bias_walk > 0) rate_bias_ += (noise_.rate_bias_walk * sqrt_dt_) * normal3(rng_);
+      if (noise_.rate_bias_walk > 0)
+        rate_bias_ += (noise_.rate_bias_walk * sqrt_dt_) * normal3(rng_);
       w_m += rate_bias_;
       if (rate_std_ > 0) w_m += rate_std_ * normal3(rng_);
     }
@@ -303,9 +309,10 @@ const BodyState& StateEstimator::update(const BodyState& truth, const Vector3d& 
     // R~ = R^T_hat R_m, R_m = R exp([n_att]x); th = vex of its skew part.
     Matrix3d M = q_hat_.toRotationMatrix().transpose() * truth.R;
     if (aid_) M = M * exp_so3(noise_.attitude * normal3(rng_));
-    const Vector3d th(0.5 * (M(2, 1) - M(1, 2)), 0.5 * (M(0, 2) - M(2, 0)), 0.5 * (M(1, 0) - M(0, 1)));
-    // exp of the small correction k_P th dt (< 1e-2 rad a step for dt <= 10 ms): first order,
-    // then normalised.
+    const Vector3d th(0.5 * (M(2, 1) - M(1, 2)), 0.5 * (M(0, 2) - M(2, 0)),
+                      0.5 * (M(1, 0) - M(0, 1)));
+    // exp of the small correction k_P th dt (|th| <= 1, so <= 0.015 rad for dt <= 10 ms): first
+    // order, then normalised (the angle is off by a third of its cube, < 1.2e-6 rad).
     const Vector3d c = (0.5 * kAttitudeGain * dt_) * th;
     q_hat_ = q_hat_ * Quaterniond(1, c.x(), c.y(), c.z());
     q_hat_.normalize();

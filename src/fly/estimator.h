@@ -39,9 +39,9 @@
 //    with the measured acceleration a = R^ f_m - g e_z as MuJoCo's (semi-implicit) Euler step
 //    moves the body:  v <- v + a dt,  p <- p + v dt,  i.e. x <- F x + G a, F = [1 dt; 0 1],
 //    G = [dt^2; dt]; corrected at each GNSS sample by x <- x + K ([z_p; z_v] - x). K is the
-//    steady-state gain, computed once: the discrete Riccati equation iterated to convergence over
-//    one GNSS interval (N predictions, then the update with H = I, R = diag(position^2,
-//    velocity^2)). Process noise per step: (q / dt) G G^T with the density
+//    steady-state gain, computed once from the discrete Riccati equation of one GNSS interval
+//    (N predictions, then the update with H = I, R = diag(position^2, velocity^2)), solved to
+//    rounding by doubling. Process noise per step: (q / dt) G G^T with the density
 //      q = accel^2 + 2 (g0 s_th)^2 / k_P + q_0   ((m/s^2)^2 / Hz)
 //    - accel^2: the accelerometer;
 //    - 2 (g0 s_th)^2 / k_P: the allowance for attitude error, g0 = 9.80665 m/s^2 times the
@@ -108,8 +108,10 @@ SensorNoise typical_sensors();
 // walk 3e-4 rad/s/sqrt(s), turn-on bias 0.01 rad/s; aid 0.02 rad.
 SensorNoise consumer_grade_sensors();
 
-// What the estimator expects of itself in steady state, from the linearised models above with
-// the stated noise (standard deviations, each axis; 0 for a quantity passed through).
+// What the estimator expects of itself in steady state: the error of its fixed gains for the
+// stated noise (standard deviations, each axis; 0 for a quantity passed through), from the
+// linearised models above, the floor q_0 left out and the tilt allowance kept (an approximation:
+// tilt error is not white; with the typical set simulation agrees within ~10 %).
 struct SteadyStateError {
   double position = 0;   // Averaged over the GNSS interval, the GNSS bias b_p left out (m).
   double velocity = 0;   // Averaged over the GNSS interval (m/s).

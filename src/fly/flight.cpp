@@ -96,7 +96,10 @@ EllipsoidFluid template_drag(const FlightSettings& fs, Vec3 mean_wind) {
         "models/quadrotor.xml: 'drone_drag' must sit at the body origin, the centre of mass, "
         "with the body's axes");
   const double wind[3] = {mean_wind.x, mean_wind.y, mean_wind.z};
-  return read_ellipsoid_fluid(t, g, fs.drag ? kAirDensity : 0, fs.drag ? kAirViscosity : 0, wind);
+  EllipsoidFluid f =
+      read_ellipsoid_fluid(t, g, fs.drag ? kAirDensity : 0, fs.drag ? kAirViscosity : 0, wind);
+  f.added_mass_moment = fs.added_mass_moment;
+  return f;
 }
 
 std::string fmt(const char* format, double a, double b = 0, double c = 0) {
@@ -179,6 +182,10 @@ class Flight {
       throw InputError(scene_.source, "disturbance",
                        "the per-rotor (actuated) model flies the mean wind only: turbulence, "
                        "gusts, motor lag, scatter, sensor noise and ISA air need the wrench model");
+    if (options_.actuated && fs_.drag && !fs_.added_mass_moment)
+      throw InputError(scene_.source, "flight.added_mass_moment",
+                       "must be true for the per-rotor (actuated) model: MuJoCo's own drag always "
+                       "applies the added-mass moment");
     if (ds.isa_density) check_thrust_at_altitude();
   }
 
@@ -246,6 +253,7 @@ class Flight {
     }
     tracker_states_.resize(n_);
     pace_.assign(n_, 1.0);
+    down_since_.assign(n_, -1.0);
     for (std::size_t k = 0; k < scene_.obstacles.size(); ++k)
       roles_[mj_name2id(m, mjOBJ_GEOM, ("obstacle" + std::to_string(k)).c_str())] = {
           GeomRole::kObstacle, static_cast<int>(k)};
@@ -354,7 +362,10 @@ class Flight {
       ReferenceState governed = ref;
       governed.velocity = k * ref.velocity;
       governed.acceleration = (k * k) * ref.acceleration;
-      const Eigen::Vector4d u = track(body, gravity_, a, gains_[i], governed, dt_, tracker_states_[i]);
+      // A drone that lies on the ground is disarmed, as autopilots do on a crash: rotors off.
+      const Eigen::Vector4d u = down(i) ? Eigen::Vector4d::Zero()
+                                        : track(body, gravity_, a, gains_[i], governed, dt_,
+                                                tracker_states_[i]);
       if (options_.actuated) {
         for (int r = 0; r < 4; ++r) d_->ctrl[a.actuator[r]] = u[r];
         continue;
@@ -438,7 +449,10 @@ class Flight {
         }
         const double to_goal = distance(p, scene_.drones[i].goal);
         ty.closest_goal = std::min(ty.closest_goal, to_goal);
-        if (!s.reached_goal && to_goal <= fs_.goal_tolerance) {
+        // Arrival counts once the reference has come to the goal (a path that loops back near
+        // its start is not "arrived" at t = 0); the verdict also asks the drone to be there at
+        // the end (conclude()).
+        if (!s.reached_goal && to_goal <= fs_.goal_tolerance && ref.done) {
           s.reached_goal = true;
           s.arrival_time = t;
         }
@@ -539,13 +553,36 @@ class Flight {
     return true;
   }
 
-  // Done when every drone's reference has stopped and the drone rests within tolerance.
-  bool settled() const {
-    for (int i = 0; i < n_; ++i)
-      if (!(references_[i].state().done &&
-            distance(pos_[i], scene_.drones[i].goal) <= fs_.goal_tolerance &&
-            norm(vec(d_->qvel + airframes_[i].qvel)) < 0.5))
-        return false;
+  // A drone lies on the ground: touching it and slower than 0.5 m/s for kDownSeconds on end. It
+  // has failed (ground contact) and will not fly again.
+  static constexpr double kDownSeconds = 5;
+  void update_down() {
+    for (int i = 0; i < n_; ++i) {
+      bool grounded = false;
+      for (const auto& pair : touching_) {
+        const GeomRole a = roles_[pair.first], b = roles_[pair.second];
+        grounded |= (a.kind == GeomRole::kDrone && a.index == i && b.kind == GeomRole::kGround) ||
+                    (b.kind == GeomRole::kDrone && b.index == i && a.kind == GeomRole::kGround);
+      }
+      const bool still = norm(vec(d_->qvel + airframes_[i].qvel)) < 0.5;
+      if (!(grounded && still)) down_since_[i] = -1;
+      else if (down_since_[i] < 0) down_since_[i] = d_->time;
+    }
+  }
+  bool down(int i) const { return down_since_[i] >= 0 && d_->time - down_since_[i] >= kDownSeconds; }
+
+  // Done when every drone's reference has stopped and the drone rests within tolerance, or lies
+  // on the ground (then nothing can change any more).
+  bool settled() {
+    bool all_home = true;
+    for (int i = 0; i < n_; ++i) {
+      const bool home = references_[i].state().done &&
+                        distance(pos_[i], scene_.drones[i].goal) <= fs_.goal_tolerance &&
+                        norm(vec(d_->qvel + airframes_[i].qvel)) < 0.5;
+      all_home &= home;
+      if (!home && !down(i)) return false;
+    }
+    result_.summary.ended = all_home ? "settled" : "every drone not at its goal lies on the ground";
     return true;
   }
 
@@ -572,6 +609,7 @@ class Flight {
       if (!check_state(step * dt_)) break;
       for (int i = 0; i < n_; ++i) references_[i].advance(pace_[i] * dt_);
       record_contacts();
+      update_down();
       logged_last = step % log_every_ == 0;
       measure(true, logged_last);
       if (frames && d_->time >= next_frame - 1e-9) {
@@ -583,6 +621,8 @@ class Flight {
     const auto wall_end = std::chrono::steady_clock::now();
     if (!logged_last && result_.error.empty()) measure(false, true);  // The final state is a row.
     stopped_ = !result_.error.empty();
+    if (stopped_) result_.summary.ended = "stopped (error)";
+    else if (result_.summary.ended.empty()) result_.summary.ended = "time limit";
     if (frames && !stopped_) options_.on_frame(model_, d_, d_->time);
     steps_ = step;
     wall_seconds_ = std::chrono::duration<double>(wall_end - wall_start).count();
@@ -601,6 +641,9 @@ class Flight {
       s.rms_tracking = std::sqrt(ty.sum_tracking2 / std::max(1LL, ty.samples));
       s.rms_cross_track = std::sqrt(ty.sum_cross2 / std::max(1LL, ty.samples));
       s.closest_goal_distance = ty.closest_goal;
+      s.final_goal_distance = distance(pos_[i], scene_.drones[i].goal);
+      // Arrived, then left (blown or fallen away): not at the goal at the end.
+      if (s.reached_goal && s.final_goal_distance > fs_.goal_tolerance) s.reached_goal = false;
       verdict_reasons(i, s, sum.reasons);
     }
     if (!result_.error.empty()) sum.reasons.insert(sum.reasons.begin(), result_.error);
@@ -645,9 +688,11 @@ class Flight {
                     fmt(" came %.2f m apart (< %.2f m, two drone radii) at t = %.2f s",
                         s.min_separation, 2 * drone_radius_, s.min_separation_time));
     if (!s.reached_goal)
-      code("not_arrived"), why.push_back(who + fmt(" did not reach its goal by t = %.1f s (closest %.2f m, tolerance ",
-                              result_.summary.sim_time, s.closest_goal_distance) +
-                    fmt("%.2f m)", fs_.goal_tolerance));
+      code("not_arrived"),
+          why.push_back(who + fmt(" is not at its goal at the end, t = %.1f s (%.2f m from it, ",
+                                  result_.summary.sim_time, s.final_goal_distance) +
+                        fmt("closest %.2f m, tolerance %.2f m)", s.closest_goal_distance,
+                            fs_.goal_tolerance));
   }
 
   const Scene& scene_;
@@ -668,6 +713,7 @@ class Flight {
   std::vector<Reference> references_;
   std::vector<TrackerState> tracker_states_;
   std::vector<double> pace_;  // Reference time per simulated time, in [0, 1].
+  std::vector<double> down_since_;  // When a drone began to lie still on the ground (s), or -1.
   std::vector<GeomRole> roles_;
   double drone_radius_ = 0;
 

@@ -50,6 +50,7 @@ std::string summary_json(const FlightSummary& s) {
   j["complete"] = s.error.empty();  // false: the flight stopped early (see "error").
   j["reasons"] = s.reasons;
   j["error"] = s.error.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.error);
+  j["ended"] = s.ended;
   j["sim_time"] = us(s.sim_time);
   j["wall_seconds"] = s.wall_seconds;
   j["real_time_factor"] = s.wall_seconds > 0 ? s.sim_time / s.wall_seconds : 0.0;
@@ -71,6 +72,7 @@ std::string summary_json(const FlightSummary& s) {
                       {"rules",
                        {{"drone_radius", c.drone_radius},
                         {"corridor", c.corridor},
+                        {"clearance_margin", c.clearance_margin},
                         {"obstacle_margin", c.obstacle_margin},
                         {"ground_margin", c.ground_margin},
                         {"separation", c.separation},
@@ -87,6 +89,7 @@ std::string summary_json(const FlightSummary& s) {
     dj["reached_goal"] = d.reached_goal;
     dj["arrival_time"] = d.reached_goal ? nlohmann::ordered_json(us(d.arrival_time)) : nullptr;
     dj["closest_goal_distance"] = d.closest_goal_distance;
+    dj["final_goal_distance"] = d.final_goal_distance;
     dj["flown_length"] = d.flown_length;
     dj["planned_length"] = d.planned_length;
     dj["tracking_error"] = {{"max", d.max_tracking}, {"rms", d.rms_tracking}};

@@ -46,9 +46,11 @@ struct ContactEvent {
 };
 
 struct DroneSummary {
-  bool reached_goal = false;   // Came within goal_tolerance of the goal.
+  bool reached_goal = false;   // Within goal_tolerance of the goal once its reference had come
+                               // there, and still at the end of the flight.
   double arrival_time = -1;    // First time within goal_tolerance (s), -1 if never.
   double closest_goal_distance = 0;  // Closest approach to the goal (m).
+  double final_goal_distance = 0;    // Distance to the goal at the end of the flight (m).
   double flown_length = 0;     // Length of the flown trajectory (m).
   double planned_length = 0;   // Length of the planned polyline (m).
   double max_tracking = 0, rms_tracking = 0;        // Tracking error (m).
@@ -113,6 +115,9 @@ struct FlightSummary {
   bool pass = false;
   std::vector<std::string> reasons;  // Why it failed (empty when pass).
   std::string error;                 // Non-empty when the flight stopped early.
+  // Why the flight ended: "settled" (every drone at rest at its goal), "every drone not at its
+  // goal lies on the ground", "time limit", or "stopped (error)".
+  std::string ended;
 };
 
 // flight.csv text: a header and one line per row.

@@ -146,7 +146,7 @@ void ellipsoid_fluid_wrench(const EllipsoidFluid& f, const double R[9], const do
   cross(p, vl, pxv);
   cross(L, wl, Lxw);
   for (int i = 0; i < 3; ++i) {
-    tl[i] = pxv[i] + Lxw[i];
+    tl[i] = (f.added_mass_moment ? pxv[i] : 0.0) + Lxw[i];
     fl[i] = pxw[i];
   }
 

@@ -35,6 +35,9 @@ struct EllipsoidFluid {
   double density = 0;                     // kg/m^3
   double viscosity = 0;                   // Pa s
   double wind[3] = {0, 0, 0};             // world frame, m/s
+  // The added-mass ("Munk") moment (rho m_a v) x v of the torque: MuJoCo always applies it;
+  // swarmsim's flights leave it out by default ([flight] added_mass_moment, docs/disturbance.md).
+  bool added_mass_moment = true;
 
   // Derived: products formed exactly as MuJoCo forms them per call (same rounding).
   struct Derived {

@@ -255,23 +255,26 @@ Vec3 GustField::step(const Vec3& air_velocity, double dt) {
   const double speed = std::max(norm(air_velocity), min_airspeed_);
   const double t0 = time_, t1 = time_ + dt;
   const double s0 = odometer_, s1 = odometer_ + speed * dt;
-  // Gusts starting in (t0, t1] are entered at their start; one starting before the first step
-  // (start < 0) as if flown into at this speed, so that x = V (t - start) still holds.
-  for (; next_ < gusts_.size() && gusts_[next_].start_time <= t1; ++next_)
-    entry_[next_] = s0 + speed * (gusts_[next_].start_time - t0);
+  // One gust at a time (the standard's discrete gust is a single event; overlapping ones would
+  // add up far beyond the amplitude asked): a gust is entered at its start time, or, when the
+  // drone is still inside an earlier one then, as soon as it has left that one. A gust starting
+  // in (t0, t1] is entered at its start; one starting before the first step (start < 0) as if
+  // flown into at this speed, so that x = V (t - start) still holds.
   time_ = t1;
   odometer_ = s1;
-
+  auto passed = [&]() { return first_ < next_ && s1 - entry_[first_] > 2 * gusts_[first_].length; };
+  if (passed()) ++first_;
+  if (first_ == next_ && next_ < gusts_.size() && gusts_[next_].start_time <= t1) {
+    const double start = gusts_[next_].start_time;
+    entry_[next_] = start > t0 ? s0 + speed * (start - t0) : (start < 0 && t0 == 0 ? s0 + speed * start : s0);
+    ++next_;
+  }
   Vec3 sum;
-  for (std::size_t i = first_; i < next_; ++i) {
-    const Gust& g = gusts_[i];
-    const double x = s1 - entry_[i];
-    if (x > 2 * g.length) {  // behind the drone
-      if (i == first_) ++first_;
-      continue;
-    }
-    if (x < 0) continue;
-    sum = sum + (0.5 * g.amplitude * (1 - std::cos(M_PI * x / g.length))) * g.direction;
+  if (first_ < next_) {
+    const Gust& g = gusts_[first_];
+    const double x = s1 - entry_[first_];
+    if (x >= 0 && x <= 2 * g.length)
+      sum = (0.5 * g.amplitude * (1 - std::cos(M_PI * x / g.length))) * g.direction;
   }
   return sum;
 }

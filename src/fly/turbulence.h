@@ -134,7 +134,8 @@ struct Gust {
 // the drone's airspeed floored by min_airspeed (so x = V (t - start) at constant speed).
 class GustField {
  public:
-  // gusts: any number, in any order (sorted here by start time); they add up. min_airspeed (m/s,
+  // gusts: any number, in any order (sorted here by start time), met one at a time: one due while
+  // the drone is inside another is met as it leaves that one. min_airspeed (m/s,
   // > 0). Throws std::invalid_argument for a non-finite start or amplitude, a non-positive or
   // non-finite length, a zero or non-finite direction, or a bad floor.
   explicit GustField(std::vector<Gust> gusts, double min_airspeed);

@@ -30,7 +30,7 @@ PathCost::PathCost(const Scene& scene, int drone, const std::vector<Path>& prior
   // Segment variant data.
   obstacles_ = scene.obstacles;
   alpha_ = alpha;
-  drone_radius_ = scene.planner.drone_radius;
+  drone_radius_ = scene.planner.drone_radius + scene.planner.clearance_margin;
   safety_distance_ = scene.planner.safety_distance;
   for (const Path& p : prior)
     for (std::size_t j = 0; j + 1 < p.size(); ++j)

@@ -10,8 +10,8 @@
 // Segment-aware variant (planner.cost = "segment", docs/feasibility.md): the same F_pl, and
 //   F_oc = sum_{segments s} sum_k exp(-alpha dist(c_k, s) / (R_k + r))
 //   F_mc = sum_{segments s} sum_{other paths' segments s'} exp(-alpha dist(s, s') / sd)
-// with r the drone's radius (planner.drone_radius): a path pays for the closest approach of every
-// segment, not only of its waypoints.
+// with r the drone's radius (planner.drone_radius) plus planner.clearance_margin: a path pays for
+// the closest approach of every segment, not only of its waypoints.
 #pragma once
 
 #include <vector>
@@ -71,7 +71,7 @@ class PathCost {
   double fixed_oc_, fixed_mc_;  // Terms of this path's start and goal (constant).
   // Segment variant: obstacles (centre, alpha / (R + r)) and the other paths' segments.
   std::vector<Obstacle> obstacles_;
-  double alpha_, drone_radius_, safety_distance_;
+  double alpha_, drone_radius_, safety_distance_;  // drone_radius_: radius + clearance margin.
   struct Segment {
     Vec3 a, b, mid;
     double half;  // Half length (m).

@@ -44,6 +44,8 @@ CertificateRules certificate_rules(const Scene& scene) {
   r.drone_radius = std::max(scene.planner.drone_radius, kDroneHullRadius);
   r.corridor = scene.flight.corridor;
   r.obstacle_margin = r.ground_margin = r.corridor + r.drone_radius;
+  r.clearance_margin = scene.planner.clearance_margin;
+  r.obstacle_margin += r.clearance_margin;
   r.separation = std::max(scene.planner.safety_distance, 2 * (r.corridor + r.drone_radius));
   return r;
 }

@@ -27,8 +27,9 @@ constexpr double kDroneHullRadius = 0.4130375285612677;
 struct CertificateRules {
   double drone_radius = 0;     // max(planner.drone_radius, kDroneHullRadius) (m).
   double corridor = 0;         // flight.corridor (m).
+  double clearance_margin = 0; // planner.clearance_margin (m).
   double obstacle_margin = 0;  // Every segment at least this from every obstacle surface (m):
-                               // corridor + drone radius.
+                               // corridor + drone radius + clearance margin.
   double ground_margin = 0;    // Every segment at least this above the ground z = lower.z (m):
                                // corridor + drone radius.
   double separation = 0;       // Segments of two paths at least this apart (m):

@@ -47,6 +47,9 @@ struct PlannerSettings {
   std::uint64_t seed = 1;         // Default seed of a run (the CLI's --seed overrides it).
   double drone_radius = 0.5;      // Drone radius used as margin by the segment cost and the
                                   // feasibility check (m), >= 0.
+  double clearance_margin = 0;    // Obstacle clearance asked beyond the corridor and the drone
+                                  // radius (m), >= 0: the certificate's obstacle margin grows by
+                                  // it, and the segment cost sees each obstacle this much larger.
 
   // PSO (Table 3): inertia from w_start to w_end linearly, acceleration c1, c2.
   double pso_w_start = 0.8, pso_w_end = 0.4, pso_c1 = 1.47, pso_c2 = 1.47;
@@ -70,6 +73,10 @@ struct FlightSettings {
   double cruise_speed = 15.0;    // Reference speed along the planned polyline (m/s).
   double goal_tolerance = 5.0;   // A drone has arrived when within this of its goal (m).
   bool drag = true;              // MuJoCo air density/viscosity on.
+  // Apply the ellipsoid model's added-mass ("Munk") moment (rho m_a v) x v, as MuJoCo does. Off
+  // by default: for a bluff quadrotor frame in separated flow it is a potential-flow artefact
+  // that overpowers the rotors at low collective (docs/disturbance.md measures it).
+  bool added_mass_moment = false;
   double timestep = 0.005;       // Physics step and tracker update interval (s), in [1, 10] ms.
   double max_accel = 4.0;        // Reference acceleration bound, along and across (m/s^2).
   double position_bandwidth = 2.0;   // Position loop: its three poles at -this (rad/s).

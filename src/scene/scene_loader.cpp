@@ -195,6 +195,7 @@ void read_planner(TableReader& r, PlannerSettings& p) {
   p.seed = static_cast<std::uint64_t>(seed);
 
   p.drone_radius = r.number_or("drone_radius", p.drone_radius);
+  p.clearance_margin = r.number_or("clearance_margin", p.clearance_margin);
   const std::string boundary = r.string_or("boundary", "clamp");
   if (boundary == "clamp") p.boundary = BoundaryHandling::kClamp;
   else if (boundary == "reflect") p.boundary = BoundaryHandling::kReflect;
@@ -230,6 +231,7 @@ void read_flight(TableReader& r, FlightSettings& f) {
   f.cruise_speed = r.number_or("cruise_speed", f.cruise_speed);
   f.goal_tolerance = r.number_or("goal_tolerance", f.goal_tolerance);
   f.drag = r.boolean_or("drag", f.drag);
+  f.added_mass_moment = r.boolean_or("added_mass_moment", f.added_mass_moment);
   f.timestep = r.number_or("timestep", f.timestep);
   f.max_accel = r.number_or("max_accel", f.max_accel);
   f.position_bandwidth = r.number_or("position_bandwidth", f.position_bandwidth);
@@ -274,7 +276,7 @@ void read_sensor_noise(TableReader& r, SensorNoiseSettings& s) {
 void read_gust(TableReader& r, GustSettings& g) {
   g.amplitude = nonnegative_or(r, "amplitude", g.amplitude, 30, "m/s");
   g.length = r.number_or("length", g.length);
-  if (!(g.length > 0 && g.length <= 10000)) r.fail("length", "must be in (0, 10000] m", r.find("length"));
+  if (!(g.length >= 1 && g.length <= 10000)) r.fail("length", "must be in [1, 10000] m", r.find("length"));
   if (const toml::node* n = r.find("times")) {
     const toml::array* a = n->as_array();
     if (!a) r.fail("times", "must be an array of start times (s)", n);
@@ -291,6 +293,8 @@ void read_gust(TableReader& r, GustSettings& g) {
     r.fail("rate", "give either times or rate, not both", r.find("rate"));
   if (g.amplitude > 0 && g.rate == 0 && g.times.empty())
     r.fail("amplitude", "needs times = [...] or rate > 0 (when the gusts come)", r.find("amplitude"));
+  if (g.amplitude == 0 && (g.rate > 0 || !g.times.empty()))
+    r.fail("amplitude", "must be > 0 when times or rate are given (0 = no gusts)", r.find("amplitude"));
   g.direction = r.vec3_or("direction", g.direction);
   r.reject_unknown();
 }
@@ -487,6 +491,8 @@ void validate_scene(const Scene& s) {
   rule(p.alpha > 0 && p.alpha <= 1, "alpha", "must be in (0, 1]");
   rule(p.safety_distance > 0, "safety_distance", "must be > 0");
   rule(p.drone_radius >= 0, "drone_radius", "must be >= 0");
+  rule(p.clearance_margin >= 0 && p.clearance_margin <= 1e6, "clearance_margin",
+       "must be in [0, 1e6] m");
   rule(p.ompl_seconds > 0 && p.ompl_seconds <= 3600, "ompl_seconds", "must be in (0, 3600] s");
   rule(p.beta > 0, "beta", "must be > 0");
   rule(p.gamma > 0, "gamma", "must be > 0");
@@ -529,6 +535,9 @@ void validate_scene(const Scene& s) {
     throw InputError(f, "disturbance.air_density",
                      "\"isa\" covers altitudes up to 20000 m; ground_altitude plus the space's "
                      "height goes beyond");
+  if (ds.sensor_noise.any() && !(ds.sensor_noise.gnss_rate * fl.timestep <= 1 + 1e-12))
+    throw InputError(f, "disturbance.sensor_noise.gnss_rate",
+                     "must be at most one sample per physics step (1 / flight.timestep)");
   if (!(fl.tilt_limit_deg > 0 && fl.tilt_limit_deg <= 180))
     throw InputError(f, "flight.tilt_limit_deg", "must be in (0, 180] degrees");
 }
