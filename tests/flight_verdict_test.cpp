@@ -67,6 +67,27 @@ TEST(FlightVerdictTest, ExactReversalIsFlownWithoutLeavingTheLine) {
   EXPECT_TRUE(r.summary.drones[0].certified);
 }
 
+// A loop whose goal lies 3 m from its start: the drone is within the 5 m tolerance at t = 0, but
+// it has not arrived until its reference has come round (the verdict once passed it at t = 0).
+TEST(FlightVerdictTest, LoopBackToTheStartArrivesOnlyAtTheEnd) {
+  const Path p = {{100, 500, 50}, {600, 500, 50}, {600, 900, 50}, {103, 500, 50}};
+  Scene s = box_scene({0, 0, 0}, {1000, 1000, 200}, {p});
+  s.flight.max_time = 20;  // Stopped on the first leg, 300 m out: not arrived.
+  const FlightResult cut = fly(s, {p}, {});
+  EXPECT_FALSE(cut.summary.pass);
+  EXPECT_FALSE(cut.summary.drones[0].reached_goal);
+  EXPECT_LT(cut.summary.drones[0].arrival_time, 0);
+  EXPECT_GT(cut.summary.drones[0].final_goal_distance, 200);
+  ASSERT_EQ(cut.summary.drones[0].failures.size(), 1u);
+  EXPECT_EQ(cut.summary.drones[0].failures[0], "not_arrived");
+  // Flown whole (about 1540 m at 15 m/s), it arrives at the end.
+  s.flight.max_time = 0;
+  const FlightResult whole = fly(s, {p}, {});
+  EXPECT_TRUE(whole.summary.pass) << reasons(whole);
+  EXPECT_GT(whole.summary.drones[0].arrival_time, 1540 / 15.0);
+  EXPECT_LE(whole.summary.drones[0].final_goal_distance, s.flight.goal_tolerance);
+}
+
 TEST(FlightVerdictTest, PaperIscaReversalOnTheBoxFacesFliesFinite) {
   // The 180-degree reversal of `plan scenes/paper.toml --algo isca --seed 3`, drone 5, on the
   // faces y = z = 16000 of the paper's box (the fillet there used to give NaN rotor commands).

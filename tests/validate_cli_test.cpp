@@ -139,7 +139,8 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
     EXPECT_EQ(f[10], "0") << rows[k];        // contacts
     EXPECT_EQ(f[11], "pass") << rows[k];
     EXPECT_EQ(f[12], "") << rows[k];
-    const double clearance = std::stod(f[5]);
+    // The closest call: to an obstacle or to the ground.
+    const double clearance = std::min(std::stod(f[5]), std::stod(f[6]));
     if (clearance < smallest) smallest = clearance, smallest_trial = trial;
   }
   ASSERT_EQ(by_trial.size(), 3u);
@@ -148,9 +149,9 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
   EXPECT_NE(seed_of[1], seed_of[2]);
   EXPECT_NE(by_trial[0][0][8], by_trial[1][0][8]);  // max_cross_track
 
-  // The worst trial of a passing run is the one of the smallest obstacle clearance.
+  // The worst trial of a passing run without contacts is the one of the closest call.
   const auto& worst = j1["worst_trial"];
-  EXPECT_EQ(worst["ranked_by"], "min_clearance");
+  EXPECT_EQ(worst["drones_in_contact"], 0);
   EXPECT_EQ(worst["trial"], smallest_trial);
   const std::string seed = worst["seed"];
   EXPECT_EQ(seed, seed_of[smallest_trial]);

@@ -122,7 +122,7 @@ int run_validate(int argc, char** argv) {
   write_file_atomic((fs::path(out) / "trials.csv").string(), trials_csv(run));
   write_file_atomic((fs::path(out) / "validation.json").string(),
                     validation_json(scene, run, options, paths_file));
-  const FigureOutcome figures = write_validation_figures(run, options, out);
+  const FigureOutcome figures = write_validation_figures(run, options, scene, out);
   std::printf("  %zu trials in %.1f s on %d thread(s): %.2f flights/s\n", run.trials.size(),
               run.wall_seconds, run.threads,
               run.wall_seconds > 0 ? run.trials.size() / run.wall_seconds : 0.0);

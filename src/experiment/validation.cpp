@@ -51,13 +51,27 @@ Outcome outcome(const DroneSummary& d, double drone_radius, double safety_distan
   return o;
 }
 
-// The clearance a trial is ranked by: the smallest obstacle clearance of its drones, or the
-// smallest ground clearance in a scene without obstacles.
-double trial_clearance(const TrialRecord& t, bool obstacles) {
+// The closest call of a trial: the smallest clearance of any drone to an obstacle or the ground.
+double trial_clearance(const TrialRecord& t) {
   double c = kNone;
   for (const DroneSummary& d : t.drones)
-    c = std::min(c, obstacles ? d.min_clearance : d.min_ground_clearance);
+    c = std::min({c, d.min_clearance, d.min_ground_clearance});
   return c;
+}
+
+int drones_in_contact(const TrialRecord& t) {
+  int k = 0;
+  for (const DroneSummary& d : t.drones) k += any_contact(d);
+  return k;
+}
+
+// Whether trial a is worse than b: failed before passed, then more drones in contact, then the
+// closer call.
+bool worse(const TrialRecord& a, const TrialRecord& b) {
+  if (a.pass != b.pass) return !a.pass;
+  const int ca = drones_in_contact(a), cb = drones_in_contact(b);
+  if (ca != cb) return ca > cb;
+  return trial_clearance(a) < trial_clearance(b);
 }
 
 }  // namespace
@@ -178,6 +192,7 @@ std::string trials_csv(const ValidationRun& run) {
     for (std::size_t i = 0; i < t.drones.size(); ++i) {
       const DroneSummary& d = t.drones[i];
       std::string reasons;
+      if (!t.error.empty()) reasons = "stopped";  // The simulation diverged (validation.json).
       for (const std::string& c : d.failures) reasons += (reasons.empty() ? "" : ";") + c;
       o += std::to_string(t.trial) + "," + std::to_string(t.seed) + "," + std::to_string(i) + "," +
            (d.reached_goal ? "1" : "0") + "," + (d.reached_goal ? num(d.arrival_time) : "") + "," +
@@ -185,12 +200,16 @@ std::string trials_csv(const ValidationRun& run) {
            num(d.min_separation) + "," + num(d.max_cross_track) + "," + num(d.max_tilt_deg) + "," +
            std::to_string(d.contacts.drone_obstacle + d.contacts.drone_ground +
                           d.contacts.drone_drone) +
-           "," + (d.failures.empty() ? "pass" : "fail") + "," + reasons + "\n";
+           "," + (d.failures.empty() && t.error.empty() ? "pass" : "fail") + "," + reasons + "\n";
     }
   return o;
 }
 
 namespace {
+
+nlohmann::ordered_json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 
 nlohmann::ordered_json proportion(long long k, long long n) {
   const Interval ci = wilson_interval(k, n);
@@ -281,33 +300,26 @@ std::string validation_json(const Scene& scene, const ValidationRun& run,
     b["drone"] = i;
     j["drones"].push_back(b);
   }
-  // The worst trial: failed ones first, then by the smallest clearance.
-  const bool obstacles = !scene.obstacles.empty();
+  // The worst trial: failed ones first, then the most drones in contact, then the closest call.
   const TrialRecord* worst = nullptr;
-  for (const TrialRecord& t : run.trials) {
-    if (!worst) {
-      worst = &t;
-      continue;
-    }
-    if (t.pass != worst->pass) {
-      if (!t.pass) worst = &t;
-      continue;
-    }
-    if (trial_clearance(t, obstacles) < trial_clearance(*worst, obstacles)) worst = &t;
-  }
+  for (const TrialRecord& t : run.trials)
+    if (!worst || worse(t, *worst)) worst = &t;
   if (worst) {
     int drone = 0;
+    auto closest = [](const DroneSummary& d) { return std::min(d.min_clearance, d.min_ground_clearance); };
     for (int i = 0; i < n; ++i)
-      if ((obstacles ? worst->drones[i].min_clearance : worst->drones[i].min_ground_clearance) <
-          (obstacles ? worst->drones[drone].min_clearance : worst->drones[drone].min_ground_clearance))
-        drone = i;
-    const double c = trial_clearance(*worst, obstacles);
+      if (closest(worst->drones[i]) < closest(worst->drones[drone])) drone = i;
+    const double c = trial_clearance(*worst);
     j["worst_trial"] = {
         {"trial", worst->trial},
         {"seed", std::to_string(worst->seed)},
-        {"ranked_by", obstacles ? "min_clearance" : "min_ground_clearance"},
+        {"ranked_by", "failed first, then drones in contact, then the smallest clearance to an "
+                      "obstacle or the ground"},
         {"clearance", std::isfinite(c) ? nlohmann::ordered_json(c) : nlohmann::ordered_json(nullptr)},
+        {"min_clearance", finite_or_null(worst->drones[drone].min_clearance)},
+        {"min_ground_clearance", finite_or_null(worst->drones[drone].min_ground_clearance)},
         {"drone", drone},
+        {"drones_in_contact", drones_in_contact(*worst)},
         {"verdict", worst->pass ? "pass" : "fail"},
         {"reasons", worst->reasons},
         {"replay", "swarmsim fly " + scene.source + " --paths " + paths_file +
@@ -344,12 +356,14 @@ std::string validation_text(const Scene& scene, const ValidationRun& run) {
 }
 
 FigureOutcome write_validation_figures(const ValidationRun& run, const ValidationOptions& options,
-                                       const std::string& dir) {
+                                       const Scene& scene, const std::string& dir) {
+  if (run.trials.empty()) return {false, {}, "no trial finished"};
   ensure_output_dir(dir);
   const fs::path d(dir);
   const int n = run.trials.empty() ? 0 : static_cast<int>(run.trials[0].drones.size());
   // 1 - Data: one block per drone.
   std::string cdf, env;
+  double p95_top = 0;  // Largest 95th percentile of the cross-track (m), for the y range.
   for (int i = 0; i < n; ++i) {
     std::vector<double> c;
     for (const TrialRecord& t : run.trials)
@@ -368,6 +382,7 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
         if (static_cast<int>(t.drones[i].cross_track_profile.size()) == options.profile_bins)
           v.push_back(t.drones[i].cross_track_profile[b]);
       if (v.empty()) continue;
+      p95_top = std::max(p95_top, quantile(v, 0.95));
       env += fmt("%.6g %.6g ", (b + 0.5) / options.profile_bins, quantile(v, 0.5)) +
              fmt("%.6g %.6g\n", quantile(v, 0.95), *std::max_element(v.begin(), v.end()));
     }
@@ -383,22 +398,35 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
   o += "array C[8] = ['#ff8c00', '#1acbff', '#ff40cc', '#d4c400', '#4fcf2a', '#b380ff', '#555555', "
        "'#4073ff']\n";
   o += "D = " + std::to_string(n) + "\n";
+  // Past 8 drones the colours repeat: only the first 8 get a legend entry.
+  o += "title_of(d) = d < 8 ? sprintf('drone %d', d) : ''\n";
   const std::string k = std::to_string(run.trials.size());
+  const double radius = run.drone_radius, corridor = scene.flight.corridor;
   o += "set output 'clearance_cdf.png.part'\n"
-       "set title 'Minimum obstacle clearance per drone over " + k + " trials (CDF)'\n"
+       "set title 'Minimum obstacle clearance per drone over " + k +
+       " trials (CDF); red: contact (0), orange: one drone radius'\n"
        "set xlabel 'minimum clearance, hull sphere to obstacle surface (m)'\n"
        "set ylabel 'fraction of trials'\nset yrange [0:1.02]\n"
+       "set arrow 1 from 0, graph 0 to 0, graph 1 nohead lw 2 lc rgb 'red' front\n"
+       "set arrow 2 from " + fmt("%.6g", radius) + ", graph 0 to " + fmt("%.6g", radius) +
+       ", graph 1 nohead lw 1 dt 2 lc rgb '#ff8800' front\n"
        "plot for [d=0:D-1] 'clearance_cdf.dat' index d using 1:2 with steps lw 2 lc rgb C[d%8+1] "
-       "title sprintf('drone %d', d)\n";
+       "title title_of(d)\n"
+       "unset arrow\n";
+  // The y range shows the corridor and the typical envelope; a crash's outliers are clipped
+  // (their values are in cross_track_envelope.dat).
+  const double top = std::max(1.5 * corridor, 1.3 * p95_top);
   o += "set output 'cross_track_envelope.png.part'\n"
        "set title 'Cross-track error along the path over " + k +
-       " trials: median (thick), 95th percentile (thin), largest (dashed)'\n"
+       " trials: median (thick), 95th percentile (thin), largest (dashed); black: the " +
+       fmt("%.3g", corridor) + " m corridor'\n"
        "set xlabel 'fraction of the planned path length'\nset ylabel 'cross-track error (m)'\n"
-       "set yrange [0:*]\n"
+       "set yrange [0:" + fmt("%.6g", top) + "]\n"
        "plot for [d=0:D-1] 'cross_track_envelope.dat' index d using 1:2 with lines lw 3 "
-       "lc rgb C[d%8+1] title sprintf('drone %d', d), "
+       "lc rgb C[d%8+1] title title_of(d), "
        "for [d=0:D-1] '' index d using 1:3 with lines lw 1 lc rgb C[d%8+1] notitle, "
-       "for [d=0:D-1] '' index d using 1:4 with lines lw 1 dt 2 lc rgb C[d%8+1] notitle\n";
+       "for [d=0:D-1] '' index d using 1:4 with lines lw 1 dt 2 lc rgb C[d%8+1] notitle, " +
+       fmt("%.6g", corridor) + " with lines lw 2 dt 3 lc rgb 'black' title 'corridor'\n";
   o += "unset output\n";
   write_file_atomic((d / "validation.gp").string(), o);
   return run_gnuplot(dir, "validation.gp", {"clearance_cdf", "cross_track_envelope"});

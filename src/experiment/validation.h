@@ -82,6 +82,6 @@ std::string validation_text(const Scene& scene, const ValidationRun& run);
 // cross_track_envelope.png (median, 95th percentile and largest cross-track error along each
 // drone's path), drawn by gnuplot in `dir`.
 FigureOutcome write_validation_figures(const ValidationRun& run, const ValidationOptions& options,
-                                       const std::string& dir);
+                                       const Scene& scene, const std::string& dir);
 
 }  // namespace swarmsim

@@ -59,9 +59,8 @@ struct GeomRole {
 // rotation about body axes, so a force F (world) at the centre of mass (the body origin) and a
 // torque T (world) give qfrc = [F, R^T T]. O(1) a drone, where MuJoCo's site actuators and
 // mj_applyFT cost O(nv) each.
-// Returns the force (N, world): what an accelerometer feels, times the mass.
-Eigen::Vector3d apply_wrench(mjData* d, const Airframe& a, const BodyState& body,
-                             const Eigen::Vector4d& u, const EllipsoidFluid* drag) {
+void apply_wrench(mjData* d, const Airframe& a, const BodyState& body, const Eigen::Vector4d& u,
+                  const EllipsoidFluid* drag) {
   const Eigen::Matrix3d& R = body.R;
   const Eigen::Vector4d w = rotor_wrench(a, u);  // [thrust along body z; body torque]
   Eigen::Vector3d force = R.col(2) * w[0];
@@ -78,7 +77,6 @@ Eigen::Vector3d apply_wrench(mjData* d, const Airframe& a, const BodyState& body
   }
   double* q = d->qfrc_applied + a.qvel;
   for (int k = 0; k < 3; ++k) q[k] = force[k], q[3 + k] = torque_body[k];
-  return force;
 }
 
 // The drag of the template's drag geom, as MuJoCo would apply it with air (or none without
@@ -110,6 +108,30 @@ std::string fmt(const char* format, double a, double b = 0, double c = 0) {
 
 }  // namespace
 
+void check_thrust_at_height(const Scene& scene, double z, const char* where) {
+  const DisturbanceSettings& ds = scene.disturbance;
+  if (!ds.isa_density) return;
+  const double altitude = ds.ground_altitude + z - scene.lower.z;
+  if (altitude > 20000)
+    throw InputError(scene.source, "disturbance.air_density",
+                     std::string("\"isa\" covers altitudes up to 20000 m; ") + where +
+                         fmt(" is at %.0f m", altitude));
+  const mjModel* tm = quadrotor_template_model();
+  const Airframe a = read_airframe(tm, -1);
+  const double ratio = isa_atmosphere(altitude).density / kAirDensity;
+  const double gravity = -tm->opt.gravity[2];
+  const double need = a.mass * std::hypot(gravity, scene.flight.max_accel);  // (N)
+  if (4 * a.thrust_max * ratio < need / 0.8)
+    throw InputError(scene.source, "disturbance.air_density",
+                     std::string("at ") + where +
+                         fmt(" (%.0f m above sea level) the ISA density %.3f kg/m^3 leaves the "
+                             "rotors ",
+                             altitude, ratio * kAirDensity) +
+                         fmt("%.1f N, less than the %.1f N the airframe needs there (weight and "
+                             "max_accel, with 20 %% in hand)",
+                             4 * a.thrust_max * ratio, need / 0.8));
+}
+
 void check_airframe_can_fly(const Scene& scene) {
   const FlightSettings& fs = scene.flight;
   const mjModel* tm = quadrotor_template_model();
@@ -122,6 +144,9 @@ void check_airframe_can_fly(const Scene& scene) {
   ellipsoid_fluid_wrench(still, R, v, w, f, t);
   const double drag_accel = std::fabs(f[0]) / a.mass;  // (m/s^2; 0 without drag)
   const double available = 0.8 * gravity * g.tan_max_tilt;
+  double top = scene.lower.z;
+  for (const Drone& d : scene.drones) top = std::max({top, d.start.z, d.goal.z});
+  check_thrust_at_height(scene, top, "the highest start or goal");
   if (fs.max_accel > available)
     throw InputError(scene.source, "flight.max_accel",
                      fmt("%.3g m/s^2 asks more than the airframe gives: at most %.2f m/s^2 (80 %% "
@@ -190,28 +215,12 @@ class Flight {
   }
 
   // With ISA air the rotors lose thrust with height: refuse paths whose highest point leaves
-  // them less than the reference's needs (weight plus max_accel, in the 80 % of the tilt rule).
+  // them less than the airframe needs there.
   void check_thrust_at_altitude() const {
     double top = scene_.lower.z;
     for (const Path& p : paths_)
       for (const Vec3& w : p) top = std::max(top, w.z);
-    const DisturbanceSettings& ds = scene_.disturbance;
-    const double altitude = ds.ground_altitude + top - scene_.lower.z;
-    if (altitude > 20000)
-      throw InputError(scene_.source, "disturbance.air_density",
-                       fmt("\"isa\" covers altitudes up to 20000 m; the paths reach %.0f m", altitude));
-    const Airframe a = read_airframe(quadrotor_template_model(), -1);
-    const double ratio = isa_atmosphere(altitude).density / kAirDensity;
-    const double gravity = -quadrotor_template_model()->opt.gravity[2];
-    const double need = a.mass * std::hypot(gravity, fs_.max_accel);  // (N)
-    if (4 * a.thrust_max * ratio < need / 0.8)
-      throw InputError(scene_.source, "disturbance.air_density",
-                       fmt("at the paths' highest point (%.0f m above sea level) the ISA density "
-                           "%.3f kg/m^3 leaves the rotors ",
-                           altitude, ratio * kAirDensity) +
-                           fmt("%.1f N, less than the %.1f N the airframe needs there (weight "
-                               "and max_accel, with 20 %% in hand)",
-                               4 * a.thrust_max * ratio, need / 0.8));
+    check_thrust_at_height(scene_, top, "the paths' highest point");
   }
 
   // 2 - The model flown and its data. scene.xml (result.mjcf) has every marker and the motors;
@@ -292,8 +301,6 @@ class Flight {
       for (int i = 0; i < n_; ++i)
         owned_model_->body_mass[airframes_[i].body] =
             airframes_[i].mass * disturbances_->mass_factor(i);
-    for (int i = 0; i < n_; ++i)
-      true_mass_.push_back(model_->body_mass[airframes_[i].body]);
     shared_drag_ = template_drag(fs_, ds.wind);
     per_drone_drag_ = fs_.drag && !options_.actuated &&
                       (disturbances_->varying_wind() || disturbances_->air_from_altitude());
@@ -386,7 +393,7 @@ class Flight {
       const Eigen::Vector4d thrust = disturbances_->motors_ideal()
                                          ? u
                                          : disturbances_->rotor_thrusts(i, u, truth.position.z());
-      specific_force_[i] = apply_wrench(d_, a, truth, thrust, drag) / true_mass_[i];
+      apply_wrench(d_, a, truth, thrust, drag);
     }
   }
 
@@ -605,6 +612,14 @@ class Flight {
       control();
       mj_step(model_, d_);
       ++step;
+      // What each drone's accelerometer felt over the step: its acceleration less gravity
+      // (the free joint's linear dofs are the centre of mass's, in the world frame), contacts
+      // included.
+      if (!disturbances_->sensors_ideal())
+        for (int i = 0; i < n_; ++i) {
+          const double* acc = d_->qacc + airframes_[i].qvel;
+          specific_force_[i] = Eigen::Vector3d(acc[0], acc[1], acc[2] + gravity_);
+        }
       if (options_.on_progress && step % 2000 == 0) options_.on_progress(d_->time, max_time_);
       if (!check_state(step * dt_)) break;
       for (int i = 0; i < n_; ++i) references_[i].advance(pace_[i] * dt_);
@@ -727,7 +742,6 @@ class Flight {
   EllipsoidFluid shared_drag_;
   bool per_drone_drag_ = false;
   std::vector<EllipsoidFluid> drags_;
-  std::vector<double> true_mass_;
   std::vector<Eigen::Vector3d> specific_force_;  // Of the last step (m/s^2, world).
 
   double cos_tilt_limit_ = -1;

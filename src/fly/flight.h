@@ -81,7 +81,13 @@ struct FlightResult {
 // The airframe rule (docs/flight.md): at the cruise speed in still air, level drag / mass plus
 // max_accel at most 80 % of g tan(the tracker's tilt limit). Throws InputError naming the
 // setting (fly() checks it first; the CLI before it plans).
+// With ISA air (disturbance.air_density), also that the rotors can lift the drone at the highest
+// start or goal.
 void check_airframe_can_fly(const Scene& scene);
+
+// With ISA air, InputError naming disturbance.air_density when the rotors cannot give the weight
+// and max_accel (with 20 % in hand) at height z of the scene frame; `where` names the point.
+void check_thrust_at_height(const Scene& scene, double z, const char* where);
 
 // The model fly() flies for `scene` and `paths` (FlightOptions::model).
 ModelPtr compile_flight_model(const Scene& scene, const std::vector<Path>& paths, bool actuated);
