@@ -32,7 +32,7 @@ beta = 2.0
 gamma = 1.0
 mu = 4.0
 failure_threshold = 1.13
-[flight]
+[disturbance]
 wind = $2
 SCENE
 }

@@ -88,6 +88,31 @@ TEST(FlightVerdictTest, LoopBackToTheStartArrivesOnlyAtTheEnd) {
   EXPECT_LE(whole.summary.drones[0].final_goal_distance, s.flight.goal_tolerance);
 }
 
+// Collision detection switched off where no contact can happen changes nothing: a flight that
+// touches an obstacle and the ground, logged every step, equals the one that detects every step.
+TEST(FlightVerdictTest, GatedCollisionDetectionChangesNoNumber) {
+  const Obstacle ob{{150, 100, 60}, 20};
+  const Path p = {{50, 100, 60}, {250, 100, 60}, {300, 100, 0.3}, {350, 100, 40}};
+  const Scene s = box_scene({0, 0, 0}, {400, 200, 200}, {p}, {ob});
+  FlightOptions gated, every_step;
+  gated.log_interval = every_step.log_interval = s.flight.timestep;
+  every_step.gate_collisions = false;
+  const FlightResult a = fly(s, {p}, gated), b = fly(s, {p}, every_step);
+  ASSERT_GT(a.summary.contacts.drone_obstacle + a.summary.contacts.drone_ground, 0);
+  EXPECT_EQ(a.summary.contacts.drone_obstacle, b.summary.contacts.drone_obstacle);
+  EXPECT_EQ(a.summary.contacts.drone_ground, b.summary.contacts.drone_ground);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (std::size_t k = 0; k < a.log.size(); ++k) {
+    ASSERT_EQ(a.log[k].position.x, b.log[k].position.x) << k;
+    ASSERT_EQ(a.log[k].position.y, b.log[k].position.y) << k;
+    ASSERT_EQ(a.log[k].position.z, b.log[k].position.z) << k;
+    ASSERT_EQ(a.log[k].velocity.z, b.log[k].velocity.z) << k;
+  }
+  EXPECT_EQ(a.summary.drones[0].min_clearance, b.summary.drones[0].min_clearance);
+  EXPECT_EQ(a.summary.drones[0].min_ground_clearance, b.summary.drones[0].min_ground_clearance);
+  EXPECT_EQ(a.summary.drones[0].max_tilt_deg, b.summary.drones[0].max_tilt_deg);
+}
+
 TEST(FlightVerdictTest, PaperIscaReversalOnTheBoxFacesFliesFinite) {
   // The 180-degree reversal of `plan scenes/paper.toml --algo isca --seed 3`, drone 5, on the
   // faces y = z = 16000 of the paper's box (the fillet there used to give NaN rotor commands).

@@ -236,7 +236,9 @@ class Flight {
     } else {
       model_ = options_.model;
     }
-    if (scene_.disturbance.mass_scatter > 0 && !owned_model_) {
+    // The flight's own copy: collision detection is switched per step (contact_guard), and
+    // scattered masses are written into it.
+    if (!owned_model_) {
       owned_model_.reset(mj_copyModel(nullptr, options_.model));
       model_ = owned_model_.get();
     }
@@ -403,6 +405,13 @@ class Flight {
     FlightSummary& sum = result_.summary;
     for (int i = 0; i < n_; ++i) pos_[i] = vec(d_->qpos + airframes_[i].qpos);
     nearest_.update(pos_);
+    // Whether any hull could touch anything in the coming step: its bounding sphere within the
+    // guard of an obstacle, the ground, or another drone's sphere. The guard covers the fastest
+    // drone's travel in a step three times over, and 0.5 m more.
+    double fastest = 0;
+    for (int i = 0; i < n_; ++i) fastest = std::max(fastest, norm(vec(d_->qvel + airframes_[i].qvel)));
+    const double guard = 0.5 + 3 * fastest * dt_;
+    contact_possible_ = false;
     for (int i = 0; i < n_; ++i) {
       DroneSummary& s = sum.drones[i];
       Tally& ty = tally_[i];
@@ -419,6 +428,8 @@ class Flight {
       auto degrees = [](double c) { return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI; };
       const double separation = nearest_.distance()[i];
       const int other = nearest_.drone()[i];
+      contact_possible_ |=
+          clearance < guard || ground < guard || separation - 2 * drone_radius_ < 2 * guard;
       if (stats) {
         s.flown_length += distance(p, ty.last);
         ty.last = p;
@@ -610,6 +621,12 @@ class Flight {
         break;
       }
       control();
+      // Collision detection only where a contact can happen: with every hull's bounding sphere
+      // clear by more than a step's travel, MuJoCo's collision stage would find nothing, and
+      // skipping it (a third of a step) changes no number.
+      if (contact_possible_ || !options_.gate_collisions)
+        owned_model_->opt.disableflags &= ~mjDSBL_CONTACT;
+      else owned_model_->opt.disableflags |= mjDSBL_CONTACT;
       mj_step(model_, d_);
       ++step;
       // What each drone's accelerometer felt over the step: its acceleration less gravity
@@ -747,6 +764,7 @@ class Flight {
   double cos_tilt_limit_ = -1;
   std::vector<Tally> tally_;
   std::vector<Vec3> pos_;
+  bool contact_possible_ = true;  // Some hull may touch something in the coming step.
   NearestDrones nearest_;
   std::set<std::pair<int, int>> touching_, touching_now_;  // (geom, geom) pairs in contact.
 };

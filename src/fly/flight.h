@@ -58,6 +58,10 @@ struct FlightOptions {
   bool keep_log = true;   // Fill FlightResult::log (flight.csv); validate needs only the summary.
   bool keep_mjcf = true;  // Fill FlightResult::mjcf (scene.xml).
   int profile_bins = 0;   // > 0: fill DroneSummary::cross_track_profile with this many bins.
+  // Run MuJoCo's collision detection only in steps where some drone's bounding sphere comes
+  // within a guard distance of an obstacle, the ground or another drone (docs/flight.md): the
+  // same numbers, a third less time a step. False: every step (to check the first against).
+  bool gate_collisions = true;
   // The model flown, compiled once by compile_flight_model(scene, paths, actuated) for many
   // flights of the same scene and paths (validate); null = fly compiles it. Only read.
   const mjModel* model = nullptr;
