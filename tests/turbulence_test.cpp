@@ -292,8 +292,11 @@ TEST(DrydenTurbulenceTest, RealisedIntensitiesAtTwoTimeSteps) {
                          (dt < 0.01 ? std::string("0.005") : std::string("0.05")),
                      std::to_string(ratio));
     }
-    EXPECT_NEAR(s.corr_u, std::exp(-1.0), 0.05) << "dt " << dt;
-    EXPECT_NEAR(s.corr_w, 0.5 * std::exp(-1.0), 0.05) << "dt " << dt;
+    // The lag-T sample autocorrelation of 2000 correlation times scatters by about 0.03
+    // (Bartlett's formula for an exponential autocorrelation): 0.1 is three of those, and a
+    // time constant off by a factor of two (e^-0.5 = 0.61, e^-2 = 0.14) is far outside.
+    EXPECT_NEAR(s.corr_u, std::exp(-1.0), 0.1) << "dt " << dt;
+    EXPECT_NEAR(s.corr_w, 0.5 * std::exp(-1.0), 0.1) << "dt " << dt;
     std::cout << "lag-T autocorrelation at dt " << dt << ": u " << s.corr_u << " (e^-1 = "
               << std::exp(-1.0) << "), w " << s.corr_w << " (e^-1 / 2 = " << 0.5 * std::exp(-1.0)
               << ")\n";

@@ -54,18 +54,24 @@ class Rng {
   std::uint64_t below(std::uint64_t n) {
     return static_cast<std::uint64_t>((static_cast<unsigned __int128>(next_u64()) * n) >> 64);
   }
-  // Standard normal N(0, 1): Box-Muller on two open uniforms, the second value of each pair kept
-  // for the next call (so the stream is defined by the call sequence alone).
+  // Standard normal N(0, 1): Marsaglia's polar method (a point drawn uniformly in the unit
+  // disc, 21 % of pairs rejected; no sine or cosine), the second value of each pair kept for the
+  // next call (so the stream is defined by the call sequence alone).
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    const double r = std::sqrt(-2 * std::log(uniform_open()));
-    const double a = 2 * M_PI * uniform_open();
-    spare_ = r * std::sin(a);
+    double u, v, s;
+    do {
+      u = 2 * uniform() - 1;
+      v = 2 * uniform() - 1;
+      s = u * u + v * v;
+    } while (s >= 1 || s == 0);
+    const double f = std::sqrt(-2 * std::log(s) / s);
+    spare_ = v * f;
     has_spare_ = true;
-    return r * std::cos(a);
+    return u * f;
   }
 
  private:

@@ -418,7 +418,9 @@ class Flight {
       const Vec3 p = pos_[i];
       const ReferenceState& ref = references_[i].state();
       const double tracking = distance(p, ref.position);
-      const double cross = polyline_distance(p, paths_[i]);
+      double along = 0;  // Arc length to the nearest point of the path (m), for the profile.
+      const double cross = options_.profile_bins > 0 ? polyline_distance(p, paths_[i], &along)
+                                                     : polyline_distance(p, paths_[i]);
       int obstacle = -1;
       const double clearance = obstacle_clearance(p, drone_radius_, scene_.obstacles, &obstacle);
       const double ground = p.z - scene_.lower.z - drone_radius_;
@@ -451,8 +453,8 @@ class Flight {
         if (s.corridor_exit_time < 0 && cross > fs_.corridor)
           s.corridor_exit_time = t, s.corridor_exit_distance = cross;
         if (options_.profile_bins > 0) {
-          const double along = polyline_progress(p, paths_[i]) / std::max(s.planned_length, 1e-9);
-          const int bin = std::clamp(static_cast<int>(along * options_.profile_bins), 0,
+          const double part = along / std::max(s.planned_length, 1e-9);
+          const int bin = std::clamp(static_cast<int>(part * options_.profile_bins), 0,
                                      options_.profile_bins - 1);
           s.cross_track_profile[bin] = std::max(s.cross_track_profile[bin], cross);
         }

@@ -14,17 +14,22 @@ double polyline_distance(Vec3 p, const Path& polyline) {
   return best;
 }
 
-double polyline_progress(Vec3 p, const Path& polyline) {
-  double best = kInfinity, arc = 0, at = 0;
+double polyline_distance(Vec3 p, const Path& polyline, double* arc) {
+  *arc = 0;
+  if (polyline.empty()) return kInfinity;
+  if (polyline.size() == 1) return distance(p, polyline[0]);
+  double best = kInfinity, along = 0;
   for (std::size_t j = 0; j + 1 < polyline.size(); ++j) {
+    // point_segment_distance, written out to keep its parameter.
     const Vec3 a = polyline[j], ab = polyline[j + 1] - a;
-    const double len2 = dot(ab, ab), len = std::sqrt(len2);
-    const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    const double dist = distance(p, a + t * ab);
-    if (dist < best) best = dist, at = arc + t * len;
-    arc += len;
+    const double len2 = dot(ab, ab);
+    double s = len2 > 0 ? dot(p - a, ab) / len2 : 0.0;
+    s = s < 0 ? 0 : (s > 1 ? 1 : s);
+    const double d = distance(p, a + s * ab), len = std::sqrt(len2);
+    if (d < best) best = d, *arc = along + s * len;
+    along += len;
   }
-  return at;
+  return best;
 }
 
 double obstacle_clearance(Vec3 p, double drone_radius, const std::vector<Obstacle>& obstacles,

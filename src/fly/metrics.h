@@ -15,8 +15,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Distance from p to the polyline (a single point when it has one).
 double polyline_distance(Vec3 p, const Path& polyline);
 
-// Arc length (m) from the polyline's start to its point nearest p (the first such point).
-double polyline_progress(Vec3 p, const Path& polyline);
+// polyline_distance, the same number, and in *arc the arc length (m) from the polyline's start
+// to its point nearest p (the first such point).
+double polyline_distance(Vec3 p, const Path& polyline, double* arc);
 
 // Gap between a drone's bounding sphere (centre p, radius drone_radius) and the nearest obstacle
 // surface: |p - c| - R - drone_radius, negative when they overlap; +inf without obstacles.

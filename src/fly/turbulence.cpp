@@ -154,8 +154,15 @@ DrydenTurbulence::DrydenTurbulence(std::uint64_t seed, double min_airspeed)
   check_floor("DrydenTurbulence", min_airspeed);
 }
 
+// The coefficients are recomputed when the step in units of T (h = dt V / L) moves by more than
+// kStepTolerance of itself: speed and height change a little every step, and each recomputation
+// costs exponentials and a series. The step then taken is exact for the h the coefficients were
+// computed at (so the variance stays exactly sigma^2); only the correlation time is off, by at
+// most 0.1 %.
+constexpr double kStepTolerance = 1e-3;
+
 void DrydenTurbulence::advance(FirstOrder& c, double h, double n) {
-  if (h != c.h) {
+  if (!(std::fabs(h - c.h) <= kStepTolerance * c.h)) {
     const double em = std::expm1(-h);  // e^-h - 1
     c.h = h;
     c.phi = 1 + em;
@@ -165,7 +172,7 @@ void DrydenTurbulence::advance(FirstOrder& c, double h, double n) {
 }
 
 void DrydenTurbulence::advance(SecondOrder& c, double h, double n1, double n2) {
-  if (h != c.h) {
+  if (!(std::fabs(h - c.h) <= kStepTolerance * c.h)) {
     const double e = std::exp(-h);
     double g[3];
     incomplete_gamma_123(2 * h, e * e, g);
