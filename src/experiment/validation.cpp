@@ -364,11 +364,19 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
   // 1 - Data: one block per drone.
   std::string cdf, env;
   double p95_top = 0;  // Largest 95th percentile of the cross-track (m), for the y range.
+  // The CDF's x range: from the lowest clearance (or minus one radius) to three times the
+  // smallest drone median, so the drones that come close are readable; farther ones run off
+  // the right edge (they are safe by a wide margin).
+  double lowest = -run.drone_radius, closest_median = kNone;
   for (int i = 0; i < n; ++i) {
     std::vector<double> c;
     for (const TrialRecord& t : run.trials)
       if (std::isfinite(t.drones[i].min_clearance)) c.push_back(t.drones[i].min_clearance);
     std::sort(c.begin(), c.end());
+    if (!c.empty()) {
+      lowest = std::min(lowest, c.front());
+      closest_median = std::min(closest_median, quantile(c, 0.5));
+    }
     cdf += "# drone " + std::to_string(i) + ": min clearance (m), fraction of trials <= it\n";
     for (std::size_t k = 0; k < c.size(); ++k)
       cdf += fmt("%.6g %.6g\n", c[k], static_cast<double>(k + 1) / c.size());
@@ -406,13 +414,18 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
        "set title 'Minimum obstacle clearance per drone over " + k +
        " trials (CDF); red: contact (0), orange: one drone radius'\n"
        "set xlabel 'minimum clearance, hull sphere to obstacle surface (m)'\n"
-       "set ylabel 'fraction of trials'\nset yrange [0:1.02]\n"
+       "set ylabel 'fraction of trials'\nset yrange [0:1.02]\n" +
+       (std::isfinite(closest_median)
+            ? "set xrange [" + fmt("%.6g", lowest - 0.05 * std::fabs(lowest)) + ":" +
+                  fmt("%.6g", std::max(3 * closest_median, 5 * radius)) + "]\n"
+            : std::string()) +
+       "set label 1 'drones farther off run past the right edge' at graph 0.98, graph 0.04 right\n"
        "set arrow 1 from 0, graph 0 to 0, graph 1 nohead lw 2 lc rgb 'red' front\n"
        "set arrow 2 from " + fmt("%.6g", radius) + ", graph 0 to " + fmt("%.6g", radius) +
        ", graph 1 nohead lw 1 dt 2 lc rgb '#ff8800' front\n"
        "plot for [d=0:D-1] 'clearance_cdf.dat' index d using 1:2 with steps lw 2 lc rgb C[d%8+1] "
        "title title_of(d)\n"
-       "unset arrow\n";
+       "unset arrow\nunset label 1\nset xrange [*:*]\n";
   // The y range shows the corridor and the typical envelope; a crash's outliers are clipped
   // (their values are in cross_track_envelope.dat).
   const double top = std::max(1.5 * corridor, 1.3 * p95_top);
