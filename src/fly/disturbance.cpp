@@ -26,6 +26,7 @@ SensorNoise sensor_noise(const SensorNoiseSettings& s) {
   n.accel = s.accel;
   n.rate = s.rate;
   n.rate_bias_walk = s.rate_bias_walk;
+  n.rate_bias_turn_on = s.rate_bias_turn_on;
   n.attitude = s.attitude;
   return n;
 }

@@ -115,10 +115,11 @@ struct SensorNoiseSettings {
   double accel = 0;               // Accelerometer white noise density (m/s^2/sqrt(Hz)).
   double rate = 0;                // Gyro white noise density (rad/s/sqrt(Hz)).
   double rate_bias_walk = 0;      // Gyro bias random walk (rad/s/sqrt(s)).
+  double rate_bias_turn_on = 0;   // Gyro bias at switch-on, std each axis (rad/s), drawn once.
   double attitude = 0;            // Attitude aid white noise per sample, each axis (rad).
   bool any() const {
     return position > 0 || velocity > 0 || position_bias_walk > 0 || accel > 0 || rate > 0 ||
-           rate_bias_walk > 0 || attitude > 0;
+           rate_bias_walk > 0 || rate_bias_turn_on > 0 || attitude > 0;
   }
 };
 

@@ -269,6 +269,7 @@ void read_sensor_noise(TableReader& r, SensorNoiseSettings& s) {
   s.accel = nonnegative_or(r, "accel", s.accel, 10, "m/s^2/sqrt(Hz)");
   s.rate = nonnegative_or(r, "rate", s.rate, 1, "rad/s/sqrt(Hz)");
   s.rate_bias_walk = nonnegative_or(r, "rate_bias_walk", s.rate_bias_walk, 1, "rad/s/sqrt(s)");
+  s.rate_bias_turn_on = nonnegative_or(r, "rate_bias_turn_on", s.rate_bias_turn_on, 1, "rad/s");
   s.attitude = nonnegative_or(r, "attitude", s.attitude, 0.5, "rad");
   r.reject_unknown();
 }
