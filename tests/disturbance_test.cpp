@@ -34,17 +34,7 @@ constexpr double kKnot = 0.514444;  // m/s
 // A scene in box [lower, upper] with one drone per path (start and goal its ends).
 Scene box_scene(Vec3 lower, Vec3 upper, const std::vector<Path>& paths,
                 const std::vector<Obstacle>& obstacles = {}) {
-  Scene s;
-  s.name = "disturbance";
-  s.source = "disturbance.toml";
-  s.lower = lower;
-  s.upper = upper;
-  s.obstacles = obstacles;
-  for (const Path& p : paths) s.drones.push_back({p.front(), p.back()});
-  s.planner.waypoints = 3;
-  s.planner.safety_distance = 10;
-  validate_scene(s);
-  return s;
+  return testing::box_scene(lower, upper, paths, obstacles, 10, "disturbance");
 }
 
 // Two drones, one turning a right-angle corner past an obstacle, one on a straight leg: the

@@ -21,17 +21,7 @@ namespace {
 // A scene of `drones` drones in box [lower, upper] with `obstacles`; starts and goals given.
 Scene box_scene(Vec3 lower, Vec3 upper, const std::vector<Path>& paths,
                 const std::vector<Obstacle>& obstacles = {}) {
-  Scene s;
-  s.name = "verdict";
-  s.source = "verdict.toml";
-  s.lower = lower;
-  s.upper = upper;
-  s.obstacles = obstacles;
-  for (const Path& p : paths) s.drones.push_back({p.front(), p.back()});
-  s.planner.waypoints = 3;
-  s.planner.safety_distance = 1;
-  validate_scene(s);
-  return s;
+  return testing::box_scene(lower, upper, paths, obstacles, 1, "verdict");
 }
 
 // Every logged value finite.

@@ -112,4 +112,22 @@ failure_threshold = 1.13
 )" + planner_extra;
 }
 
+// A scene in the box [lower, upper] with one drone per path (start and goal its ends), D = 3 and
+// the given safety distance; validated.
+inline Scene box_scene(Vec3 lower, Vec3 upper, const std::vector<Path>& paths,
+                       const std::vector<Obstacle>& obstacles = {}, double safety_distance = 1,
+                       const std::string& name = "box") {
+  Scene s;
+  s.name = name;
+  s.source = name + ".toml";
+  s.lower = lower;
+  s.upper = upper;
+  s.obstacles = obstacles;
+  for (const Path& p : paths) s.drones.push_back({p.front(), p.back()});
+  s.planner.waypoints = 3;
+  s.planner.safety_distance = safety_distance;
+  validate_scene(s);
+  return s;
+}
+
 }  // namespace swarmsim::testing

@@ -17,19 +17,6 @@ enum Part : std::uint64_t { kTurbulence = 1, kGusts = 2, kThrust = 3, kMass = 4,
 
 double clipped_normal(Rng& rng) { return std::clamp(rng.normal(), -3.0, 3.0); }
 
-SensorNoise sensor_noise(const SensorNoiseSettings& s) {
-  SensorNoise n;
-  n.position = s.position;
-  n.velocity = s.velocity;
-  n.position_bias_walk = s.position_bias_walk;
-  n.gnss_rate = s.gnss_rate;
-  n.accel = s.accel;
-  n.rate = s.rate;
-  n.rate_bias_walk = s.rate_bias_walk;
-  n.rate_bias_turn_on = s.rate_bias_turn_on;
-  n.attitude = s.attitude;
-  return n;
-}
 
 }  // namespace
 
@@ -88,7 +75,7 @@ Disturbances::Disturbances(const Scene& s, double dt, double duration, std::uint
       mass_factor_.push_back(1 + d.mass_scatter * clipped_normal(rng));
     }
   if (d.sensor_noise.any()) {
-    const SensorNoise noise = sensor_noise(d.sensor_noise);
+    const SensorNoise noise(d.sensor_noise);
     for (int i = 0; i < n; ++i)
       estimators_.push_back(std::make_unique<StateEstimator>(
           noise, dt, derive_seed(derive_seed(seed, kSensors), i), initial[i]));

@@ -208,11 +208,6 @@ Gains compute_gains(const SensorNoise& z, double h, int interval, bool gyro, boo
 
 }  // namespace
 
-bool SensorNoise::any() const {
-  return position > 0 || velocity > 0 || position_bias_walk > 0 || accel > 0 || rate > 0 ||
-         rate_bias_walk > 0 || rate_bias_turn_on > 0 || attitude > 0;
-}
-
 void SensorNoise::validate() const {
   check_noise("position", position);
   check_noise("velocity", velocity);

@@ -78,22 +78,15 @@ namespace swarmsim {
 
 // Noise of what the tracker's sensors see. All >= 0; all zero = perfect sensors (the estimator
 // then returns the truth unchanged, bit for bit).
-struct SensorNoise {
-  // GNSS, sampled at gnss_rate:
-  double position = 0;            // White noise per sample, each axis (m).
-  double velocity = 0;            // White noise per sample, each axis (m/s).
-  double position_bias_walk = 0;  // Random walk of a position bias (m/sqrt(s)).
-  double gnss_rate = 10;          // GNSS samples per second (Hz), > 0.
-  // IMU, sampled every physics step:
-  double accel = 0;              // Accelerometer white noise density (m/s^2/sqrt(Hz)).
-  double rate = 0;               // Gyro white noise density (rad/s/sqrt(Hz)).
-  double rate_bias_walk = 0;     // Gyro bias random walk (rad/s/sqrt(s)).
-  double rate_bias_turn_on = 0;  // Std of the gyro bias at t = 0, each axis (rad/s): drawn once.
-  // Attitude reference (the AHRS's absolute tilt/heading aiding, e.g. from gravity and
-  // magnetometer), every step:
-  double attitude = 0;  // White noise per sample, each axis (rad).
-
-  bool any() const;  // Some noise is not zero.
+// The fields and their units are the scene's (scene/scene.h, [disturbance.sensor_noise]):
+//   GNSS, sampled at gnss_rate (Hz, > 0): position, velocity (white noise per sample, each axis,
+//   m and m/s), position_bias_walk (m/sqrt(s)); IMU, every physics step: accel
+//   (m/s^2/sqrt(Hz)), rate (rad/s/sqrt(Hz)), rate_bias_walk (rad/s/sqrt(s)), rate_bias_turn_on
+//   (std of the gyro bias at t = 0, rad/s, drawn once); the attitude aid (the AHRS's absolute
+//   tilt and heading), every step: attitude (rad). any(): some noise is not zero.
+struct SensorNoise : SensorNoiseSettings {
+  SensorNoise() = default;
+  explicit SensorNoise(const SensorNoiseSettings& s) : SensorNoiseSettings(s) {}
   // Throws std::invalid_argument (one line, naming the field) unless every noise is finite and
   // >= 0 and gnss_rate > 0.
   void validate() const;
