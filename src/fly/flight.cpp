@@ -1,6 +1,7 @@
 #include "fly/flight.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -261,10 +262,14 @@ class Flight {
       references_.emplace_back(paths_[i], reference_limits(fs_));
       const int hull = mj_name2id(m, mjOBJ_GEOM, ("drone" + std::to_string(i) + "_hull").c_str());
       roles_[hull] = {GeomRole::kDrone, i};
+      hull_geom_.push_back(hull);
     }
     tracker_states_.resize(n_);
     pace_.assign(n_, 1.0);
-    down_since_.assign(n_, -1.0);
+    contact_since_.assign(n_, -1.0);
+    contact_steps_.assign(n_, 0);
+    frozen_.assign(n_, false);
+    frozen_qpos_.resize(n_);
     for (std::size_t k = 0; k < scene_.obstacles.size(); ++k)
       roles_[mj_name2id(m, mjOBJ_GEOM, ("obstacle" + std::to_string(k)).c_str())] = {
           GeomRole::kObstacle, static_cast<int>(k)};
@@ -355,6 +360,7 @@ class Flight {
   // tracker, the reference governor, the tracker, the motors, and the wrench.
   void control() {
     for (int i = 0; i < n_; ++i) {
+      if (frozen_[i]) continue;  // hold() keeps it at rest with no force.
       const Airframe& a = airframes_[i];
       const BodyState truth = body_state(d_, a);
       const Vec3 wind = disturbances_->advance_wind(i, truth.position, truth.velocity, dt_);
@@ -371,10 +377,7 @@ class Flight {
       ReferenceState governed = ref;
       governed.velocity = k * ref.velocity;
       governed.acceleration = (k * k) * ref.acceleration;
-      // A drone that lies on the ground is disarmed, as autopilots do on a crash: rotors off.
-      const Eigen::Vector4d u = down(i) ? Eigen::Vector4d::Zero()
-                                        : track(body, gravity_, a, gains_[i], governed, dt_,
-                                                tracker_states_[i]);
+      const Eigen::Vector4d u = track(body, gravity_, a, gains_[i], governed, dt_, tracker_states_[i]);
       if (options_.actuated) {
         for (int r = 0; r < 4; ++r) d_->ctrl[a.actuator[r]] = u[r];
         continue;
@@ -573,26 +576,56 @@ class Flight {
     return true;
   }
 
-  // A drone lies on the ground: touching it and slower than 0.5 m/s for kDownSeconds on end. It
-  // has failed (ground contact) and will not fly again.
-  static constexpr double kDownSeconds = 5;
-  void update_down() {
+  // A drone has crashed when it has touched the ground or an obstacle without a break for
+  // kCrashSeconds, and at least kCrashSteps steps (to tell a crash from a touch). It has failed
+  // the verdict already (a contact), and from then on it is frozen where it is: disarmed, its
+  // hull taken out of the collisions, its state held. A wreck wedged against an obstacle with
+  // its rotors pushing once made MuJoCo diverge, stopping every other drone's flight with it,
+  // and wrecks cost contact solving to the time limit. The frozen drone still counts for the
+  // other drones' separation rule, and its logs go on at the place it came to rest.
+  static constexpr double kCrashSeconds = 1;
+  static constexpr int kCrashSteps = 20;
+  void update_crashes() {
     for (int i = 0; i < n_; ++i) {
-      bool grounded = false;
+      if (frozen_[i]) continue;
+      bool touching = false;
       for (const auto& pair : touching_) {
-        const GeomRole a = roles_[pair.first], b = roles_[pair.second];
-        grounded |= (a.kind == GeomRole::kDrone && a.index == i && b.kind == GeomRole::kGround) ||
-                    (b.kind == GeomRole::kDrone && b.index == i && a.kind == GeomRole::kGround);
+        GeomRole a = roles_[pair.first], b = roles_[pair.second];
+        if (a.kind != GeomRole::kDrone || a.index != i) std::swap(a, b);
+        touching |= a.kind == GeomRole::kDrone && a.index == i &&
+                    (b.kind == GeomRole::kGround || b.kind == GeomRole::kObstacle);
       }
-      const bool still = norm(vec(d_->qvel + airframes_[i].qvel)) < 0.5;
-      if (!(grounded && still)) down_since_[i] = -1;
-      else if (down_since_[i] < 0) down_since_[i] = d_->time;
+      if (!touching) {
+        contact_since_[i] = -1, contact_steps_[i] = 0;
+        continue;
+      }
+      if (contact_since_[i] < 0) contact_since_[i] = d_->time;
+      ++contact_steps_[i];
+      if (d_->time - contact_since_[i] >= kCrashSeconds - 1e-9 && contact_steps_[i] >= kCrashSteps)
+        freeze(i);
     }
   }
-  bool down(int i) const { return down_since_[i] >= 0 && d_->time - down_since_[i] >= kDownSeconds; }
+  void freeze(int i) {
+    frozen_[i] = true;
+    result_.summary.drones[i].crash_time = d_->time;
+    const Airframe& a = airframes_[i];
+    std::copy(d_->qpos + a.qpos, d_->qpos + a.qpos + 7, frozen_qpos_[i].begin());
+    owned_model_->geom_contype[hull_geom_[i]] = 0;
+    owned_model_->geom_conaffinity[hull_geom_[i]] = 0;
+    hold(i);
+  }
+  // Puts a frozen drone back where it froze, at rest, with no force on it.
+  void hold(int i) {
+    const Airframe& a = airframes_[i];
+    std::copy(frozen_qpos_[i].begin(), frozen_qpos_[i].end(), d_->qpos + a.qpos);
+    std::fill(d_->qvel + a.qvel, d_->qvel + a.qvel + 6, 0.0);
+    std::fill(d_->qfrc_applied + a.qvel, d_->qfrc_applied + a.qvel + 6, 0.0);
+    if (a.actuator[0] >= 0)
+      for (int r = 0; r < 4; ++r) d_->ctrl[a.actuator[r]] = 0;
+  }
 
-  // Done when every drone's reference has stopped and the drone rests within tolerance, or lies
-  // on the ground (then nothing can change any more).
+  // Done when every drone's reference has stopped and the drone rests within tolerance, or has
+  // crashed (then nothing can change any more).
   bool settled() {
     bool all_home = true;
     for (int i = 0; i < n_; ++i) {
@@ -600,9 +633,9 @@ class Flight {
                         distance(pos_[i], scene_.drones[i].goal) <= fs_.goal_tolerance &&
                         norm(vec(d_->qvel + airframes_[i].qvel)) < 0.5;
       all_home &= home;
-      if (!home && !down(i)) return false;
+      if (!home && !frozen_[i]) return false;
     }
-    result_.summary.ended = all_home ? "settled" : "every drone not at its goal lies on the ground";
+    result_.summary.ended = all_home ? "settled" : "every drone not at its goal has crashed";
     return true;
   }
 
@@ -631,6 +664,8 @@ class Flight {
       else owned_model_->opt.disableflags |= mjDSBL_CONTACT;
       mj_step(model_, d_);
       ++step;
+      for (int i = 0; i < n_; ++i)
+        if (frozen_[i]) hold(i);
       // What each drone's accelerometer felt over the step: its acceleration less gravity
       // (the free joint's linear dofs are the centre of mass's, in the world frame), contacts
       // included.
@@ -643,7 +678,7 @@ class Flight {
       if (!check_state(step * dt_)) break;
       for (int i = 0; i < n_; ++i) references_[i].advance(pace_[i] * dt_);
       record_contacts();
-      update_down();
+      update_crashes();
       logged_last = step % log_every_ == 0;
       measure(true, logged_last);
       if (frames && d_->time >= next_frame - 1e-9) {
@@ -747,7 +782,11 @@ class Flight {
   std::vector<Reference> references_;
   std::vector<TrackerState> tracker_states_;
   std::vector<double> pace_;  // Reference time per simulated time, in [0, 1].
-  std::vector<double> down_since_;  // When a drone began to lie still on the ground (s), or -1.
+  std::vector<int> hull_geom_;         // Each drone's hull geom id.
+  std::vector<double> contact_since_;  // Start of a drone's unbroken ground or obstacle contact (s), or -1.
+  std::vector<int> contact_steps_;     // Its length in steps.
+  std::vector<bool> frozen_;           // Crashed and frozen (update_crashes).
+  std::vector<std::array<double, 7>> frozen_qpos_;
   std::vector<GeomRole> roles_;
   double drone_radius_ = 0;
 

@@ -90,6 +90,7 @@ std::string summary_json(const FlightSummary& s) {
     dj["arrival_time"] = d.reached_goal ? nlohmann::ordered_json(us(d.arrival_time)) : nullptr;
     dj["closest_goal_distance"] = d.closest_goal_distance;
     dj["final_goal_distance"] = d.final_goal_distance;
+    dj["crash_time"] = d.crash_time >= 0 ? nlohmann::ordered_json(us(d.crash_time)) : nlohmann::ordered_json(nullptr);
     dj["flown_length"] = d.flown_length;
     dj["planned_length"] = d.planned_length;
     dj["tracking_error"] = {{"max", d.max_tracking}, {"rms", d.rms_tracking}};
