@@ -103,6 +103,40 @@ TEST(FlightVerdictTest, GatedCollisionDetectionChangesNoNumber) {
   EXPECT_EQ(a.summary.drones[0].max_tilt_deg, b.summary.drones[0].max_tilt_deg);
 }
 
+// A drone flown into an obstacle has crashed once it has touched it for 1 s: it is frozen where
+// it came to rest (no divergence of a wreck pushing into the sphere), the other drone's flight
+// goes on and passes, and the flight ends when that one has arrived.
+TEST(FlightVerdictTest, CrashedDroneIsFrozenAndTheOthersFlyOn) {
+  const Obstacle ob{{200, 100, 60}, 30};
+  const Path into = {{50, 100, 60}, {350, 100, 60}};
+  const Path clear = {{50, 300, 60}, {350, 300, 60}};
+  const Scene s = box_scene({0, 0, 0}, {400, 400, 200}, {into, clear}, {ob});
+  const FlightResult r = fly(s, {into, clear}, {});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const DroneSummary& a = r.summary.drones[0];
+  const DroneSummary& b = r.summary.drones[1];
+  EXPECT_GT(a.contacts.drone_obstacle, 0);
+  ASSERT_GE(a.crash_time, 0);
+  EXPECT_GE(a.crash_time, a.first_obstacle_contact + 1 - 1e-9);
+  EXPECT_FALSE(a.reached_goal);
+  EXPECT_TRUE(b.failures.empty()) << reasons(r);
+  EXPECT_TRUE(b.reached_goal);
+  EXPECT_EQ(r.summary.ended, "every drone not at its goal has crashed");
+  // Frozen: every row after the crash has the same position, next to the sphere.
+  Vec3 at;
+  bool seen = false;
+  for (const LogRow& row : r.log) {
+    if (row.drone != 0 || row.time < a.crash_time + 0.05) continue;
+    if (!seen) at = row.position, seen = true;
+    EXPECT_EQ(row.position.x, at.x) << row.time;
+    EXPECT_EQ(row.position.z, at.z) << row.time;
+  }
+  ASSERT_TRUE(seen);
+  EXPECT_LT(distance(at, ob.center), ob.radius + 1.0);
+  // It ended when the other drone had arrived and settled, long before the time limit.
+  EXPECT_LT(r.sim_time, b.arrival_time + 30);
+}
+
 TEST(FlightVerdictTest, PaperIscaReversalOnTheBoxFacesFliesFinite) {
   // The 180-degree reversal of `plan scenes/paper.toml --algo isca --seed 3`, drone 5, on the
   // faces y = z = 16000 of the paper's box (the fillet there used to give NaN rotor commands).
