@@ -84,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(
         CliCase{"missing_value", "", "--seed", "needs a value"},
         CliCase{"bad_seed", "", "--seed -4", "--seed"},
         CliCase{"zero_population", "", "--population 1", "--population"},
-        CliCase{"missing_field", with("mu = 4.0\n", ""), "", "planner.mu"},
+        CliCase{"missing_field", with("lower = [0, 0, 0]\n", ""), "", "space.lower"},
         CliCase{"negative_radius", with("radius = 100", "radius = -1"), "", "obstacle[0].radius"},
         CliCase{"start_outside", with("start = [100,", "start = [5000,"), "", "drone[0].start"},
         CliCase{"start_in_obstacle", with("start = [100, 500, 500]", "start = [450, 500, 500]"),
@@ -172,6 +172,46 @@ TEST(CliRobustnessTest, UnknownCommandAndNoArguments) {
   const auto r = run_swarmsim("launch x.toml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown command 'launch'"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace swarmsim
+
+namespace swarmsim {
+namespace {
+
+// A scene of ten lines (space, obstacles, drones) plans, flies and records with the defaults;
+// its name, taken from the file, and a hostile name (quotes, '&', '/', "--") make valid XML and
+// one folder, never a nested one.
+TEST(PlanCliTest, TenLineSceneAndHostileNames) {
+  const std::string dir = testing::temp_dir("ten_lines");
+  const std::string body = R"([space]
+lower = [0, 0, 0]
+upper = [4000, 4000, 1000]
+[[obstacle]]
+center = [2000, 2000, 300]
+radius = 200
+[[drone]]
+start = [200, 2000, 300]
+goal = [3800, 2000, 300]
+)";
+  testing::write_text(dir + "/own.toml", body);
+  auto r = run_swarmsim("plan " + dir + "/own.toml --algo recommended --out " + dir + "/p");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("scene own"), std::string::npos) << r.output;
+  r = run_swarmsim("fly " + dir + "/own.toml --paths " + dir + "/p/paths.json --out " + dir + "/f");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("verdict: pass"), std::string::npos) << r.output;
+
+  testing::write_text(dir + "/h.toml", "name = 'a \"q\" & b/c -- d-'\n" + body);
+  r = run_swarmsim("fly " + dir + "/h.toml --algo recommended --out " + dir + "/hf");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string xml = testing::read_text(dir + "/hf/scene.xml");
+  EXPECT_NE(xml.find("model=\"swarmsim a &quot;q&quot; &amp; b/c -- d-\""), std::string::npos);
+  EXPECT_EQ(xml.find("-- d-'"), std::string::npos) << "a '--' inside the XML comment";
+  EXPECT_EQ(file_safe("a \"q\" & b/c -- d-"), "a__q____b_c_--_d-");
+  EXPECT_EQ(file_safe("../up"), "_._up");
+  EXPECT_EQ(file_safe(""), "scene");
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 INSTANTIATE_TEST_SUITE_P(
     Rules, BadSceneTest,
     ::testing::Values(
-        BadCase{"missing field", replace(small_scene(), "alpha = 1.0\n", ""), "planner.alpha"},
+        BadCase{"missing field", replace(small_scene(), "upper = [1000, 1000, 1000]\n", ""), "space.upper"},
         BadCase{"mistyped key", replace(small_scene(), "alpha = 1.0", "alhpa = 1.0"),
                 "did you mean 'planner.alpha'"},
         BadCase{"wrong type", replace(small_scene(), "population = 20", "population = \"20\""),

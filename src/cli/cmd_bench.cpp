@@ -202,7 +202,7 @@ int run_bench(int argc, char** argv) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   config.threads = static_cast<int>(args.get_int("--threads", cores, 1, 1024));
   config.seed = seed_of(args, scene);
-  const std::string out = args.get("--out", "renders/bench-" + scene.name);
+  const std::string out = args.get("--out", "renders/bench-" + file_safe(scene.name));
   ensure_output_dir(out);
   std::string command = "swarmsim";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];

@@ -59,7 +59,7 @@ int run_fly(int argc, char** argv) {
   FlightOptions options;
   options.disturbance_seed = args.get_seed("--disturbance-seed", scene.disturbance.seed);
   options.max_time = args.get_double("--max-time", 0, 0, 1e7);
-  const std::string out = args.get("--out", "renders/fly-" + scene.name);
+  const std::string out = args.get("--out", "renders/fly-" + file_safe(scene.name));
   std::vector<Path> paths;
   const bool planned_here = !args.has("--paths");
   const std::string algo_name = args.get("--algo", "isca");

@@ -28,7 +28,7 @@ int run_plan(int argc, char** argv) {
   const std::string algo_name = args.get("--algo", "isca");
   const auto algorithm = make_algorithm(algo_name, scene.planner);
   const std::uint64_t seed = seed_of(args, scene);
-  const std::string out = args.get("--out", "renders/plan-" + scene.name + "-" + algo_name);
+  const std::string out = args.get("--out", "renders/plan-" + file_safe(scene.name) + "-" + algo_name);
   ensure_output_dir(out);
 
   // 2 - Plan, one drone after another.

@@ -69,7 +69,7 @@ int run_validate(int argc, char** argv) {
   options.trials = static_cast<int>(args.get_int("--trials", 100, 1, 1000000));
   options.seed = args.get_seed("--seed", scene.disturbance.seed);
   options.threads = static_cast<int>(args.get_int("--threads", 0, 0, 1024));
-  const std::string out = args.get("--out", "renders/validate-" + scene.name);
+  const std::string out = args.get("--out", "renders/validate-" + file_safe(scene.name));
   const bool planned_here = !args.has("--paths");
   const std::string algo_name = args.get("--algo", "recommended");
   const auto algorithm = make_algorithm(algo_name, scene.planner);

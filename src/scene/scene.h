@@ -175,6 +175,10 @@ void validate_scene(const Scene& scene);
 // The scene moved by `shift` (bounds, obstacles, starts, goals): the paper's cost is invariant.
 Scene translated(const Scene& scene, Vec3 shift);
 
+// The scene name made safe as part of a file or folder name: every character but letters, digits,
+// '.', '_' and '-' becomes '_', a leading '.' too ("sub/dir" -> "sub_dir"); never empty.
+std::string file_safe(const std::string& name);
+
 const char* to_string(BoundaryHandling b);
 const char* to_string(CostModel c);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -181,15 +182,16 @@ int checked_int(TableReader& r, const std::string& key, long long v, long long l
 }
 
 void read_planner(TableReader& r, PlannerSettings& p) {
-  p.waypoints = checked_int(r, "waypoints", r.integer("waypoints"), 3, 1000);
-  p.alpha = r.number("alpha");
-  p.safety_distance = r.number("safety_distance");
-  p.population = checked_int(r, "population", r.integer("population"), 2, 1000000);
-  p.iterations = checked_int(r, "iterations", r.integer("iterations"), 1, 1000000);
-  p.beta = r.number("beta");
-  p.gamma = r.number("gamma");
-  p.mu = r.number("mu");
-  p.failure_threshold = r.number("failure_threshold");
+  // Every key has a default (scene/scene.h: the paper's values, stated or reconstructed).
+  p.waypoints = checked_int(r, "waypoints", r.integer_or("waypoints", p.waypoints), 3, 1000);
+  p.alpha = r.number_or("alpha", p.alpha);
+  p.safety_distance = r.number_or("safety_distance", p.safety_distance);
+  p.population = checked_int(r, "population", r.integer_or("population", p.population), 2, 1000000);
+  p.iterations = checked_int(r, "iterations", r.integer_or("iterations", p.iterations), 1, 1000000);
+  p.beta = r.number_or("beta", p.beta);
+  p.gamma = r.number_or("gamma", p.gamma);
+  p.mu = r.number_or("mu", p.mu);
+  p.failure_threshold = r.number_or("failure_threshold", p.failure_threshold);
   const long long seed = r.integer_or("seed", static_cast<long long>(p.seed));
   if (seed < 0) r.fail("seed", "must be >= 0", r.find("seed"));
   p.seed = static_cast<std::uint64_t>(seed);
@@ -400,12 +402,15 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     throw InputError(source, "", "TOML syntax: " + what,
                      static_cast<int>(e.source().begin.line));
   }
-  if (root.empty()) throw InputError(source, "", "empty scene (needs name, space, drone, planner)");
+  if (root.empty())
+    throw InputError(source, "", "empty scene (needs [space] and at least one [[drone]])");
 
   Scene s;
   s.source = source;
   TableReader top(root, "", source);
-  s.name = top.string("name");
+  // The name defaults to the file's stem ("own.toml" -> "own").
+  std::string stem = std::filesystem::path(source).stem().string();
+  s.name = top.string_or("name", stem.empty() ? "scene" : stem);
   if (s.name.empty()) top.fail("name", "must not be empty");
 
   TableReader space(*top.subtable("space", true), "space", source);
@@ -431,8 +436,10 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     s.drones.push_back({d.vec3("start"), d.vec3("goal")});
     d.reject_unknown();
   }
-  TableReader planner(*top.subtable("planner", true), "planner", source);
-  read_planner(planner, s.planner);
+  if (const toml::table* planner = top.subtable("planner", false)) {
+    TableReader r(*planner, "planner", source);
+    read_planner(r, s.planner);
+  }
   if (const toml::table* flight = top.subtable("flight", false)) {
     TableReader f(*flight, "flight", source);
     read_flight(f, s.flight);
@@ -550,6 +557,17 @@ Scene translated(const Scene& scene, Vec3 shift) {
   for (auto& o : s.obstacles) o.center = o.center + shift;
   for (auto& d : s.drones) d.start = d.start + shift, d.goal = d.goal + shift;
   return s;
+}
+
+std::string file_safe(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    out += ok ? c : '_';
+  }
+  if (!out.empty() && out[0] == '.') out[0] = '_';
+  return out.empty() ? "scene" : out;
 }
 
 const char* to_string(BoundaryHandling b) {
