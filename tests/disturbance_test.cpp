@@ -536,21 +536,21 @@ TEST(DisturbanceTest, IsaAirAtAltitudeAndTheThrustItLeaves) {
   validate_scene(s);
   Disturbances d(s, 0.005, 10, 1, hovering(1), 3.25);
   // T = 278.4 K, p = 84555.9 Pa, rho = 1.05807 kg/m^3 (the standard's table: 1.0581).
-  EXPECT_NEAR(d.density(600), isa_density_by_hand(1500), 1e-5);
-  EXPECT_NEAR(d.density(600), 1.0581, 2e-4);
-  EXPECT_NEAR(d.viscosity(600), 1.458e-6 * std::pow(278.4, 1.5) / (278.4 + 110.4), 1e-10);
-  EXPECT_NEAR(d.viscosity(600), 1.7419e-5, 1e-8);
+  EXPECT_NEAR(d.air(600).density, isa_density_by_hand(1500), 1e-5);
+  EXPECT_NEAR(d.air(600).density, 1.0581, 2e-4);
+  EXPECT_NEAR(d.air(600).viscosity, 1.458e-6 * std::pow(278.4, 1.5) / (278.4 + 110.4), 1e-10);
+  EXPECT_NEAR(d.air(600).viscosity, 1.7419e-5, 1e-8);
   // At and below the ground: the ground's 1000 m (1.11164 kg/m^3).
-  EXPECT_NEAR(d.density(100), isa_density_by_hand(1000), 1e-5);
-  EXPECT_NEAR(d.density(40), isa_density_by_hand(1000), 1e-5);
+  EXPECT_NEAR(d.air(100).density, isa_density_by_hand(1000), 1e-5);
+  EXPECT_NEAR(d.air(40).density, isa_density_by_hand(1000), 1e-5);
   // The rotors give the command times rho / 1.204 (no lag, no scatter).
   const Eigen::Vector4d cmd(4, 5, 6, 7);
-  const Eigen::Vector4d out = d.rotor_thrusts(0, cmd, 600);
-  for (int r = 0; r < 4; ++r) EXPECT_NEAR(out[r], cmd[r] * d.density(600) / 1.204, 1e-12);
+  const Eigen::Vector4d out = d.rotor_thrusts(0, cmd, d.air(600).density);
+  for (int r = 0; r < 4; ++r) EXPECT_NEAR(out[r], cmd[r] * d.air(600).density / 1.204, 1e-12);
   // Constant air: 1.204 kg/m^3 and 1.81e-5 Pa s at any height.
   Disturbances constant(two_drone_scene(), 0.005, 10, 1, hovering(2), 3.25);
-  EXPECT_EQ(constant.density(5000), 1.204);
-  EXPECT_EQ(constant.viscosity(5000), 1.81e-5);
+  EXPECT_EQ(constant.air(5000).density, 1.204);
+  EXPECT_EQ(constant.air(5000).viscosity, 1.81e-5);
   // Flown at 1200 m above sea level the short leg passes.
   const FlightResult low = fly(s, paths, {});
   ASSERT_TRUE(low.error.empty()) << low.error;

@@ -17,12 +17,11 @@ enum Part : std::uint64_t { kTurbulence = 1, kGusts = 2, kThrust = 3, kMass = 4,
 
 double clipped_normal(Rng& rng) { return std::clamp(rng.normal(), -3.0, 3.0); }
 
-
 }  // namespace
 
 Disturbances::Disturbances(const Scene& s, double dt, double duration, std::uint64_t seed,
                            const std::vector<BodyState>& initial, double hover_thrust)
-    : settings_(s.disturbance), seed_(seed), lower_z_(s.lower.z) {
+    : settings_(s.disturbance), lower_z_(s.lower.z) {
   const DisturbanceSettings& d = settings_;
   const int n = static_cast<int>(initial.size());
   const bool turbulence = d.turbulence_w20 > 0, gusts = d.gust.amplitude > 0;
@@ -99,17 +98,14 @@ Vec3 Disturbances::advance_wind(int i, const Eigen::Vector3d& position,
   return w;
 }
 
-double Disturbances::density(double z) const {
-  if (!settings_.isa_density) return kAirDensity;
-  return isa_atmosphere(settings_.ground_altitude + std::max(0.0, z - lower_z_)).density;
+Disturbances::Air Disturbances::air(double z) const {
+  if (!settings_.isa_density) return {kAirDensity, kAirViscosity};
+  const Atmosphere a = isa_atmosphere(settings_.ground_altitude + std::max(0.0, z - lower_z_));
+  return {a.density, a.viscosity};
 }
 
-double Disturbances::viscosity(double z) const {
-  if (!settings_.isa_density) return kAirViscosity;
-  return isa_atmosphere(settings_.ground_altitude + std::max(0.0, z - lower_z_)).viscosity;
-}
-
-Eigen::Vector4d Disturbances::rotor_thrusts(int i, const Eigen::Vector4d& commanded, double z) {
+Eigen::Vector4d Disturbances::rotor_thrusts(int i, const Eigen::Vector4d& commanded,
+                                            double density) {
   Eigen::Vector4d& u = thrust_[i];
   if (lag_) u += lag_step_ * (commanded - u);
   else u = commanded;
@@ -117,7 +113,7 @@ Eigen::Vector4d Disturbances::rotor_thrusts(int i, const Eigen::Vector4d& comman
   if (scatter_) out = out.cwiseProduct(thrust_factor_[i]);
   // Rotor thrust at a given rotor speed scales with the air density; the model's rotors are
   // rated at kAirDensity.
-  if (settings_.isa_density) out *= density(z) / kAirDensity;
+  if (settings_.isa_density) out *= density / kAirDensity;
   return out;
 }
 

@@ -45,7 +45,6 @@ class Disturbances {
   Disturbances(const Disturbances&) = delete;
   Disturbances& operator=(const Disturbances&) = delete;
 
-  std::uint64_t seed() const { return seed_; }
   // Whether the wind differs between drones or over time (turbulence or gusts on).
   bool varying_wind() const { return varying_wind_; }
   bool air_from_altitude() const { return settings_.isa_density; }
@@ -59,15 +58,18 @@ class Disturbances {
   // The wind at drone i after the last advance_wind (the mean wind when none varies).
   Vec3 wind(int i) const { return varying_wind_ ? wind_[i] : settings_.wind; }
 
-  // Air density (kg/m^3) and viscosity (Pa s) at height z of the scene frame (ISA when on, else
-  // the constant model values).
-  double density(double z) const;
-  double viscosity(double z) const;
+  // The air at height z of the scene frame: the ISA's when on (one evaluation), else the constant
+  // model values.
+  struct Air {
+    double density;    // (kg/m^3)
+    double viscosity;  // (Pa s)
+  };
+  Air air(double z) const;
 
-  // The thrusts drone i's rotors give (N) over the coming step for the commanded ones, at height
-  // z: lag, scatter and density applied. Advances the lag state by the step given at
-  // construction.
-  Eigen::Vector4d rotor_thrusts(int i, const Eigen::Vector4d& commanded, double z);
+  // The thrusts drone i's rotors give (N) over the coming step for the commanded ones, in air of
+  // this density (kg/m^3, from air()): lag, scatter and density applied. Advances the lag state
+  // by the step given at construction.
+  Eigen::Vector4d rotor_thrusts(int i, const Eigen::Vector4d& commanded, double density);
 
   // Drone i's mass factor (1 without mass scatter).
   double mass_factor(int i) const { return mass_factor_.empty() ? 1.0 : mass_factor_[i]; }
@@ -82,7 +84,6 @@ class Disturbances {
 
  private:
   DisturbanceSettings settings_;
-  std::uint64_t seed_;
   double lower_z_;
   bool varying_wind_ = false, lag_ = false, scatter_ = false;
   double lag_step_ = 0;  // 1 - exp(-dt / tau)

@@ -382,13 +382,14 @@ class Flight {
         for (int r = 0; r < 4; ++r) d_->ctrl[a.actuator[r]] = u[r];
         continue;
       }
+      const Disturbances::Air air = disturbances_->air(truth.position.z());
       const EllipsoidFluid* drag = nullptr;
       if (per_drone_drag_) {
         EllipsoidFluid& f = drags_[i];
         f.wind[0] = wind.x, f.wind[1] = wind.y, f.wind[2] = wind.z;
         if (disturbances_->air_from_altitude()) {
-          f.density = disturbances_->density(truth.position.z());
-          f.viscosity = disturbances_->viscosity(truth.position.z());
+          f.density = air.density;
+          f.viscosity = air.viscosity;
           prepare_ellipsoid_fluid(f);
         }
         drag = &f;
@@ -397,7 +398,7 @@ class Flight {
       }
       const Eigen::Vector4d thrust = disturbances_->motors_ideal()
                                          ? u
-                                         : disturbances_->rotor_thrusts(i, u, truth.position.z());
+                                         : disturbances_->rotor_thrusts(i, u, air.density);
       apply_wrench(d_, a, truth, thrust, drag);
     }
   }
