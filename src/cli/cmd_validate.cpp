@@ -30,15 +30,9 @@ extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 
 // The turbulence level named on the command line, applied to the scene's [disturbance].
 void apply_turbulence_level(const std::string& level, DisturbanceSettings& d) {
-  const double kt = 0.514444;  // m/s per knot
-  if (level == "none") d.turbulence_w20 = 0;
-  else if (level == "light") d.turbulence_w20 = 15 * kt;
-  else if (level == "moderate") d.turbulence_w20 = 30 * kt;
-  else if (level == "severe") d.turbulence_w20 = 45 * kt;
-  else
+  if (!set_turbulence_level(level, d))
     throw InputError("command line", "--turbulence",
                      "must be none, light, moderate or severe, got '" + level + "'");
-  d.turbulence = level;
 }
 
 int run_validate(int argc, char** argv) {

@@ -175,6 +175,10 @@ void validate_scene(const Scene& scene);
 // The scene moved by `shift` (bounds, obstacles, starts, goals): the paper's cost is invariant.
 Scene translated(const Scene& scene, Vec3 shift);
 
+// Sets d's turbulence to a named level of the specification ("none", "light", "moderate",
+// "severe": W20 0, 15, 30, 45 kt, MIL-HDBK-1797). Returns false (d unchanged) for another name.
+bool set_turbulence_level(const std::string& level, DisturbanceSettings& d);
+
 // The scene name made safe as part of a file or folder name: every character but letters, digits,
 // '.', '_' and '-' becomes '_', a leading '.' too ("sub/dir" -> "sub_dir"); never empty.
 std::string file_safe(const std::string& name);

@@ -310,16 +310,10 @@ void read_disturbance(TableReader& r, DisturbanceSettings& d) {
   const toml::node* w20 = r.find("turbulence_w20");
   if (level && w20) r.fail("turbulence_w20", "give either turbulence or turbulence_w20, not both", w20);
   if (level) {
-    d.turbulence = r.string_or("turbulence", "none");
-    // W20 of the specification's levels: 15, 30, 45 kt (MIL-HDBK-1797).
-    const double kt = 0.514444;
-    if (d.turbulence == "none") d.turbulence_w20 = 0;
-    else if (d.turbulence == "light") d.turbulence_w20 = 15 * kt;
-    else if (d.turbulence == "moderate") d.turbulence_w20 = 30 * kt;
-    else if (d.turbulence == "severe") d.turbulence_w20 = 45 * kt;
-    else
+    const std::string name = r.string_or("turbulence", "none");
+    if (!set_turbulence_level(name, d))
       r.fail("turbulence", "must be \"none\", \"light\", \"moderate\" or \"severe\", got \"" +
-                               d.turbulence + "\"", level);
+                               name + "\"", level);
   }
   if (w20) {
     d.turbulence_w20 = nonnegative_or(r, "turbulence_w20", 0, 40, "m/s (wind at 20 ft)");
@@ -603,6 +597,19 @@ Scene translated(const Scene& scene, Vec3 shift) {
   for (auto& o : s.obstacles) o.center = o.center + shift;
   for (auto& d : s.drones) d.start = d.start + shift, d.goal = d.goal + shift;
   return s;
+}
+
+bool set_turbulence_level(const std::string& level, DisturbanceSettings& d) {
+  const double kt = 0.514444;  // m/s per knot
+  double w20;
+  if (level == "none") w20 = 0;
+  else if (level == "light") w20 = 15 * kt;
+  else if (level == "moderate") w20 = 30 * kt;
+  else if (level == "severe") w20 = 45 * kt;
+  else return false;
+  d.turbulence = level;
+  d.turbulence_w20 = w20;
+  return true;
 }
 
 std::string file_safe(const std::string& name) {
