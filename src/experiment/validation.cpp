@@ -51,6 +51,20 @@ Outcome outcome(const DroneSummary& d, double drone_radius, double safety_distan
   return o;
 }
 
+// What a trial tells of the formation: every drone reached and passed (and the flight ran to
+// its end), some drone touched something, came close or crowded another.
+Outcome formation_outcome(const TrialRecord& t, double drone_radius, double safety_distance) {
+  Outcome o;
+  o.reached = o.pass = true;
+  for (const DroneSummary& d : t.drones) {
+    const Outcome od = outcome(d, drone_radius, safety_distance);
+    o.reached &= od.reached, o.contact |= od.contact, o.close |= od.close,
+        o.crowded |= od.crowded, o.pass &= od.pass;
+  }
+  o.pass &= t.error.empty();
+  return o;
+}
+
 // The closest call of a trial: the smallest clearance of any drone to an obstacle or the ground.
 double trial_clearance(const TrialRecord& t) {
   double c = kNone;
@@ -282,14 +296,9 @@ std::string validation_json(const Scene& scene, const ValidationRun& run,
                                   {"min_ground_clearance", percentiles(ground)}};
   };
   j["formation"] = block([&](const TrialRecord& t, Outcome& o, double& c, double& gc) {
-    o.reached = o.pass = true;
-    for (const DroneSummary& d : t.drones) {
-      const Outcome od = outcome(d, run.drone_radius, sd);
-      o.reached &= od.reached, o.contact |= od.contact, o.close |= od.close,
-          o.crowded |= od.crowded, o.pass &= od.pass;
+    o = formation_outcome(t, run.drone_radius, sd);
+    for (const DroneSummary& d : t.drones)
       c = std::min(c, d.min_clearance), gc = std::min(gc, d.min_ground_clearance);
-    }
-    o.pass &= t.error.empty();
   });
   j["drones"] = nlohmann::ordered_json::array();
   for (int i = 0; i < n; ++i) {
@@ -337,9 +346,8 @@ std::string validation_text(const Scene& scene, const ValidationRun& run) {
   const long long trials = static_cast<long long>(run.trials.size());
   long long pass = 0, reached = 0, contact = 0;
   for (const TrialRecord& t : run.trials) {
-    bool all = true, touched = false;
-    for (const DroneSummary& d : t.drones) all &= d.reached_goal, touched |= any_contact(d);
-    pass += t.pass, reached += all, contact += touched;
+    const Outcome o = formation_outcome(t, run.drone_radius, scene.planner.safety_distance);
+    pass += o.pass, reached += o.reached, contact += o.contact;
   }
   auto line = [&](const char* what, long long k) {
     const Interval ci = wilson_interval(k, trials);
