@@ -237,25 +237,11 @@ TEST(SceneRobustnessTest, CodePointsTheParserMishandles) {
   EXPECT_EQ(error_of("# \u2014 \u4E2D\u6587 \U0001F681\n" +
                      replace(testing::small_scene(), "name = \"small\"", "name = \"\u4E2D\"")),
             "");
-  // Those ranges read in comments and single-line strings ("# near Zurich" with an umlaut),
-  // where the TOML library does not test them for whitespace.
-  EXPECT_EQ(error_of("# near Z\xC3\xBCrich\n" + testing::small_scene() + "# \xEF\xBB\xB6\n"), "");
-  EXPECT_EQ(error_of(replace(testing::small_scene(), "name = \"small\"",
-                             "name = \"Z\xC3\xBCrich \\\" \xD0\xA2\" # \xD0\xA2")),
-            "");
-  EXPECT_EQ(error_of(replace(testing::small_scene(), "name = \"small\"", "name = 'Z\xC3\xBCrich'")),
-            "");
-  // Elsewhere they are rejected with their line: where a value belongs, and in multi-line
-  // strings (where a line-ending backslash makes the library test for whitespace).
+  // U+0422 (Cyrillic) and U+00FC are in toml++'s broken range: rejected with their line.
   expect_rejected(replace(testing::small_scene(), "lower = [0, 0, 0]", "lower = [0, 0, \xD0\xA2]"),
                   "hostile.toml:3: character U+0422");
-  expect_rejected(replace(testing::small_scene(), "name = \"small\"", "name = \"\"\"a\xEF\xBB\xB6\"\"\""),
-                  "hostile.toml:1: character U+FEF6");
-  expect_rejected(replace(testing::small_scene(), "name = \"small\"", "name = '''a\xC3\xBC'''"),
-                  "hostile.toml:1: character U+00FC");
-  // A '#' inside a string does not start a comment.
-  expect_rejected(replace(testing::small_scene(), "name = \"small\"", "name = \"#\" \xC3\xBC"),
-                  "character U+00FC");
+  expect_rejected("# f\xC3\xBCr\n" + testing::small_scene(), "hostile.toml:1: character U+00FC");
+  expect_rejected(testing::small_scene() + "# \xEF\xBB\xB6\n", "character U+FEF6");
 }
 
 }  // namespace

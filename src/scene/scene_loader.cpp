@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -349,57 +348,15 @@ void read_disturbance(TableReader& r, DisturbanceSettings& d) {
 
 // toml++ 3.3 reaches an unreachable branch (undefined behaviour) when it tests some non-ASCII
 // characters for whitespace (found by fuzz/scene_fuzzer.cpp; its is_non_ascii_horizontal_
-// whitespace() lacks cases for them): U+00A1-U+0499, U+2C5E-U+3057 except U+3000, and
-// U+FB26-U+FEFE. It tests for whitespace between tokens and inside multi-line strings (a
-// line-ending backslash trims whitespace), not inside comments or single-line strings: every
-// code point of those ranges in a comment and in '...' and "..." strings was parsed under
-// UndefinedBehaviorSanitizer without a report, while one where a value belongs fires it. So
-// those code points are rejected outside comments and single-line strings, before the text
-// reaches the parser; anywhere else UTF-8 is left to toml++ ("# near Zurich" with an umlaut
-// reads).
+// whitespace() lacks cases for them). Those code points are rejected, anywhere in the file,
+// before the text reaches the parser: U+00A1-U+0499, U+2C5E-U+3057 except U+3000, and
+// U+FB26-U+FEFE. Other UTF-8 (and these characters' neighbours) is left to toml++.
 void reject_code_points_the_parser_mishandles(const std::string& text, const std::string& source) {
-  // Where the text is, as TOML reads it: a single-line string or comment ends at the line's end
-  // (an unterminated one is the parser's syntax error, which stops it there).
-  enum class Where { kTokens, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral };
-  Where where = Where::kTokens;
   int line = 1;
-  auto at = [&](std::size_t i, const char* s) { return text.compare(i, std::strlen(s), s) == 0; };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const auto b0 = static_cast<unsigned char>(text[i]);
-    if (b0 == '\n') {
-      ++line;
-      if (where == Where::kComment || where == Where::kBasic || where == Where::kLiteral)
-        where = Where::kTokens;
-      continue;
-    }
-    if (b0 < 0x80) {
-      switch (where) {
-        case Where::kTokens:
-          if (b0 == '#') where = Where::kComment;
-          else if (at(i, "\"\"\"")) where = Where::kMultiBasic, i += 2;
-          else if (at(i, "'''")) where = Where::kMultiLiteral, i += 2;
-          else if (b0 == '"') where = Where::kBasic;
-          else if (b0 == '\'') where = Where::kLiteral;
-          break;
-        case Where::kBasic:
-          if (b0 == '\\') ++i;  // An escape: the next byte is not the closing quote.
-          else if (b0 == '"') where = Where::kTokens;
-          break;
-        case Where::kLiteral:
-          if (b0 == '\'') where = Where::kTokens;
-          break;
-        case Where::kMultiBasic:
-          if (b0 == '\\') ++i;
-          else if (at(i, "\"\"\"")) where = Where::kTokens, i += 2;
-          break;
-        case Where::kMultiLiteral:
-          if (at(i, "'''")) where = Where::kTokens, i += 2;
-          break;
-        case Where::kComment:
-          break;
-      }
-      continue;
-    }
+    if (b0 == '\n') ++line;
+    if (b0 < 0x80) continue;
     // Decode one UTF-8 sequence (invalid sequences are left to toml++, which rejects them).
     const int extra = b0 >= 0xF0 ? 3 : b0 >= 0xE0 ? 2 : b0 >= 0xC0 ? 1 : 0;
     if (extra == 0 || i + extra >= text.size()) continue;
@@ -413,15 +370,12 @@ void reject_code_points_the_parser_mishandles(const std::string& text, const std
     if (!valid) continue;
     const bool bad = (c >= 0xA1 && c <= 0x499) || (c >= 0x2C5E && c <= 0x3057 && c != 0x3000) ||
                      (c >= 0xFB26 && c <= 0xFEFE);
-    const bool safe_here =
-        where == Where::kComment || where == Where::kBasic || where == Where::kLiteral;
-    if (bad && !safe_here) {
+    if (bad) {
       char hex[16];
       std::snprintf(hex, sizeof hex, "U+%04X", static_cast<unsigned>(c));
       throw InputError(source, "", std::string("character ") + hex +
-                                       " is not supported here (outside comments and "
-                                       "single-line strings the TOML library mishandles it; "
-                                       "docs/robustness.md)", line);
+                                       " is not supported in scene files (the TOML library "
+                                       "mishandles it; docs/robustness.md)", line);
     }
     i += extra;
   }
