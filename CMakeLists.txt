@@ -33,7 +33,10 @@ if(SWARMSIM_FUZZ)
   return()
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(src)
+# cmake --install: the command, its data, docs, man page and the CMake package (README, Install).
+include(cmake/install.cmake)
 
 if(SWARMSIM_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)

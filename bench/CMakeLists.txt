@@ -1,5 +1,5 @@
 add_executable(planner_benchmark planner_benchmark.cpp)
-target_link_libraries(planner_benchmark PRIVATE swarmsim_core benchmark::benchmark)
+target_link_libraries(planner_benchmark PRIVATE swarmsim_planners benchmark::benchmark)
 target_compile_definitions(planner_benchmark PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(render_benchmark render_benchmark.cpp)

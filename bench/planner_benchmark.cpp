@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "common/rng.h"
-#include "plan/algorithm.h"
 #include "plan/swarm_planner.h"
+#include "planners/registry.h"
 
 namespace swarmsim {
 namespace {

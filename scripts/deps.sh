@@ -8,6 +8,7 @@ packages=(
   libosmesa6-dev ffmpeg gnuplot-nox
   libgtest-dev libgmock-dev libbenchmark-dev
   libpagmo-dev libompl-dev
+  help2man
 )
 missing=()
 for p in "${packages[@]}"; do

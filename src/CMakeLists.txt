@@ -1,10 +1,17 @@
-# The pipeline, one folder a stage: scene -> plan -> model (MJCF) -> fly -> record, and the
-# experiment (bench) on top of plan.
+# The pipeline, one folder a stage, data flowing one way: scene -> plan -> peers -> planners
+# (the registry) -> the rest: model (MJCF) -> fly -> record on top of plan, the experiment
+# (bench) and the command on top of planners. Libraries: swarmsim_core (scene + plan),
+# swarmsim_peers (pagmo2 and OMPL wrappers), swarmsim_planners (every planner by name),
+# swarmsim_fly (model + fly), swarmsim_record, swarmsim_experiment.
+
+# The version the commands print and the package exports (project(VERSION) at the top).
+configure_file(common/version.h.in common/version.h @ONLY)
 
 # scene + plan: the paper's model and its planners.
 add_library(swarmsim_core
   common/atomic_file.cpp
   scene/scene_loader.cpp
+  scene/generate.cpp
   plan/algorithm.cpp
   plan/bee_colony.cpp
   plan/cost.cpp
@@ -17,7 +24,10 @@ add_library(swarmsim_core
   plan/sine_cosine.cpp
   plan/swarm_planner.cpp
 )
-target_include_directories(swarmsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Headers are included as "plan/cost.h" from this folder; installed, from include/swarmsim.
+target_include_directories(swarmsim_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/swarmsim>)
 target_link_libraries(swarmsim_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(swarmsim_core PRIVATE -Wall -Wextra)
 # The cost and sine-cosine kernels are written to vectorise: -O3, sqrt without errno (its
@@ -25,29 +35,46 @@ target_compile_options(swarmsim_core PRIVATE -Wall -Wextra)
 # reorders arithmetic: results are the same as without them.
 set_source_files_properties(plan/cost.cpp plan/sine_cosine.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
 
-# peers: pagmo2 optimisers and OMPL's RRT* on the same problem (docs/peers.md). Compiled into
-# swarmsim_core (make_algorithm builds them), each behind an option that is on when found.
+# peers: pagmo2 optimisers and OMPL's RRT* on the same problem (docs/peers.md), on top of plan,
+# each behind an option that is on when found. Without either the library has no sources and is
+# an interface library over swarmsim_core.
 find_package(pagmo QUIET)
 option(SWARMSIM_WITH_PAGMO "pagmo2 peer optimisers (pagmo-pso, -abc, -sade, -de, -cmaes)" ${pagmo_FOUND})
-if(SWARMSIM_WITH_PAGMO)
-  find_package(pagmo 2.18 REQUIRED)
-  target_sources(swarmsim_core PRIVATE peers/pagmo_algorithms.cpp)
-  target_link_libraries(swarmsim_core PRIVATE Pagmo::pagmo)
-  target_compile_definitions(swarmsim_core PUBLIC SWARMSIM_HAVE_PAGMO)
-endif()
 find_package(ompl QUIET)
 option(SWARMSIM_WITH_OMPL "OMPL peer planner (ompl-rrtstar)" ${ompl_FOUND})
+if(SWARMSIM_WITH_PAGMO OR SWARMSIM_WITH_OMPL)
+  add_library(swarmsim_peers)
+  target_link_libraries(swarmsim_peers PUBLIC swarmsim_core)
+  target_compile_options(swarmsim_peers PRIVATE -Wall -Wextra)
+else()
+  add_library(swarmsim_peers INTERFACE)
+  target_link_libraries(swarmsim_peers INTERFACE swarmsim_core)
+endif()
+if(SWARMSIM_WITH_PAGMO)
+  find_package(pagmo 2.18 REQUIRED)
+  target_sources(swarmsim_peers PRIVATE peers/pagmo_algorithms.cpp)
+  target_link_libraries(swarmsim_peers PRIVATE Pagmo::pagmo)
+  target_compile_definitions(swarmsim_peers PUBLIC SWARMSIM_HAVE_PAGMO)
+endif()
 if(SWARMSIM_WITH_OMPL)
   find_package(ompl 1.5 REQUIRED)
-  target_sources(swarmsim_core PRIVATE peers/ompl_rrtstar.cpp)
-  target_include_directories(swarmsim_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_sources(swarmsim_peers PRIVATE peers/ompl_rrtstar.cpp)
+  target_include_directories(swarmsim_peers SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
   # Only libompl itself: its config also lists Boost .so links that Debian's runtime packages
   # do not install, and libompl.so brings its own dependencies.
   list(GET OMPL_LIBRARIES 0 SWARMSIM_OMPL_LIBRARY)
-  target_link_libraries(swarmsim_core PRIVATE ${SWARMSIM_OMPL_LIBRARY})
-  target_compile_definitions(swarmsim_core PUBLIC SWARMSIM_HAVE_OMPL)
+  target_link_libraries(swarmsim_peers PRIVATE ${SWARMSIM_OMPL_LIBRARY})
+  target_compile_definitions(swarmsim_peers PUBLIC SWARMSIM_HAVE_OMPL)
 endif()
 message(STATUS "swarmsim: pagmo peers ${SWARMSIM_WITH_PAGMO}, OMPL peer ${SWARMSIM_WITH_OMPL}")
+
+# planners: the registry (make_algorithm, the name lists), above plan and peers; everything that
+# picks a planner by name links this.
+add_library(swarmsim_planners
+  planners/registry.cpp
+)
+target_link_libraries(swarmsim_planners PUBLIC swarmsim_core swarmsim_peers)
+target_compile_options(swarmsim_planners PRIVATE -Wall -Wextra)
 
 # record: off-screen video and posters of a flight. OSMesa is loaded at run time (dlopen), so
 # swarmsim builds and flies without it; `fly --video` then says how to install it.
@@ -60,6 +87,7 @@ add_library(swarmsim_record
   record/record_options.cpp
   record/recorder.cpp
   record/renderer.cpp
+  record/side_by_side.cpp
   record/trails.cpp
   record/video_encoder.cpp
 )
@@ -75,6 +103,8 @@ endif()
 
 # experiment: the paper's Monte-Carlo comparison on top of plan (swarmsim bench).
 add_library(swarmsim_experiment
+  experiment/campaign.cpp
+  experiment/campaign_store.cpp
   experiment/csv_output.cpp
   experiment/figures.cpp
   experiment/protocol.cpp
@@ -84,7 +114,7 @@ add_library(swarmsim_experiment
   experiment/tables.cpp
   experiment/validation.cpp
 )
-target_link_libraries(swarmsim_experiment PUBLIC swarmsim_core swarmsim_fly Threads::Threads)
+target_link_libraries(swarmsim_experiment PUBLIC swarmsim_planners swarmsim_fly Threads::Threads)
 target_compile_options(swarmsim_experiment PRIVATE -Wall -Wextra)
 
 # model + fly: the MuJoCo scene of a plan (MJCF from models/quadrotor.xml, embedded at build
@@ -119,8 +149,20 @@ add_executable(swarmsim
   cli/scene_options.cpp
   cli/cmd_plan.cpp
   cli/cmd_fly.cpp
+  cli/cmd_compare.cpp
   cli/cmd_bench.cpp
   cli/cmd_validate.cpp
+  cli/cmd_scene.cpp
+  cli/cmd_campaign.cpp
 )
-target_link_libraries(swarmsim PRIVATE swarmsim_core swarmsim_fly swarmsim_record swarmsim_experiment)
+target_link_libraries(swarmsim PRIVATE swarmsim_planners swarmsim_fly swarmsim_record swarmsim_experiment)
+# campaign under mpirun/srun (OpenMPI from Debian); without MPI it runs on local threads only.
+find_package(MPI QUIET COMPONENTS CXX)
+option(SWARMSIM_WITH_MPI "campaign on MPI ranks (mpirun -n K swarmsim campaign ...)" ${MPI_CXX_FOUND})
+if(SWARMSIM_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(swarmsim PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(cli/cmd_campaign.cpp PROPERTIES COMPILE_DEFINITIONS SWARMSIM_HAVE_MPI)
+endif()
+message(STATUS "swarmsim: MPI campaigns ${SWARMSIM_WITH_MPI}")
 target_compile_options(swarmsim PRIVATE -Wall -Wextra)

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "plan/algorithm.h"
 #include "plan/paths_io.h"
 #include "plan/random_search.h"
 #include "plan/swarm_planner.h"
+#include "planners/registry.h"
 #include "test_util.h"
 
 namespace swarmsim {

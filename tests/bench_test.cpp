@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -16,11 +18,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/numbering.h"
+#include "common/palette.h"
 #include "common/rng.h"
 #include "experiment/protocol.h"
 #include "experiment/segment_check.h"
 #include "experiment/summary.h"
 #include "experiment/tables.h"
+#include "planners/registry.h"
 #include "test_util.h"
 
 namespace swarmsim {
@@ -42,6 +47,13 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
     rows.push_back(cells);
   }
   return rows;
+}
+
+// The column of a CSV header row named `name` (fails the test when there is none).
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << "no column " << name;
+  return static_cast<std::size_t>(it - header.begin());
 }
 
 // The file's text without its last column (the wall time).
@@ -107,8 +119,9 @@ TEST(SummaryTest, AggregatesMatchHandValues) {
   // t = 5, so |AFV(t-20) - AFV(t)| < 0.001 first at t = 25.
   std::vector<double> step(31, 1.2), flat(31, 1.0), slope(31), bump(31);
   for (int t = 0; t < 5; ++t) step[t] = 2.0;
-  // isca: both runs fall 0.01 an iteration to 1.7 (0.2 per 20: never converged); run 2 has a
-  // worse value at t = 1 that the best-so-far curve ignores.
+  // isca: both runs fall 0.01 an iteration to 1.7 (0.2 per 20: never converged); run 2's
+  // answer is worse at t = 1 (a curve that rises, as the recommended planner's can), and AFV
+  // averages the curves as recorded.
   for (int t = 0; t <= 30; ++t) slope[t] = bump[t] = 2.0 - 0.01 * t;
   bump[1] = 5.0;
   ProtocolResult result;
@@ -131,18 +144,38 @@ TEST(SummaryTest, AggregatesMatchHandValues) {
   EXPECT_EQ(s[1].ami[0], -1);
   EXPECT_DOUBLE_EQ(s[1].formation_ami, 30.0);  // counted as T
   EXPECT_TRUE(s[1].formation_ami_censored);
-  EXPECT_DOUBLE_EQ(s[1].afv_curve[0][1], 1.995);  // (1.99 + min(2.0, 5.0)) / 2
+  EXPECT_DOUBLE_EQ(s[1].afv_curve[0][1], 3.495);  // (1.99 + 5.0) / 2
+  EXPECT_DOUBLE_EQ(s[1].afv_curve[0][30], 1.7);   // the mean final FV
   EXPECT_DOUBLE_EQ(s[1].run1_curve[0][1], 1.99);
   EXPECT_EQ(s[1].last_iteration, 30);
   EXPECT_EQ(s[1].failure_total, 2);
 
+  // Not the paper's scene: our columns only, no paper values beside them.
   const std::string t = tables_markdown(scene, config, s, {"swarmsim bench x", 1.0, 2});
-  EXPECT_NE(t.find("| sca | 25 | 25.0 | 34.2 |"), std::string::npos) << t;
-  EXPECT_NE(t.find("| isca | >30 | >=30.0 | 62.8 |"), std::string::npos) << t;
-  // iSCA vs SCA: 100 (1.7 - 1.1) / 1.1 = +54.545 %; failure rate 1.0 vs 0.5: -100 %.
-  EXPECT_NE(t.find("| isca | 1.7000 | 1.7000 | +54.545 | -2.076 |"), std::string::npos) << t;
-  EXPECT_NE(t.find("| isca | 2 | 2 | 1.000 | 100.00 | -100.000 | +84.057 |"), std::string::npos)
+  EXPECT_NE(t.find("| sca | 25 | 25.0 |\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("| isca | >30 | >=30.0 |\n"), std::string::npos) << t;
+  // iSCA vs SCA: 100 (1.7 - 1.1) / 1.1 = +54.545 %; failure rate 1.0 vs 0.5: -100 %; iSCA vs
+  // itself 0.
+  EXPECT_NE(t.find("| isca | 1.7000 | 1.7000 | +54.545 | +0.000 |\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("| isca | 2 | 2 | 1.000 | 100.00 | -100.000 | +0.000 |\n"), std::string::npos)
       << t;
+  for (const char* paper : {"34.2", "62.8", "-2.076", "+84.057", "paper FAMI", "MATLAB", "SCENARIO"})
+    EXPECT_EQ(t.find(paper), std::string::npos) << paper;
+  EXPECT_NE(t.find("Not the paper's scene"), std::string::npos) << t;
+  EXPECT_NE(t.find("(1 drone planned in order"), std::string::npos) << t;
+}
+
+TEST(TablesTest, PaperSceneIsTheStatedGeometryShiftedOrNot) {
+  const Scene paper = load_scene(kPaper);
+  EXPECT_TRUE(is_paper_scene(paper));
+  EXPECT_TRUE(is_paper_scene(translated(paper, {1000, -500, 250})));
+  Scene moved = paper;
+  moved.drones[4].goal.y -= 1;
+  EXPECT_FALSE(is_paper_scene(moved));
+  Scene six = paper;
+  six.drones.push_back({{200, 15000, 350}, {16000, 500, 350}});
+  EXPECT_FALSE(is_paper_scene(six));
+  EXPECT_FALSE(is_paper_scene(parse_scene(testing::small_scene(), "small")));
 }
 
 TEST(BenchCliTest, OutputsAgreeWithEachOtherAndTheProtocol) {
@@ -151,7 +184,7 @@ TEST(BenchCliTest, OutputsAgreeWithEachOtherAndTheProtocol) {
                               "--runs 3 --algos sca,isca,pso --threads 2 --seed 5 --no-figures "
                               "--out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("seed 5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("seed 0x5"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("runs 9/9"), std::string::npos) << r.output;
 
   // runs.csv: 3 algorithms x 3 runs x 5 drones, in job order.
@@ -163,19 +196,20 @@ TEST(BenchCliTest, OutputsAgreeWithEachOtherAndTheProtocol) {
   std::map<std::string, double> fv;  // "algo/drone/run" -> FV
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto& c = rows[i];
-    ASSERT_EQ(c.size(), 12u);
+    ASSERT_EQ(c.size(), 13u);
     const std::size_t k = i - 1;
     EXPECT_EQ(c[0], algos[k / 15]);
     const int run = std::stoi(c[1]);
     EXPECT_EQ(run, static_cast<int>(k / 5 % 3) + 1);
-    EXPECT_EQ(std::stoull(c[2]), derive_seed(5, run));
+    EXPECT_EQ(c[2], seed_text(derive_seed(5, run)));  // "0x...": survives spreadsheets
     EXPECT_EQ(std::stoi(c[3]), static_cast<int>(k % 5) + 1);
-    const double f = std::stod(c[4]);
-    EXPECT_NEAR(f, std::stod(c[5]) + std::stod(c[6]) + std::stod(c[7]), 1e-8);
-    EXPECT_GE(std::stod(c[5]), 1.0);  // path length ratio
-    EXPECT_EQ(std::stoll(c[8]), 12 * 26);
-    EXPECT_EQ(c[9], f >= 1.13 ? "1" : "0");
-    const int crossings = std::stoi(c[10]);
+    EXPECT_TRUE(c[4] == "0" || c[4] == "1") << c[4];  // certified
+    const double f = std::stod(c[5]);
+    EXPECT_NEAR(f, std::stod(c[6]) + std::stod(c[7]) + std::stod(c[8]), 1e-8);
+    EXPECT_GE(std::stod(c[6]), 1.0);  // path length ratio
+    EXPECT_EQ(std::stoll(c[9]), 12 * 26);
+    EXPECT_EQ(c[10], f < 1.13 ? "1" : "0");  // the paper's criterion
+    const int crossings = std::stoi(c[11]);
     EXPECT_GE(crossings, 0);
     EXPECT_LE(crossings, 9);  // D - 1 segments
     fv[c[0] + "/" + c[3] + "/" + c[1]] = f;
@@ -239,7 +273,7 @@ TEST(BenchCliTest, RowSeedReproducesTheRunWithPlan) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(read_text(plan + "/paths.json"));
   for (int d = 0; d < 5; ++d)
-    EXPECT_NEAR(j["drones"][d]["cost"]["total"].get<double>(), std::stod(rows[6 + d][4]), 1e-9);
+    EXPECT_NEAR(j["drones"][d]["cost"]["total"].get<double>(), std::stod(rows[6 + d][5]), 1e-9);
 }
 
 // Starts swarmsim with `args`, reading its stderr; returns the pid and the read end.
@@ -327,6 +361,125 @@ TEST(BenchCliTest, FiguresAreWrittenAsPng) {
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
     EXPECT_FALSE(fs::exists(png + ".part"));
   }
+}
+
+// The curve and the table describe one cost: for every algorithm the bench knows (the recommended
+// planner, which optimises another cost and shortcuts its path after the optimiser ends, and the
+// peers included), the last point of each drone's AFV curve is the mean of its runs' final FV.
+TEST(BenchCliTest, LastAfvPointIsTheMeanFinalFvForEveryAlgorithm) {
+  std::vector<std::string> algos = algorithm_names();
+  for (const auto& n : extra_algorithm_names()) algos.push_back(n);
+  std::string list;
+  for (const auto& n : algos) list += (list.empty() ? "" : ",") + n;
+  const std::string out = testing::temp_dir("bench_curve_ends");
+  const auto r = run_swarmsim("bench " + kPaper + kBudget + "--runs 3 --seed 4 --no-figures "
+                              "--algos " + list + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  // Mean final FV per algorithm and drone, from runs.csv.
+  const auto rows = read_csv(out + "/runs.csv");
+  ASSERT_GT(rows.size(), 1u);
+  const std::size_t ra = column(rows[0], "algorithm"), rd = column(rows[0], "drone"),
+                    rf = column(rows[0], "fv");
+  std::map<std::string, double> sum;
+  std::map<std::string, int> count;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string key = rows[i][ra] + "/" + rows[i][rd];
+    sum[key] += std::stod(rows[i][rf]);
+    ++count[key];
+  }
+  // The AFV curve's last point per algorithm and drone, from curves.csv.
+  const auto curves = read_csv(out + "/curves.csv");
+  const std::size_t ca = column(curves[0], "algorithm"), cd = column(curves[0], "drone"),
+                    ct = column(curves[0], "iteration"), cv = column(curves[0], "afv");
+  std::map<std::string, std::pair<int, double>> last;  // key -> (iteration, afv)
+  for (std::size_t i = 1; i < curves.size(); ++i) {
+    const std::string key = curves[i][ca] + "/" + curves[i][cd];
+    const int t = std::stoi(curves[i][ct]);
+    if (!last.count(key) || t > last[key].first) last[key] = {t, std::stod(curves[i][cv])};
+  }
+  ASSERT_EQ(last.size(), algos.size() * 5);
+  for (const auto& [key, n] : count) {
+    ASSERT_EQ(n, 3) << key;
+    ASSERT_TRUE(last.count(key)) << key;
+    EXPECT_NEAR(last[key].second, sum[key] / n, 1e-9) << key << " at iteration " << last[key].first;
+  }
+}
+
+// The recommended planner's curve is its answer's FV: it reaches the path's FV only at its end,
+// and is in the scene's cost (paper) although the optimiser runs on the segment cost.
+TEST(BenchCliTest, RecommendedCurveEndsAtThePlannedFv) {
+  const std::string out = testing::temp_dir("bench_recommended_plan");
+  const auto r = run_swarmsim("plan " + kPaper + " --algo recommended --seed 2 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(read_text(out + "/paths.json"));
+  const auto rows = read_csv(out + "/convergence.csv");
+  std::map<int, double> end;  // drone number -> last FV of its curve
+  for (std::size_t i = 1; i < rows.size(); ++i) end[std::stoi(rows[i][0])] = std::stod(rows[i][2]);
+  ASSERT_EQ(end.size(), 5u);
+  for (int d = 0; d < 5; ++d) {
+    const double fv = j["drones"][d]["cost"]["total"].get<double>();
+    EXPECT_NEAR(end[d + 1], fv, 1e-9 * fv) << "drone " << d + 1;
+  }
+}
+
+// afv.png and fv_run1.png show every iteration of the longest curve: the recommended planner runs
+// planner.recommended_iterations (150) while the others run --iterations 20. The figures draw
+// drones in the video's palette, with a legend numbering them from 1, the obstacles numbered and
+// a side view (x, z) under each top view.
+TEST(BenchCliTest, FiguresShowEveryIterationInThePalette) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const std::string out = testing::temp_dir("bench_figures_range");
+  const auto r = run_swarmsim("bench " + kPaper + " --population 10 --iterations 20 --runs 2 "
+                              "--algos pso,recommended --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string gp = read_text(out + "/figures/figures.gp");
+  for (const std::string name : {"fv_run1", "afv"}) {
+    const std::size_t figure = gp.find("set output '" + name + ".png.part'");
+    ASSERT_NE(figure, std::string::npos) << name;
+    const std::size_t range = gp.find("set xrange [", figure);
+    ASSERT_NE(range, std::string::npos) << name;
+    EXPECT_EQ(gp.substr(range, 19), "set xrange [0:150]\n") << name;
+  }
+  // curves.dat: block 0 (pso) has t = 0..20, block 1 (recommended) t = 0..150.
+  std::istringstream dat(read_text(out + "/figures/curves.dat"));
+  std::vector<int> last_t(1, -1);
+  std::string line;
+  int blanks = 0;
+  while (std::getline(dat, line)) {
+    if (line.empty()) {
+      if (++blanks == 2) last_t.push_back(-1);
+      continue;
+    }
+    blanks = 0;
+    if (line[0] == '#') continue;
+    const int t = std::stoi(line);
+    EXPECT_EQ(t, last_t.back() + 1);  // every iteration, in order
+    last_t.back() = t;
+  }
+  ASSERT_GE(last_t.size(), 2u);
+  EXPECT_EQ(last_t[0], 20);
+  EXPECT_EQ(last_t[1], 150);
+  // Linetype k is drone k in the palette of the video (src/common/palette.h).
+  for (int k = 0; k < 8; ++k) {
+    const DroneColour c = drone_palette(k);
+    char want[64];
+    auto byte = [](float v) { return static_cast<int>(std::lround(255 * v)); };
+    std::snprintf(want, sizeof want, "set linetype %d lc rgb '#%02x%02x%02x'", k + 1, byte(c.r),
+                  byte(c.g), byte(c.b));
+    EXPECT_NE(gp.find(want), std::string::npos) << want;
+  }
+  // The legend numbers drones from 1.
+  EXPECT_NE(gp.find("for [d=1:D] keyentry with linespoints lt d ps 0.5 title "
+                    "sprintf('drone %d', d)"),
+            std::string::npos);
+  for (const char* obs : {"'obs 1'", "'obs 2'", "'obs 3'", "'obs 4'"})
+    EXPECT_NE(gp.find(obs), std::string::npos) << obs;
+  EXPECT_EQ(gp.find("'obs 0'"), std::string::npos);
+  EXPECT_NE(gp.find("using 1:3 with linespoints"), std::string::npos);  // the side view
+  EXPECT_NE(gp.find("cost paper"), std::string::npos);                  // the curves' cost
+  for (const char* name : {"fv_run1", "afv", "paths_2d", "paths_3d"})
+    EXPECT_TRUE(fs::exists(out + "/figures/" + name + ".png")) << name;
 }
 
 struct BadCase {

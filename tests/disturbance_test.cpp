@@ -502,7 +502,7 @@ TEST(DisturbanceTest, MassScatterIsClippedNormalAndReachesThePhysics) {
     std::vector<double> seen(2, 0);
     o.on_frame = [&](const mjModel* m, const mjData*, double) {
       for (int i = 0; i < 2; ++i)
-        seen[i] = m->body_mass[mj_name2id(m, mjOBJ_BODY, ("drone" + std::to_string(i)).c_str())];
+        seen[i] = m->body_mass[mj_name2id(m, mjOBJ_BODY, drone_name(i).c_str())];
     };
     const FlightResult r = fly(s, paths, o);
     ASSERT_TRUE(r.error.empty()) << r.error;

@@ -109,7 +109,7 @@ TEST(FlightTest, PathThroughAnObstacleTouchesItAndFails) {
   EXPECT_GE(d.contacts.drone_obstacle, 1);
   EXPECT_GE(r.summary.contacts.drone_obstacle, 1);
   ASSERT_FALSE(r.summary.contact_events.empty());
-  EXPECT_EQ(r.summary.contact_events[0].other, "obstacle0");
+  EXPECT_EQ(r.summary.contact_events[0].other, "obstacle1");
   // The contact happens near the sphere's surface, x = 350 - 30 = 320 m, at about
   // (220 m - 28 m) / 15 m/s + 3.75 s = 16.5 s.
   EXPECT_NEAR(r.summary.contact_events[0].time, 16.5, 1.5);
@@ -171,7 +171,7 @@ TEST(FlightTest, FramesEveryIntervalOfSimulatedTime) {
   std::vector<double> times;
   o.on_frame = [&](const mjModel* m, const mjData* d, double t) {
     EXPECT_EQ(d->time, t);
-    EXPECT_GE(mj_name2id(m, mjOBJ_BODY, "drone0"), 0);
+    EXPECT_GE(mj_name2id(m, mjOBJ_BODY, "drone1"), 0);
     times.push_back(t);
   };
   fly(s, {{s.drones[0].start, s.drones[0].goal}}, o);

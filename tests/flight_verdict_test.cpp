@@ -218,7 +218,7 @@ TEST(FlightVerdictTest, VerdictCatchesACorridorExitItCannotHide) {
   EXPECT_FALSE(r.summary.pass);
   bool said = false;
   for (const std::string& why : r.summary.reasons)
-    said |= why.find("drone 0 left its 0.05 m corridor at t =") != std::string::npos;
+    said |= why.find("drone 1 left its 0.05 m corridor at t =") != std::string::npos;
   EXPECT_TRUE(said) << reasons(r);
 }
 

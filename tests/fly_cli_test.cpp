@@ -98,13 +98,13 @@ TEST(FlyCliTest, LogAgreesWithDistancesFromLoggedPositions) {
       EXPECT_NEAR(a.separation, sep, 3e-4) << "t = " << t << " drone " << a.drone;
       // Ground clearance: height above the ground z = 0 less the radius.
       EXPECT_NEAR(a.ground, a.z - radius, 3e-4) << "t = " << t << " drone " << a.drone;
-      min_clear[a.drone] = std::min(min_clear[a.drone], clear);
+      min_clear[a.drone - 1] = std::min(min_clear[a.drone - 1], clear);  // Drones from 1.
     }
   }
   // The summary's minimum is over every step, so never above the logged rows' minimum.
   for (int i = 0; i < 3; ++i)
     EXPECT_LE(summary["drones"][i]["min_clearance"]["value"].get<double>(), min_clear[i] + 3e-4);
-  // Drone 0's path passes 20 m from obstacle 0's centre: clearance about 20 - 10 - 0.41 m.
+  // Drone 1's path passes 20 m from obstacle 1's centre: clearance about 20 - 10 - 0.41 m.
   EXPECT_NEAR(min_clear[0], 20 - 10 - radius, 1.0);
 }
 
@@ -129,12 +129,16 @@ TEST(FlyCliTest, WithoutPathsPlansFirstAndWritesThem) {
   testing::write_text(dir + "/s.toml", testing::small_scene());
   const auto r = run_swarmsim("fly " + dir + "/s.toml --seed 5 --out " + dir + "/o");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("seed 5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("seed 0x5"), std::string::npos) << r.output;
   for (const char* f : {"paths.json", "scene.xml", "flight.csv", "summary.json"})
     EXPECT_TRUE(fs::exists(dir + "/o/" + f)) << f;
   const auto paths = nlohmann::json::parse(testing::read_text(dir + "/o/paths.json"));
   EXPECT_EQ(paths["algorithm"], "isca");
-  EXPECT_EQ(paths["seed"], 5);
+  EXPECT_EQ(paths["seed"], "0x5");  // Seeds as "0x..." strings (src/common/numbering.h).
+  // summary.json names the plan flown.
+  const auto summary = nlohmann::json::parse(testing::read_text(dir + "/o/summary.json"));
+  EXPECT_EQ(summary["plan"]["algorithm"], "isca");
+  EXPECT_EQ(summary["plan"]["seed"], "0x5");
 }
 
 TEST(FlyCliTest, SceneXmlLoadsInMujocosOwnTools) {

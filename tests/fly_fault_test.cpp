@@ -56,7 +56,7 @@ TEST(FlyFaultTest, DivergingFlightStopsWithIncompleteLogAndExitFour) {
                                        dir + "/o");
   ASSERT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("flight stopped at t = "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("drone 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("drone 1"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("incomplete"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/o/flight.csv")) << "a stale complete-looking log survived";
   ASSERT_TRUE(fs::exists(dir + "/o/flight.incomplete.csv"));

@@ -34,19 +34,20 @@ void expect_counts_match(const Scene& s) {
   EXPECT_EQ(m->nu, 4 * n);             // four rotors per drone
   // Markers: a goal, 2 waypoints and 1 leg per drone, 12 bound edges, 5 airframe sites each.
   EXPECT_EQ(m->nsite, n * (1 + 2 + 1) + 12 + 7 * n);
+  // Names number drones and obstacles from 1, in the scene file's order (src/fly/flight.h).
   for (int i = 0; i < n; ++i) {
-    const int b = id(m, mjOBJ_BODY, "drone" + std::to_string(i));
+    const int b = id(m, mjOBJ_BODY, "drone" + std::to_string(i + 1));
     ASSERT_GE(b, 0);
     for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(m->body_pos[3 * b + a], s.drones[i].start[a]);
-    const int goal = id(m, mjOBJ_SITE, "goal" + std::to_string(i));
+    const int goal = id(m, mjOBJ_SITE, "goal" + std::to_string(i + 1));
     ASSERT_GE(goal, 0);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(m->site_pos[3 * goal + a], s.drones[i].goal[a], 1e-6);
-    const int hull = id(m, mjOBJ_GEOM, "drone" + std::to_string(i) + "_hull");
+    const int hull = id(m, mjOBJ_GEOM, "drone" + std::to_string(i + 1) + "_hull");
     EXPECT_EQ(m->geom_contype[hull], kDroneContype);
     EXPECT_EQ(m->geom_conaffinity[hull], kDroneConaffinity);
   }
   for (int j = 0; j < k; ++j) {
-    const int g = id(m, mjOBJ_GEOM, "obstacle" + std::to_string(j));
+    const int g = id(m, mjOBJ_GEOM, "obstacle" + std::to_string(j + 1));
     ASSERT_GE(g, 0);
     EXPECT_EQ(m->geom_type[g], mjGEOM_SPHERE);
     EXPECT_EQ(m->geom_bodyid[g], 0);  // static: part of the world body
@@ -58,7 +59,7 @@ void expect_counts_match(const Scene& s) {
   }
   EXPECT_DOUBLE_EQ(m->opt.timestep, s.flight.timestep);
   // The certificate's drone radius is the hull's bounding radius.
-  const int hull0 = id(m, mjOBJ_GEOM, "drone0_hull");
+  const int hull0 = id(m, mjOBJ_GEOM, "drone1_hull");
   EXPECT_NEAR(m->geom_rbound[hull0], kDroneHullRadius, 1e-12);
 
   // The model flown: the same bodies and hulls, no actuators, no rotor or drag parts, no
@@ -72,7 +73,7 @@ void expect_counts_match(const Scene& s) {
   EXPECT_EQ(flown->opt.density, 0);
   EXPECT_EQ(flown->opt.viscosity, 0);
   for (int i = 0; i < n; ++i)
-    EXPECT_DOUBLE_EQ(flown->body_mass[id(flown.get(), mjOBJ_BODY, "drone" + std::to_string(i))], 1.325);
+    EXPECT_DOUBLE_EQ(flown->body_mass[id(flown.get(), mjOBJ_BODY, "drone" + std::to_string(i + 1))], 1.325);
   const ModelPtr actuated = compile_mjcf(scene_mjcf(s, straight_paths(s), MjcfKind::kFlownActuated));
   EXPECT_EQ(actuated->nu, 4 * n);
   EXPECT_EQ(actuated->ngeom, 1 + k + 2 * n);

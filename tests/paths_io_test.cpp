@@ -1,6 +1,7 @@
 // paths.json as input of the flight: every malformed or misfitting file is one clean error.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 
 #include "common/error.h"
@@ -55,8 +56,8 @@ TEST(PathsIoTest, Rejections) {
   expect_error("{}", "drones");
   expect_error(with(R"(,
   {"waypoints": [[100, 100, 100], [900, 100, 100]]})", ""), "has 1 paths, the scene has 2");
-  expect_error(with("[500, 800, 500]", "[500, 1800, 500]"), "drones[0].waypoints[1]");
-  expect_error(with("[500, 800, 500]", "[500, 800]"), "drones[0].waypoints[1]");
+  expect_error(with("[500, 800, 500]", "[500, 1800, 500]"), "drone[1].waypoints[1]");
+  expect_error(with("[500, 800, 500]", "[500, 800]"), "drone[1].waypoints[1]");
   expect_error(with("[500, 800, 500]", "[500, \"x\", 500]"), "numbers");
   expect_error(with("[100, 500, 500], [500", "[101, 500, 500], [500"), "start");
   expect_error(with("[900, 500, 500]]", "[900, 500, 501]]"), "goal");
@@ -70,6 +71,38 @@ TEST(PathsIoTest, Rejections) {
   expect_error(with(R"({"waypoints": [[100, 100, 100])",
                     R"({"waypoints": [[1, 1, 1]], "waypoints": [[100, 100, 100])"),
                "field 'waypoints': appears twice");
+}
+
+TEST(PathsIoTest, SeedAndAlgorithmReadInEveryForm) {
+  // This version's form: a "0x..." string; decimal text; and the plain integer, 0-based "drone"
+  // and "success" of earlier files (read the same: paths by the array's order).
+  const std::string tail = std::string(kGood).substr(1);
+  const std::pair<std::string, std::uint64_t> forms[] = {
+      {R"("seed": "0xffffffffffffffff")", UINT64_MAX},
+      {R"("seed": "18446744073709551615")", UINT64_MAX},
+      {R"("seed": 18446744073709551615)", UINT64_MAX},
+      {R"("seed": 7)", 7}};
+  for (const auto& [seed, value] : forms) {
+    PathsFileInfo info;
+    const auto paths = parse_paths("{\"algorithm\": \"pso\", " + seed + ", " + tail,
+                                   "paths.json", two_drone_scene(), &info);
+    EXPECT_EQ(paths.size(), 2u);
+    EXPECT_EQ(info.algorithm, "pso");
+    EXPECT_TRUE(info.has_seed) << seed;
+    EXPECT_EQ(info.seed, value) << seed;
+  }
+  const char* old = R"({"seed": 3, "drones": [
+    {"drone": 0, "success": true, "waypoints": [[100, 500, 500], [900, 500, 500]]},
+    {"drone": 1, "success": false, "waypoints": [[100, 100, 100], [900, 100, 100]]}]})";
+  PathsFileInfo info;
+  EXPECT_EQ(parse_paths(old, "old.json", two_drone_scene(), &info).size(), 2u);
+  EXPECT_EQ(info.seed, 3u);
+  PathsFileInfo none;
+  parse_paths(kGood, "paths.json", two_drone_scene(), &none);
+  EXPECT_FALSE(none.has_seed);
+  for (const char* bad : {R"("seed": -1)", R"("seed": 1.5)", R"("seed": "0x")",
+                          R"("seed": "18446744073709551616")", R"("seed": [1])"})
+    expect_error("{" + std::string(bad) + ", " + tail, "field 'seed': must be a seed");
 }
 
 TEST(PathsIoTest, DirectoryIsNotAPathsFile) {

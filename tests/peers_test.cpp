@@ -9,10 +9,10 @@
 
 #include "common/error.h"
 #include "experiment/summary.h"
-#include "plan/algorithm.h"
 #include "plan/feasibility.h"
 #include "plan/random_search.h"
 #include "plan/swarm_planner.h"
+#include "planners/registry.h"
 #include "test_util.h"
 
 namespace swarmsim {

@@ -18,10 +18,10 @@ TEST(PlanCliTest, WritesPathsAndConvergence) {
   const auto r = run_swarmsim("plan " + testing::source_path("scenes/paper.toml") +
                               " --population 20 --iterations 5 --algo pso --seed 9 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("seed 9"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("seed 0x9"), std::string::npos) << r.output;
   const auto j = nlohmann::json::parse(testing::read_text(out + "/paths.json"));
   EXPECT_EQ(j["algorithm"], "pso");
-  EXPECT_EQ(j["seed"], 9);
+  EXPECT_EQ(j["seed"], "0x9");
   ASSERT_EQ(j["drones"].size(), 5u);
   for (const auto& d : j["drones"]) {
     ASSERT_EQ(d["waypoints"].size(), 10u);
@@ -85,10 +85,10 @@ INSTANTIATE_TEST_SUITE_P(
         CliCase{"bad_seed", "", "--seed -4", "--seed"},
         CliCase{"zero_population", "", "--population 1", "--population"},
         CliCase{"missing_field", with("lower = [0, 0, 0]\n", ""), "", "space.lower"},
-        CliCase{"negative_radius", with("radius = 100", "radius = -1"), "", "obstacle[0].radius"},
-        CliCase{"start_outside", with("start = [100,", "start = [5000,"), "", "drone[0].start"},
+        CliCase{"negative_radius", with("radius = 100", "radius = -1"), "", "obstacle[1].radius"},
+        CliCase{"start_outside", with("start = [100,", "start = [5000,"), "", "drone[1].start"},
         CliCase{"start_in_obstacle", with("start = [100, 500, 500]", "start = [450, 500, 500]"),
-                "", "inside obstacle[0]"},
+                "", "inside obstacle[1]"},
         CliCase{"d_below_3", with("waypoints = 5", "waypoints = 2"), "", "planner.waypoints"},
         CliCase{"non_finite", with("beta = 2.0", "beta = inf"), "", "planner.beta"}),
     [](const auto& info) { return info.param.name; });

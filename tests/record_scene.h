@@ -1,5 +1,6 @@
 // A tiny flight model for the recorder's tests, named as the flight's MJCF names things (bodies
-// "drone<i>", geoms "obstacle<k>"): a 1 km flying space, one red obstacle, two drones.
+// "drone<n>", geoms "obstacle<k>", numbered from 1): a 1 km flying space, one red obstacle, two
+// drones.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -13,7 +14,7 @@
 
 namespace swarmsim::testing {
 
-// Obstacle 0: centre (m), radius (m), colour (pure red).
+// Obstacle 1: centre (m), radius (m), colour (pure red).
 inline const Vec3 kObstacleCentre = {500, 600, 150};
 constexpr double kObstacleRadius = 120;
 inline const Vec3 kDrone0Start = {100, 200, 150}, kDrone1Start = {100, 800, 150};
@@ -23,13 +24,13 @@ inline const char* record_mjcf() {
   <compiler autolimits="true"/>
   <option timestep="0.01" gravity="0 0 0"/>
   <worldbody>
-    <geom name="obstacle0" type="sphere" pos="500 600 150" size="120" rgba="1 0 0 1"
+    <geom name="obstacle1" type="sphere" pos="500 600 150" size="120" rgba="1 0 0 1"
           contype="0" conaffinity="0"/>
-    <body name="drone0" pos="100 200 150">
+    <body name="drone1" pos="100 200 150">
       <freejoint/>
       <geom type="box" size="0.3 0.3 0.05" mass="1" rgba="0.2 0.2 0.2 1"/>
     </body>
-    <body name="drone1" pos="100 800 150">
+    <body name="drone2" pos="100 800 150">
       <freejoint/>
       <geom type="box" size="0.3 0.3 0.05" mass="1" rgba="0.2 0.2 0.2 1"/>
     </body>
@@ -53,9 +54,9 @@ inline FlyingSpace record_space() {
   return s;
 }
 
-// Moves drone i's free joint to `p` (m) and recomputes the kinematics.
+// Moves drone index i's free joint to `p` (m) and recomputes the kinematics.
 inline void place_drone(const mjModel* m, mjData* d, int i, Vec3 p) {
-  const int body = mj_name2id(m, mjOBJ_BODY, ("drone" + std::to_string(i)).c_str());
+  const int body = mj_name2id(m, mjOBJ_BODY, drone_name(i).c_str());
   const int adr = m->jnt_qposadr[m->body_jntadr[body]];
   d->qpos[adr] = p.x;
   d->qpos[adr + 1] = p.y;

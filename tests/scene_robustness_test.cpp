@@ -82,7 +82,7 @@ TEST(SceneRobustnessTest, DuplicateKeys) {
 
 TEST(SceneRobustnessTest, HugeNumbers) {
   expect_rejected(replace(testing::small_scene(), "radius = 100", "radius = 1e300"),
-                  "obstacle[0].radius");
+                  "obstacle[1].radius");
   expect_rejected(replace(testing::small_scene(), "population = 20",
                           "population = 99999999999999999999"),
                   "TOML syntax");
@@ -92,16 +92,16 @@ TEST(SceneRobustnessTest, HugeNumbers) {
 
 TEST(SceneRobustnessTest, NanAndInfinity) {
   expect_rejected(replace(testing::small_scene(), "radius = 100", "radius = nan"),
-                  "obstacle[0].radius");
+                  "obstacle[1].radius");
   expect_rejected(replace(testing::small_scene(), "center = [500, 500, 500]",
                           "center = [500, -inf, 500]"),
-                  "obstacle[0].center[1]");
+                  "obstacle[1].center[1]");
 }
 
 TEST(SceneRobustnessTest, ObstacleSwallowsStartOrGoal) {
   const std::string two = replace(testing::small_scene(), "[[drone]]",
                                   "[[obstacle]]\ncenter = [150, 500, 500]\nradius = 80\n[[drone]]");
-  expect_rejected(two, "drone[0].start");
+  expect_rejected(two, "drone[1].start");
 }
 
 TEST(SceneRobustnessTest, ZeroDrones) {
@@ -120,7 +120,7 @@ TEST(SceneRobustnessTest, ThousandsOfDrones) {
 
 TEST(SceneRobustnessTest, StartEqualsGoal) {
   expect_rejected(replace(testing::small_scene(), "goal = [900, 500, 500]", "goal = [100, 500, 500]"),
-                  "drone[0].goal");
+                  "drone[1].goal");
 }
 
 TEST(SceneRobustnessTest, InvertedOrEmptyBounds) {
@@ -134,7 +134,7 @@ TEST(SceneRobustnessTest, UnknownKeysWithSuggestion) {
   expect_rejected(testing::small_scene() + "polulation = 3\n", "did you mean 'planner.population'");
   expect_rejected("colour = 1\n" + testing::small_scene(), "unknown key");
   expect_rejected(replace(testing::small_scene(), "radius = 100", "radius = 100\nradios = 3"),
-                  "did you mean 'obstacle[0].radius'");
+                  "did you mean 'obstacle[1].radius'");
   expect_rejected(testing::small_scene() + "[flihgt]\ncruise_speed = 3\n", "did you mean 'flight'");
 }
 
@@ -233,15 +233,16 @@ namespace swarmsim {
 namespace {
 
 TEST(SceneRobustnessTest, CodePointsTheParserMishandles) {
-  // UTF-8 outside the rejected ranges is fine in comments and strings.
+  // UTF-8 is fine in comments and strings.
   EXPECT_EQ(error_of("# \u2014 \u4E2D\u6587 \U0001F681\n" +
                      replace(testing::small_scene(), "name = \"small\"", "name = \"\u4E2D\"")),
             "");
-  // U+0422 (Cyrillic) and U+00FC are in toml++'s broken range: rejected with their line.
+  // So are U+0422 (Cyrillic), U+00FC and U+FEF6, in toml++'s broken range: the parser is given
+  // them as escapes or placeholders (scene_utf8_test.cpp). Where a value belongs they are
+  // rejected with their line.
+  EXPECT_EQ(error_of("# f\xC3\xBCr \xD0\xA2\n" + testing::small_scene() + "# \xEF\xBB\xB6\n"), "");
   expect_rejected(replace(testing::small_scene(), "lower = [0, 0, 0]", "lower = [0, 0, \xD0\xA2]"),
                   "hostile.toml:3: character U+0422");
-  expect_rejected("# f\xC3\xBCr\n" + testing::small_scene(), "hostile.toml:1: character U+00FC");
-  expect_rejected(testing::small_scene() + "# \xEF\xBB\xB6\n", "character U+FEF6");
 }
 
 }  // namespace

@@ -117,7 +117,7 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
   EXPECT_EQ(j1["trials_asked"], 3);
   EXPECT_EQ(j1["trials_finished"], 3);
   EXPECT_EQ(j1["complete"], true);
-  EXPECT_EQ(j1["seed"], "7");
+  EXPECT_EQ(j1["seed"], "0x7");
 
   // trials.csv: the header, then 3 trials x 2 drones.
   const std::vector<std::string> rows = lines(csv);
@@ -131,7 +131,7 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
     const std::vector<std::string> f = split(rows[k]);
     ASSERT_EQ(f.size(), 13u) << rows[k];
     const int trial = std::stoi(f[0]);
-    EXPECT_EQ(std::stoi(f[2]), static_cast<int>(by_trial[trial].size())) << rows[k];
+    EXPECT_EQ(std::stoi(f[2]), static_cast<int>(by_trial[trial].size()) + 1) << rows[k];  // From 1.
     by_trial[trial].push_back(f);
     if (seed_of.count(trial)) EXPECT_EQ(seed_of[trial], f[1]);
     seed_of[trial] = f[1];
@@ -143,11 +143,14 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
     const double clearance = std::min(std::stod(f[5]), std::stod(f[6]));
     if (clearance < smallest) smallest = clearance, smallest_trial = trial;
   }
+  // Trials numbered 1 to 3.
   ASSERT_EQ(by_trial.size(), 3u);
+  EXPECT_EQ(by_trial.begin()->first, 1);
+  EXPECT_EQ(by_trial.rbegin()->first, 3);
   // Three different seeds, three different flights.
-  EXPECT_NE(seed_of[0], seed_of[1]);
   EXPECT_NE(seed_of[1], seed_of[2]);
-  EXPECT_NE(by_trial[0][0][8], by_trial[1][0][8]);  // max_cross_track
+  EXPECT_NE(seed_of[2], seed_of[3]);
+  EXPECT_NE(by_trial[1][0][8], by_trial[2][0][8]);  // max_cross_track
 
   // The worst trial of a passing run without contacts is the one of the closest call.
   const auto& worst = j1["worst_trial"];
@@ -173,7 +176,7 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
     EXPECT_NEAR(d["max_tilt_deg"]["value"].get<double>(), std::stod(f[9]), 1e-6) << i;
   }
   // Another trial's seed gives another flight (the replay is not trivially the same).
-  const int other = (smallest_trial + 1) % 3;
+  const int other = smallest_trial % 3 + 1;
   EXPECT_GT(std::fabs(summary["drones"][1]["cross_track_error"]["max"].get<double>() -
                       std::stod(by_trial[other][1][8])),
             1e-6);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "common/error.h"
+#include "common/numbering.h"
 
 namespace swarmsim {
 namespace {
@@ -67,12 +68,12 @@ long long Args::get_int(const std::string& name, long long fallback, long long l
 std::uint64_t Args::get_seed(const std::string& name, std::uint64_t fallback) const {
   if (!has(name)) return fallback;
   const std::string s = get(name, "");
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if (s.empty() || s[0] == '-' || *end != '\0' || errno == ERANGE)
-    throw InputError(kCli, name, "must be a non-negative integer, got '" + s + "'");
-  return v;
+  const std::optional<std::uint64_t> v = parse_seed_text(s);
+  if (!v)
+    throw InputError(kCli, name,
+                     "must be a seed: 0 to 18446744073709551615, in decimal or as 0x and hex "
+                     "digits (as the outputs write it), got '" + s + "'");
+  return *v;
 }
 
 double Args::get_double(const std::string& name, double fallback, double lo, double hi) const {

@@ -19,6 +19,7 @@
 #include "cli/scene_options.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/numbering.h"
 #include "experiment/csv_output.h"
 #include "experiment/figures.h"
 #include "experiment/protocol.h"
@@ -27,8 +28,8 @@
 #include "experiment/statistics.h"
 #include "experiment/validation.h"
 #include "fly/flight.h"
-#include "plan/algorithm.h"
 #include "plan/paths_io.h"
+#include "planners/registry.h"
 
 namespace swarmsim {
 namespace {
@@ -106,9 +107,8 @@ void fly_bench_plans(const Scene& scene, const ProtocolConfig& config, const Pro
     plans.push_back(r.plan.paths());
     seeds.push_back(trial_seed(fly_seed, r.run - 1));
   }
-  std::printf("  flying %zu plans under %s turbulence (%s), base seed %llu\n", plans.size(),
-              level.c_str(), describe(scene.disturbance).c_str(),
-              static_cast<unsigned long long>(fly_seed));
+  std::printf("  flying %zu plans under %s turbulence (%s), base seed %s\n", plans.size(),
+              level.c_str(), describe(scene.disturbance).c_str(), seed_text(fly_seed).c_str());
   std::fflush(stdout);
   ProgressLine line;
   const auto start = std::chrono::steady_clock::now();
@@ -120,7 +120,7 @@ void fly_bench_plans(const Scene& scene, const ProtocolConfig& config, const Pro
   std::string csv = "algorithm,run,seed,certified,verdict,min_clearance,reasons\n";
   std::string md = "# Plans flown under " + level + " turbulence\n\nScene " + scene.name +
                    ", disturbance: " + describe(scene.disturbance) + "; base seed " +
-                   std::to_string(fly_seed) +
+                   seed_text(fly_seed) +
                    ". Each run's plan flown once; run r flies the same disturbance for every "
                    "algorithm.\n\n| algorithm | plans | certified | flown pass | pass rate (95 % "
                    "CI) |\n|---|---:|---:|---:|---|\n";
@@ -146,7 +146,7 @@ void fly_bench_plans(const Scene& scene, const ProtocolConfig& config, const Pro
       certified += all_certified;
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.6g", clearance);
-      csv += config.algorithms[a] + "," + std::to_string(r.run) + "," + std::to_string(t.seed) +
+      csv += config.algorithms[a] + "," + std::to_string(r.run) + "," + seed_text(t.seed) +
              "," + (all_certified ? "1" : "0") + "," + (t.pass ? "pass" : "fail") + "," +
              (std::isfinite(clearance) ? buf : "") + "," + reasons + "\n";
     }
@@ -208,11 +208,11 @@ int run_bench(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
 
   const PlannerSettings& p = scene.planner;
-  std::printf("swarmsim bench: scene %s, %zu algorithms x %d runs x %zu drones, seed %llu, "
+  std::printf("swarmsim bench: scene %s, %zu algorithms x %d runs x %zu drones, seed %s, "
               "N = %d, T = %d, D = %d, cost %s, %d threads\n",
               scene.name.c_str(), config.algorithms.size(), config.runs, scene.drones.size(),
-              static_cast<unsigned long long>(config.seed), p.population, p.iterations,
-              p.waypoints, to_string(p.cost), config.threads);
+              seed_text(config.seed).c_str(), p.population, p.iterations, p.waypoints,
+              to_string(p.cost), config.threads);
   std::fflush(stdout);
 
   // 2 - Run, Ctrl-C asking the workers to stop (a second Ctrl-C ends the process at once).
@@ -252,15 +252,20 @@ int run_bench(int argc, char** argv) {
                                  scene));
   fs::remove(dir / "runs.partial.csv");  // a stale one from an earlier stopped run
 
+  // The certificate first (runs whose every path is certified), then the paper's measures:
+  // AFV, its failure criterion (FV >= planner.failure_threshold) and FAMI.
   long long evaluations = 0;
-  std::printf("  algorithm     formation AFV  failures     FAMI  certified runs  mean time\n");
+  char paper_failures[32];
+  std::snprintf(paper_failures, sizeof paper_failures, "paper FV>=%g", p.failure_threshold);
+  std::printf("  algorithm     certified runs  formation AFV  %13s      FAMI  mean time\n",
+              paper_failures);
   for (const auto& s : summaries) {
     char fami[32];
     std::snprintf(fami, sizeof fami, "%s%.1f", s.formation_ami_censored ? ">=" : "",
                   s.formation_ami);
-    std::printf("  %-12s  %13.5f  %4d/%-4d %8s  %6d/%-7d  %.3f s\n", s.name.c_str(),
-                s.formation_afv, s.failure_total, s.runs * s.drones, fami, s.certified_runs, s.runs,
-                s.mean_seconds);
+    std::printf("  %-12s  %6d/%-7d  %13.5f  %6d/%-6d  %8s  %.3f s\n", s.name.c_str(),
+                s.certified_runs, s.runs, s.formation_afv, s.failure_total, s.runs * s.drones,
+                fami, s.mean_seconds);
     evaluations += static_cast<long long>(s.mean_evaluations * s.runs);
   }
   std::printf("  %lld evaluations, wall time %.2f s on %d threads\n", evaluations, result.seconds,

@@ -14,10 +14,11 @@
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "common/atomic_file.h"
+#include "common/numbering.h"
 #include "fly/flight.h"
-#include "plan/algorithm.h"
 #include "plan/paths_io.h"
 #include "plan/swarm_planner.h"
+#include "planners/registry.h"
 #include "record/record_options.h"
 #include "record/recorder.h"
 
@@ -64,8 +65,13 @@ int run_fly(int argc, char** argv) {
   const bool planned_here = !args.has("--paths");
   const std::string algo_name = args.get("--algo", "isca");
   const auto algorithm = make_algorithm(algo_name, scene.planner);
-  if (!planned_here) paths = read_paths(args.get("--paths", ""), scene);
-  ensure_output_dir(out);
+  PathsFileInfo from;  // What the paths file says of its plan (algorithm, seed).
+  PlanSource source;
+  if (!planned_here) {
+    source.paths_file = args.get("--paths", "");
+    paths = read_paths(source.paths_file, scene, &from);
+    source.algorithm = from.algorithm, source.has_seed = from.has_seed, source.seed = from.seed;
+  }
   RecordOptions record;
   record.video = args.get("--video", "");
   record.poster = args.get("--poster", "");
@@ -75,28 +81,35 @@ int run_fly(int argc, char** argv) {
   record.height = static_cast<int>(args.get_int("--height", record.height, 16, 4096));
   record.fps = static_cast<int>(args.get_int("--fps", record.fps, 1, 240));
   validate_record_options(record);
+  ensure_output_dir(out);  // After every check: a refused --camera leaves no folder behind.
   prepare_record_outputs(record);
 
   // 2 - Without --paths: plan with the default algorithm and the scene's (or --seed's) seed.
   if (planned_here) {
     const std::uint64_t seed = seed_of(args, scene);
     const auto [population, iterations] = population_and_iterations(algo_name, scene.planner);
-    std::printf("swarmsim fly: planning scene %s with %s, seed %llu, N = %d, T = %d\n",
-                scene.name.c_str(), algo_name.c_str(), static_cast<unsigned long long>(seed),
-                population, iterations);
+    std::printf("swarmsim fly: planning scene %s with %s, seed %s, N = %d, T = %d\n",
+                scene.name.c_str(), algo_name.c_str(), seed_text(seed).c_str(), population,
+                iterations);
     const SwarmPlan plan = plan_swarm(scene, *algorithm, seed);
     paths = plan.paths();
-    write_file_atomic((fs::path(out) / "paths.json").string(), paths_json(plan, scene));
+    source.paths_file = (fs::path(out) / "paths.json").string();
+    source.algorithm = algo_name, source.has_seed = true, source.seed = seed;
+    write_file_atomic(source.paths_file, paths_json(plan, scene));
+  } else {
+    std::printf("swarmsim fly: paths %s (algorithm %s, seed %s)\n", source.paths_file.c_str(),
+                source.algorithm.empty() ? "not named" : source.algorithm.c_str(),
+                source.has_seed ? seed_text(source.seed).c_str() : "not named");
   }
 
   // 3 - Fly.
   const FlightSettings& f = scene.flight;
   std::printf("swarmsim fly: scene %s, %zu drones, cruise %.1f m/s, a_max %.1f m/s^2, "
               "step %.1f ms (control every step), drag %s\n"
-              "  disturbance: %s (seed %llu)\n",
+              "  disturbance: %s (seed %s)\n",
               scene.name.c_str(), scene.drones.size(), f.cruise_speed, f.max_accel,
               f.timestep * 1e3, f.drag ? "on" : "off", describe(scene.disturbance).c_str(),
-              static_cast<unsigned long long>(*options.disturbance_seed));
+              seed_text(*options.disturbance_seed).c_str());
   std::fflush(stdout);
   std::unique_ptr<Recorder> recorder;
   if (record.any()) {
@@ -118,7 +131,8 @@ int run_fly(int argc, char** argv) {
     std::fprintf(stderr, "  flying: t = %.0f s simulated (limit %.0f s), %.0f s elapsed\n", t, limit,
                  wall);
   };
-  const FlightResult r = fly(scene, paths, options);
+  FlightResult r = fly(scene, paths, options);
+  r.summary.plan = source;
 
   // 4 - Outputs, each written whole or not at all.
   write_file_atomic((fs::path(out) / "scene.xml").string(), r.mjcf);

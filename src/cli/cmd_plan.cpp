@@ -6,8 +6,10 @@
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "common/atomic_file.h"
+#include "common/numbering.h"
 #include "plan/paths_io.h"
 #include "plan/swarm_planner.h"
+#include "planners/registry.h"
 
 namespace swarmsim {
 
@@ -34,41 +36,48 @@ int run_plan(int argc, char** argv) {
   // 2 - Plan, one drone after another.
   const PlannerSettings& p = scene.planner;
   const auto [population, iterations] = population_and_iterations(algo_name, p);
-  std::printf("swarmsim plan: scene %s, algorithm %s, seed %llu, N = %d, T = %d, D = %d, "
+  std::printf("swarmsim plan: scene %s, algorithm %s, seed %s, N = %d, T = %d, D = %d, "
               "cost %s\n",
-              scene.name.c_str(), algo_name.c_str(), static_cast<unsigned long long>(seed),
-              population, iterations, p.waypoints, to_string(p.cost));
+              scene.name.c_str(), algo_name.c_str(), seed_text(seed).c_str(), population,
+              iterations, p.waypoints, to_string(p.cost));
   if (args.has("--shift"))
     std::printf("  scene translated by (%s) m\n", args.get("--shift", "").c_str());
-  std::printf("  drone        FV       F_pl       F_oc       F_mc   FV<%.2f  evaluations  time\n",
-              p.failure_threshold);
+  // FV < failure_threshold is the paper's criterion (1.13 on its scene), labelled as such; the
+  // certificate below says whether the flight can fly a path.
+  char paper_column[32];
+  std::snprintf(paper_column, sizeof paper_column, "paper FV<%.2f", p.failure_threshold);
+  std::printf("  drone        FV       F_pl       F_oc       F_mc  %13s  evaluations  time\n",
+              paper_column);
   const SwarmPlan plan = plan_swarm(scene, *algorithm, seed, [&](int d, const DronePlan& dp) {
-    std::printf("  %5d  %8.5f  %9.5f  %9.3e  %9.3e  %7s  %11lld  %.3f s\n", d + 1, dp.cost.total,
-                dp.cost.pl, dp.cost.oc, dp.cost.mc,
+    std::printf("  %5d  %8.5f  %9.5f  %9.3e  %9.3e  %13s  %11lld  %.3f s\n", number_of(d),
+                dp.cost.total, dp.cost.pl, dp.cost.oc, dp.cost.mc,
                 dp.cost.total < p.failure_threshold ? "yes" : "NO", dp.evaluations, dp.seconds);
     std::fflush(stdout);
   });
   double formation = 0;
-  int failures = 0;
+  int below = 0;
   for (const auto& dp : plan.drones) {
     formation += dp.cost.total;
-    failures += dp.cost.total >= p.failure_threshold;
+    below += dp.cost.total < p.failure_threshold;
   }
-  std::printf("  formation FV %.5f, %d of %zu drones failed, %lld evaluations, wall time %.3f s\n",
-              formation, failures, plan.drones.size(), plan.evaluations(), plan.seconds);
-  // Beyond the paper: segments against obstacles (plus the drone radius) and against each other.
+  // The certificate first (plan/feasibility.h): segments against obstacles (plus the drone
+  // radius), the ground, the space and each other; then the paper's criterion.
   const std::vector<DroneFeasibility>& feas = plan.feasibility;
   int certified = 0;
   std::string uncertified;
   for (std::size_t d = 0; d < feas.size(); ++d) {
     certified += feas[d].certified;
-    if (!feas[d].certified) uncertified += "\n    drone " + std::to_string(d + 1) + ": " + feas[d].why;
+    if (!feas[d].certified)
+      uncertified += "\n    drone " + std::to_string(number_of(d)) + ": " + feas[d].why;
   }
+  std::printf("  certified %d of %zu; paper's criterion FV < %g: %d of %zu\n", certified,
+              feas.size(), p.failure_threshold, below, plan.drones.size());
   const CertificateRules rules = certificate_rules(scene);
-  std::printf("  certified (segments >= %.2f m from obstacles, >= %.2f m above the ground, inside the "
-              "space, paths >= %.1f m apart): %d of %zu%s\n",
-              rules.obstacle_margin, rules.ground_margin, rules.separation, certified, feas.size(),
-              uncertified.c_str());
+  std::printf("  certificate: segments >= %.2f m from obstacles, >= %.2f m above the ground, inside "
+              "the space, paths >= %.1f m apart%s\n",
+              rules.obstacle_margin, rules.ground_margin, rules.separation, uncertified.c_str());
+  std::printf("  formation FV %.5f, %lld evaluations, wall time %.3f s\n", formation,
+              plan.evaluations(), plan.seconds);
 
   // 3 - Outputs, each written whole or not at all.
   namespace fs = std::filesystem;

@@ -14,11 +14,12 @@
 #include "cli/scene_options.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/numbering.h"
 #include "experiment/validation.h"
 #include "fly/flight.h"
-#include "plan/algorithm.h"
 #include "plan/paths_io.h"
 #include "plan/swarm_planner.h"
+#include "planners/registry.h"
 
 namespace swarmsim {
 namespace {
@@ -40,7 +41,7 @@ int run_validate(int argc, char** argv) {
       {"--paths", true, "paths.json to validate (default: plan first with --algo, written to --out)"},
       {"--algo", true, "planner when no --paths is given (default recommended)"},
       {"--trials", true, "number of flights K (default 100)"},
-      {"--seed", true, "base disturbance seed S; trial k flies with a seed derived from S and k "
+      {"--seed", true, "base disturbance seed S; trial n flies with a seed derived from S and n "
                        "(default: the scene's disturbance.seed)"},
       {"--threads", true, "worker threads (default: every core); results do not depend on it"},
       {"--turbulence", true, "none|light|moderate|severe: override disturbance.turbulence"},
@@ -75,8 +76,8 @@ int run_validate(int argc, char** argv) {
   // 2 - Without --paths: plan with the scene's planner seed.
   if (planned_here) {
     const std::uint64_t seed = scene.planner.seed;
-    std::printf("swarmsim validate: planning scene %s with %s, seed %llu\n", scene.name.c_str(),
-                algo_name.c_str(), static_cast<unsigned long long>(seed));
+    std::printf("swarmsim validate: planning scene %s with %s, seed %s\n", scene.name.c_str(),
+                algo_name.c_str(), seed_text(seed).c_str());
     const SwarmPlan plan = plan_swarm(scene, *algorithm, seed);
     paths = plan.paths();
     paths_file = (fs::path(out) / "paths.json").string();
@@ -84,10 +85,10 @@ int run_validate(int argc, char** argv) {
   }
 
   // 3 - The trials, with a progress line on stderr and Ctrl-C keeping the finished ones.
-  std::printf("swarmsim validate: scene %s, %zu drones, %d trials, base seed %llu, disturbance: "
+  std::printf("swarmsim validate: scene %s, %zu drones, %d trials, base seed %s, disturbance: "
               "%s\n",
               scene.name.c_str(), scene.drones.size(), options.trials,
-              static_cast<unsigned long long>(options.seed), describe(scene.disturbance).c_str());
+              seed_text(options.seed).c_str(), describe(scene.disturbance).c_str());
   std::fflush(stdout);
   const auto wall_start = std::chrono::steady_clock::now();
   double next_report = 0;

@@ -11,8 +11,11 @@
 
 namespace swarmsim {
 
-// Header: algorithm,run,seed,drone,fv,pl,oc,mc,evaluations,failed,segment_crossings,seconds
-// One row per finished run x drone (drone 1-based); unfinished jobs are left out.
+// Header: algorithm,run,seed,drone,certified,fv,pl,oc,mc,evaluations,paper_fv_below_threshold,
+// segment_crossings,seconds. One row per finished run x drone (runs and drones numbered from 1,
+// the seed as "0x...", src/common/numbering.h); unfinished jobs are left out. certified: the
+// path's certificate (plan/feasibility.h); paper_fv_below_threshold: the paper's criterion,
+// FV < planner.failure_threshold.
 std::string runs_csv(const Scene& scene, const ProtocolConfig& config, const ProtocolResult& result);
 
 // Header: algorithm,drone,iteration,fv_run1,afv (iteration 0 = the initial population).

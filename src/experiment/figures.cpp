@@ -6,8 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 
 #include "common/atomic_file.h"
+#include "common/numbering.h"
+#include "common/palette.h"
 #include "experiment/paper_values.h"
 
 namespace swarmsim {
@@ -22,9 +25,11 @@ std::string fmt(const char* f, double a) {
 }
 std::string g(double v) { return fmt("%.10g", v); }
 
-// The paper's spelling of an algorithm name.
+// The paper's spelling of its algorithms' names; the others as the command line spells them.
 std::string display_name(const std::string& n) {
   if (n == "isca") return "iSCA";
+  static const char* const paper[] = {"sca", "rcn", "cl", "pso", "ipso", "abc"};
+  if (std::find(std::begin(paper), std::end(paper), n) == std::end(paper)) return n;
   std::string u = n;
   for (auto& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return u;
@@ -44,10 +49,18 @@ std::string shell_quoted(const std::string& s) {
   return q + "'";
 }
 
-std::string layout(int panels) {
+// Panels of a figure, one per algorithm: one row up to 3, else two.
+struct Grid {
+  int rows, cols;
+};
+Grid grid(int panels) {
   const int rows = panels <= 3 ? 1 : 2;
-  const int cols = (panels + rows - 1) / rows;
-  return std::to_string(rows) + "," + std::to_string(cols);
+  return {rows, (panels + rows - 1) / rows};
+}
+
+// A two-line gnuplot title.
+std::string two_lines(const std::string& first, const std::string& second) {
+  return quoted(first) + ".\"\\n\"." + quoted(second);
 }
 
 // 1 - Data files.
@@ -108,107 +121,272 @@ std::string bars_dat(const std::vector<AlgorithmSummary>& s) {
 }
 
 // 2 - The gnuplot script.
+
+// Drone d's (0-based) colour in the palette the video uses, as gnuplot's '#rrggbb'.
+std::string drone_rgb(int d) {
+  const DroneColour c = drone_palette(d);
+  char buf[16];
+  auto byte = [](float v) {
+    return static_cast<int>(std::lround(255 * std::clamp(v, 0.0f, 1.0f)));
+  };
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return buf;
+}
+
+// The video's ground (the mean of its checker, src/model/mjcf.cpp), the plot area of every
+// figure that draws drones: the palette is chosen to stand out on it, white and yellow included.
+const char* const kGround = "#63785e";
+const char* const kObstacleFill = "fc rgb '#999999' fs solid 0.5 border lc rgb '#333333'";
+
+// A round tick step, 1, 2 or 5 x 10^k: the smallest that gives at most `intervals` intervals
+// over `extent`.
+double tick_step(double extent, int intervals) {
+  if (!(extent > 0)) return 1;
+  const double raw = extent / intervals, p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+// A plot box fixed on the canvas (screen fractions, 0 at the bottom left).
+struct Box {
+  double left, bottom, right, top;
+};
+std::string margins(const Box& b) {
+  return "set lmargin at screen " + g(b.left) + "\nset rmargin at screen " + g(b.right) +
+         "\nset bmargin at screen " + g(b.bottom) + "\nset tmargin at screen " + g(b.top) + "\n";
+}
+
+// The terminal line for a canvas of w x h pixels (pngcairo when there, else png).
+std::string terminal(int w, int h) {
+  const std::string size = std::to_string(w) + "," + std::to_string(h);
+  return "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { set terminal pngcairo size " + size +
+         " font 'Sans,11' } else { set terminal png size " + size + " }\n";
+}
+
+// Settings every figure starts from (after `reset`, which keeps terminal, output and linetypes).
+const char* const kCommon = "reset\nset datafile missing '?'\nset grid\n";
+
+// The one legend of a figure of drone paths, drawn last in its multiplot: drones 1..D (as the
+// terminal numbers them), the crossing segments and the obstacles, in a strip across the bottom
+// of the canvas (height `strip`, screen fraction) on the ground colour like the plot areas.
+std::string path_legend(double strip, bool crossings, bool obstacles) {
+  std::string o = "unset parametric\nunset object\nunset label\nset origin 0,0\nset size 1,1\n" +
+                  margins({0.01, 0, 0.99, strip}) +
+                  "unset border\nunset tics\nunset xlabel\nunset ylabel\nunset title\n"
+                  "unset grid\nset xrange [0:1]\nset yrange [0:1]\n"
+                  "set key inside center center horizontal opaque fc rgb '" + std::string(kGround) +
+                  "' box samplen 2\n";
+  o += "plot NaN notitle, for [d=1:D] keyentry with linespoints lt d ps 0.5 title "
+       "sprintf('drone %d', d)";
+  if (crossings) o += ", keyentry with lines lw 5 lc rgb 'red' title 'through an obstacle'";
+  if (obstacles) o += ", keyentry with boxes " + std::string(kObstacleFill) + " title 'obstacle'";
+  return o + "\n";
+}
+
+// The cost the curves and the tables are in, said once for the figures.
+std::string cost_words(const Scene& scene) {
+  return scene.planner.cost == CostModel::kPaper
+             ? "cost paper (eqs 6-11, on the waypoints)"
+             : "cost segment (the segment-aware variant)";
+}
+
 std::string script(const Scene& scene, const ProtocolConfig& config,
-                   const std::vector<AlgorithmSummary>& s) {
+                   const std::vector<AlgorithmSummary>& s, const ProtocolResult& result) {
   const int n = static_cast<int>(s.size());
   const int drones = static_cast<int>(scene.drones.size());
   const std::string thr = g(scene.planner.failure_threshold);
+  const Grid panels = grid(n);
+  const int rows = panels.rows, cols = panels.cols;
+  bool recommended = false;
+  int last_iteration = 0;  // The longest curve's last index: the x range shows every iteration.
+  for (const auto& a : s) {
+    recommended |= a.name == "recommended";
+    last_iteration = std::max(last_iteration, a.last_iteration);
+  }
   std::string o;
   o += "# Generated by swarmsim bench; run `gnuplot figures.gp` in this folder.\n";
-  o += "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { "
-       "set terminal pngcairo size 1600,900 font 'Sans,11' } else { "
-       "set terminal png size 1600,900 }\n";
-  o += "set datafile missing '?'\nset grid\n";
   o += "D = " + std::to_string(drones) + "\n";
+  // Linetype k is drone k (1-based) in the video's palette, which repeats after 8 drones.
+  for (int k = 0; k < 8; ++k)
+    o += "set linetype " + std::to_string(k + 1) + " lc rgb '" + drone_rgb(k) + "' lw 2 pt 7\n";
+  o += "set linetype cycle 8\n";
 
   // Figs 5, 11 and 8, 12: one panel per algorithm, one line per drone.
+  const std::string cost_line =
+      "FV: " + cost_words(scene) + " of the path each algorithm would return after iteration t" +
+      (recommended ? "; recommended optimises the segment-aware cost, so its curve (its "
+                     "shortcut path's FV) can rise"
+                   : "");
   for (int which = 0; which < 2; ++which) {
     const std::string file = which == 0 ? "fv_run1" : "afv";
-    o += "\nset output '" + file + ".png.part'\n";
-    o += "set multiplot layout " + layout(n) + " title " +
-         quoted(which == 0 ? "Best FV over iterations, run 1 (Figs 5, 11)"
-                           : "AFV over iterations, mean of " + std::to_string(config.runs) +
-                                 " runs (Figs 8, 12)") + "\n";
+    o += "\n" + terminal(1600, 900) + kCommon;
+    o += "set output '" + file + ".png.part'\n";
+    o += "set object 1 rectangle from graph 0,0 to graph 1,1 behind fc rgb '" +
+         std::string(kGround) + "' fs solid 1.0 noborder\nset grid lc rgb '#d0d0d0'\n";
+    o += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " title " +
+         two_lines(which == 0 ? "FV over iterations, run 1 (Figs 5, 11)"
+                              : "AFV over iterations, mean of " + std::to_string(config.runs) +
+                                    " runs (Figs 8, 12)",
+                   cost_line) +
+         "\n";
     o += "set xlabel 'iteration'\nset ylabel '" + std::string(which == 0 ? "FV" : "AFV") +
-         "'\nset logscale y\nset key top right\nset xrange [0:" +
-         std::to_string(scene.planner.iterations) + "]\n";
+         "'\nset logscale y\nset key top right\nset xrange [0:" + std::to_string(last_iteration) +
+         "]\n";
+    // FV >= 1 (F_pl >= 1): a floor just below it keeps a straight path's curve off the border.
+    o += "set yrange [0.95:*]\n";
     for (int a = 0; a < n; ++a) {
       const int first = which == 0 ? 2 : 2 + drones;
       o += "set title " + quoted(display_name(s[a].name)) + "\n";
       o += "plot for [d=1:D] 'curves.dat' index " + std::to_string(a) + " using 1:(column(" +
-           std::to_string(first - 1) + "+d)) with lines lw 2 title sprintf('drone %d', d), " +
-           thr + " with lines dt 2 lc rgb 'black' title 'failure " + thr + "'\n";
+           std::to_string(first - 1) + "+d)) with lines lt d title sprintf('drone %d', d), " +
+           thr + " with lines dt 2 lw 1.5 lc rgb 'black' title 'failure " + thr + "'\n";
     }
-    o += "unset multiplot\nunset logscale y\nset xrange [*:*]\n";
+    o += "unset multiplot\n";
   }
 
-  // Figs 6, 9: top view, obstacles as circles of radius R (equal axes).
-  o += "\nset output 'paths_2d.png.part'\n";
-  o += "set multiplot layout " + layout(n) + " title 'Planned paths of run 1, top view; obstacles "
-       "to scale, red: segments through an obstacle (Figs 6, 9)'\n";
-  o += "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset key off\n"
-       "set xtics 4000\nset ytics 4000\n";
-  o += "set xrange [" + g(scene.lower.x) + ":" + g(scene.upper.x) + "]\nset yrange [" +
-       g(scene.lower.y) + ":" + g(scene.upper.y) + "]\n";
-  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
-    const Obstacle& ob = scene.obstacles[k];
-    o += "set object " + std::to_string(k + 1) + " circle at " + g(ob.center.x) + "," +
-         g(ob.center.y) + " size " + g(ob.radius) +
-         " fc rgb '#999999' fs solid 0.5 border lc rgb '#333333' back\n";
-  }
-  for (int a = 0; a < n; ++a) {
-    o += "set title " + quoted(display_name(s[a].name)) + "\n";
-    o += "plot for [d=0:D-1] 'paths.dat' index (" + std::to_string(a) +
-         "*D+d) using 1:2 with linespoints lw 2 pt 7 ps 0.5 lt (d+1), "
-         "'crossings.dat' index " + std::to_string(a) + " using 1:2 with lines lw 5 lc rgb 'red'\n";
-  }
-  o += "unset multiplot\nunset object\nset size noratio\nset xrange [*:*]\nset yrange [*:*]\n";
+  // Figs 6, 9: per algorithm a top view (equal axes, obstacles to scale and numbered) over a
+  // side view (x, z) that shows where the paths leave the plane; one legend at the bottom.
+  {
+    const int width = 1600, height = 1000;
+    const double title_px = 60, legend_px = 50;
+    const double cell_w = static_cast<double>(width) / cols;
+    const double cell_h = (height - title_px - legend_px) / rows;
+    const double left_px = 78, right_px = 18, panel_title_px = 26, gap_px = 8, bottom_px = 46;
+    const double side_px = std::max(60.0, 0.2 * cell_h);
+    const Vec3 extent = scene.upper - scene.lower;
+    // The top view's box in pixels: as large as the cell allows with equal axes.
+    const double avail_w = cell_w - left_px - right_px;
+    const double avail_h = cell_h - panel_title_px - gap_px - side_px - bottom_px;
+    const double box_w = std::min(avail_w, avail_h * extent.x / extent.y);
+    const double box_h = box_w * extent.y / extent.x;
+    const double xstep = tick_step(extent.x, 4), ystep = tick_step(extent.y, 4);
 
-  // Figs 7, 10: 3D view with equal axes, spheres as wire frames.
-  o += "\nset output 'paths_3d.png.part'\n";
-  o += "set multiplot layout " + layout(n) + " title 'Planned paths of run 1, 3D view, equal axes "
-       "(Figs 7, 10)'\n";
-  o += "set parametric\nset urange [0:2*pi]\nset vrange [-pi/2:pi/2]\nset isosamples 16,9\n";
-  o += "set view 60,30\nset view equal xyz\nset border 4095\nset xyplane at " + g(scene.lower.z) +
-       "\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nunset zlabel\nset format z '%g m'\n"
-       "set xtics 4000\nset ytics 4000\nset ztics 4000\n";
-  o += "set xrange [" + g(scene.lower.x) + ":" + g(scene.upper.x) + "]\nset yrange [" +
-       g(scene.lower.y) + ":" + g(scene.upper.y) + "]\nset zrange [" + g(scene.lower.z) + ":" +
-       g(scene.upper.z) + "]\n";
-  std::string spheres;
-  for (const Obstacle& ob : scene.obstacles)
-    spheres += g(ob.center.x) + "+" + g(ob.radius) + "*cos(u)*cos(v), " + g(ob.center.y) + "+" +
-               g(ob.radius) + "*sin(u)*cos(v), " + g(ob.center.z) + "+" + g(ob.radius) +
-               "*sin(v) with lines lc rgb '#999999' notitle, ";
-  for (int a = 0; a < n; ++a) {
-    o += "set title " + quoted(display_name(s[a].name)) + "\n";
-    o += "splot " + spheres + "for [d=0:D-1] 'paths.dat' index (" + std::to_string(a) +
-         "*D+d) using 1:2:3 with linespoints lw 2 pt 7 ps 0.5 lt (d+1) notitle\n";
+    o += "\n" + terminal(width, height) + kCommon;
+    o += "set output 'paths_2d.png.part'\n";
+    o += "set multiplot title " +
+         two_lines("Planned paths of run 1 (Figs 6, 9): top view, equal axes, obstacles to scale "
+                   "and numbered as on the terminal; below it the side view (x, z), z stretched",
+                   "red: a segment through an obstacle") +
+         "\n";
+    o += "set key off\nset grid lc rgb '#d0d0d0'\nset xrange [" + g(scene.lower.x) + ":" +
+         g(scene.upper.x) + "]\nset xtics " + g(xstep) + "\n";
+    for (int a = 0; a < n; ++a) {
+      const int row = a / cols, col = a % cols;
+      const double cell_left = col * cell_w + 0.5 * (avail_w - box_w);
+      const double cell_top = height - title_px - row * cell_h;  // pixels from the bottom
+      const Box top{(cell_left + left_px) / width,
+                    (cell_top - panel_title_px - box_h) / height,
+                    (cell_left + left_px + box_w) / width, (cell_top - panel_title_px) / height};
+      const Box side{top.left, (cell_top - panel_title_px - box_h - gap_px - side_px) / height,
+                     top.right, (cell_top - panel_title_px - box_h - gap_px) / height};
+      const std::string background = "set object 1 rectangle from graph 0,0 to graph 1,1 behind "
+                                     "fc rgb '" + std::string(kGround) + "' fs solid 1.0 noborder\n";
+      const std::string paths = "for [d=0:D-1] 'paths.dat' index (" + std::to_string(a) +
+                                "*D+d) using 1:";
+      // The side view's height: the highest waypoint or obstacle of this panel, with headroom.
+      double top_z = scene.lower.z + 1;
+      for (const Obstacle& ob : scene.obstacles) top_z = std::max(top_z, ob.center.z + ob.radius);
+      for (const auto& dp : result.records[result.index(a, 1, config.runs)].plan.drones)
+        for (const Vec3& w : dp.path) top_z = std::max(top_z, w.z);
+      top_z = std::min(scene.upper.z, scene.lower.z + 1.08 * (top_z - scene.lower.z));
+      const double zstep = tick_step(top_z - scene.lower.z, 4);
+      o += "# " + s[a].name + "\n";
+      // Top view.
+      o += margins(top) + background + "set title " + quoted(display_name(s[a].name)) +
+           " offset 0,-0.6\nset yrange [" + g(scene.lower.y) + ":" + g(scene.upper.y) +
+           "]\nset ytics " + g(scene.lower.y + ystep) + "," + g(ystep) +
+           "\nset format x ''\nunset xlabel\nset ylabel 'y (m)'\n";
+      for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+        const Obstacle& ob = scene.obstacles[k];
+        o += "set object " + std::to_string(k + 2) + " ellipse at " + g(ob.center.x) + "," +
+             g(ob.center.y) + " size " + g(2 * ob.radius) + "," + g(2 * ob.radius) + " " +
+             kObstacleFill + " back\n";
+        o += "set label " + std::to_string(k + 1) + " 'obs " + std::to_string(number_of(k)) +
+             "' at " + g(ob.center.x + 0.71 * ob.radius) + "," + g(ob.center.y + 0.71 * ob.radius) +
+             " left offset 0.2,0.2 font ',9' tc rgb 'white' front\n";
+      }
+      o += "plot " + paths + "2 with linespoints lt (d+1) ps 0.5 notitle, 'crossings.dat' index " +
+           std::to_string(a) + " using 1:2 with lines lw 5 lc rgb 'red' notitle\n";
+      o += "unset object\nunset label\n";
+      // Side view.
+      o += margins(side) + background + "unset title\nset yrange [" + g(scene.lower.z) + ":" +
+           g(top_z) + "]\nset ytics " + g(zstep) +
+           "\nset format x '%g'\nset xlabel 'x (m)' offset 0,0.4\nset ylabel 'z (m)'\n";
+      for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+        const Obstacle& ob = scene.obstacles[k];
+        o += "set object " + std::to_string(k + 2) + " ellipse at " + g(ob.center.x) + "," +
+             g(ob.center.z) + " size " + g(2 * ob.radius) + "," + g(2 * ob.radius) + " " +
+             kObstacleFill + " back\n";
+      }
+      o += "plot " + paths + "3 with linespoints lt (d+1) ps 0.4 notitle, 'crossings.dat' index " +
+           std::to_string(a) + " using 1:3 with lines lw 5 lc rgb 'red' notitle\n";
+      o += "unset object\n";
+    }
+    o += path_legend(legend_px / height, true, !scene.obstacles.empty()) + "unset multiplot\n";
   }
-  o += "unset multiplot\nunset parametric\nset xtics autofreq\nset ytics autofreq\n"
-       "set ztics autofreq\nset zrange [*:*]\nset format z '%g'\nset key top right\n";
+
+  // Figs 7, 10: 3D view with equal axes, spheres as wire frames, one legend at the bottom.
+  {
+    const double title_frac = 0.06, legend_frac = 0.05;
+    const double panel_w = 1.0 / cols, panel_h = (1 - title_frac - legend_frac) / rows;
+    const double step = tick_step(std::max({scene.upper.x - scene.lower.x,
+                                            scene.upper.y - scene.lower.y,
+                                            scene.upper.z - scene.lower.z}), 4);
+    o += "\n" + terminal(1600, 950) + kCommon;
+    o += "set output 'paths_3d.png.part'\n";
+    o += "set multiplot title 'Planned paths of run 1, 3D view, equal axes (Figs 7, 10)'\n"
+         "set key off\n";
+    o += "set parametric\nset urange [0:2*pi]\nset vrange [-pi/2:pi/2]\nset isosamples 16,9\n";
+    o += "set view 60,30\nset view equal xyz\nset border 4095\nset xyplane at " +
+         g(scene.lower.z) + "\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nunset zlabel\n"
+         "set format z '%g m'\nset xtics " + g(step) + "\nset ytics " + g(step) + "\nset ztics " +
+         g(step) + "\n";
+    o += "set xrange [" + g(scene.lower.x) + ":" + g(scene.upper.x) + "]\nset yrange [" +
+         g(scene.lower.y) + ":" + g(scene.upper.y) + "]\nset zrange [" + g(scene.lower.z) + ":" +
+         g(scene.upper.z) + "]\n";
+    std::string spheres;
+    for (const Obstacle& ob : scene.obstacles)
+      spheres += g(ob.center.x) + "+" + g(ob.radius) + "*cos(u)*cos(v), " + g(ob.center.y) + "+" +
+                 g(ob.radius) + "*sin(u)*cos(v), " + g(ob.center.z) + "+" + g(ob.radius) +
+                 "*sin(v) with lines lc rgb '#c8c8c8' notitle, ";
+    for (int a = 0; a < n; ++a) {
+      const int row = a / cols, col = a % cols;
+      const double x0 = col * panel_w, y0 = legend_frac + (rows - 1 - row) * panel_h;
+      // The plot a little right of the panel's edge, so the z tick labels stay inside it.
+      o += "set origin " + g(x0 + 0.03 * panel_w) + "," + g(y0) + "\nset size " +
+           g(0.97 * panel_w) + "," + g(panel_h) +
+           "\nset object 1 rectangle from screen " + g(x0 + 0.004) + "," + g(y0 + 0.004) +
+           " to screen " + g(x0 + panel_w - 0.004) + "," + g(y0 + panel_h - 0.004) +
+           " behind fc rgb '" + kGround + "' fs solid 1.0 noborder\n";
+      o += "set title " + quoted(display_name(s[a].name)) + "\n";
+      o += "splot " + spheres + "for [d=0:D-1] 'paths.dat' index (" + std::to_string(a) +
+           "*D+d) using 1:2:3 with linespoints lt (d+1) ps 0.5 notitle\n";
+      o += "unset object 1\n";
+    }
+    o += path_legend(legend_frac, false, false) + "unset multiplot\n";
+  }
 
   // Figs 13-15: bar charts.
-  o += "\nset style data histograms\nset style histogram clustered gap 1\n"
+  o += "\n" + terminal(900, 600) + kCommon;
+  o += "set style data histograms\nset style histogram clustered gap 1\n"
        "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset xrange [*:*]\nset yrange [0:*]\n"
-       "set xlabel 'algorithm'\nset grid ytics\nset key top center horizontal\n"
+       "set xlabel 'algorithm'\nunset grid\nset grid ytics\nset key top center horizontal\n"
        "set offsets 0, 0, graph 0.12, 0\n";
-  o += "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { set terminal pngcairo size 900,600 "
-       "font 'Sans,11' } else { set terminal png size 900,600 }\n";
   o += "set output 'ami.png.part'\nset title 'Formation average minimum iterations (Fig. 13); a drone "
        "that never meets the criterion counts as T = " + std::to_string(scene.planner.iterations) +
        "'\n"
        "set ylabel 'FAMI (iterations)'\n"
-       "plot 'bars.dat' using 2:xtic(1) title 'this run' lc rgb '#1f77b4', '' using 3 title "
-       "'paper' lc rgb '#ff7f0e'\n";
+       "plot 'bars.dat' using 2:xtic(1) title 'this run' lc rgb '#1f77b4' lw 1, '' using 3 title "
+       "'paper' lc rgb '#ff7f0e' lw 1\n";
   o += "set output 'failures.png.part'\nset title 'Formation failure number over " +
        std::to_string(config.runs) + " runs, FV >= " + thr + " (Fig. 14)'\n"
        "set ylabel 'failed paths'\n"
-       "plot 'bars.dat' using 4:xtic(1) title 'this run' lc rgb '#1f77b4'\n";
+       "plot 'bars.dat' using 4:xtic(1) title 'this run' lc rgb '#1f77b4' lw 1\n";
   o += "set output 'running_time.png.part'\nset title 'Formation running time (Fig. 15); paper: "
        "MATLAB, 3.7 GHz'\nset ylabel 'time (s)'\n"
-       "plot 'bars.dat' using 5:xtic(1) title 'this run (C++, one thread a run)' lc rgb '#1f77b4', "
-       "'' using 6 title 'paper' lc rgb '#ff7f0e'\n";
+       "plot 'bars.dat' using 5:xtic(1) title 'this run (C++, one thread a run)' lc rgb '#1f77b4' "
+       "lw 1, '' using 6 title 'paper' lc rgb '#ff7f0e' lw 1\n";
   o += "unset output\n";
   return o;
 }
@@ -226,7 +404,7 @@ FigureOutcome write_figures(const Scene& scene, const ProtocolConfig& config,
   write_file_atomic((d / "paths.dat").string(), paths);
   write_file_atomic((d / "crossings.dat").string(), crossings);
   write_file_atomic((d / "bars.dat").string(), bars_dat(summaries));
-  write_file_atomic((d / "figures.gp").string(), script(scene, config, summaries));
+  write_file_atomic((d / "figures.gp").string(), script(scene, config, summaries, result));
 
   return run_gnuplot(dir, "figures.gp", {"fv_run1", "afv", "paths_2d", "paths_3d", "ami",
                                          "failures", "running_time"});

@@ -10,7 +10,7 @@
 
 #include "common/rng.h"
 #include "experiment/segment_check.h"
-#include "plan/algorithm.h"
+#include "planners/registry.h"
 
 namespace swarmsim {
 

@@ -59,13 +59,15 @@ std::vector<AlgorithmSummary> summarize(const Scene& scene, const ProtocolConfig
           ++s.paths_crossing;
           s.paths_crossing_passed += !failed;
         }
-        // 2 - Curves: run 1 as recorded, AFV as the mean of the running minimum.
-        std::vector<double> best = dp.curve;
-        for (std::size_t t = 1; t < best.size(); ++t) best[t] = std::min(best[t], best[t - 1]);
+        // 2 - Curves as recorded: entry t is the FV of the path the algorithm would return
+        // after iteration t (the best so far for the optimisers that keep their best point; the
+        // recommended planner's can rise). A running minimum would credit a run with an FV its
+        // answer never had; as recorded, AFV(T) is the mean final FV.
         if (r == 1) s.run1_curve[d] = dp.curve;
         auto& acc = s.afv_curve[d];
-        if (acc.empty()) acc.assign(best.size(), 0.0);
-        for (std::size_t t = 0; t < best.size() && t < acc.size(); ++t) acc[t] += best[t] / runs;
+        if (acc.empty()) acc.assign(dp.curve.size(), 0.0);
+        for (std::size_t t = 0; t < dp.curve.size() && t < acc.size(); ++t)
+          acc[t] += dp.curve[t] / runs;
       }
     }
     // 3 - Means, AMI, rates.

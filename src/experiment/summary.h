@@ -21,7 +21,7 @@ struct AlgorithmSummary {
   double formation_afv = 0;    // Mean formation FV (= sum of the drones' AFV).
   // Curves per drone, [drone][t], t = 0 (initial population) .. T.
   std::vector<std::vector<double>> run1_curve;  // Best FV so far in run 1.
-  std::vector<std::vector<double>> afv_curve;   // Mean over runs of the best-so-far curve.
+  std::vector<std::vector<double>> afv_curve;   // Mean over runs of the curves as recorded.
   int last_iteration = 0;      // T: the curves' last index.
   // AMI per drone: first t >= 20 with |AFV(t-20) - AFV(t)| < 0.001, -1 when never reached.
   std::vector<int> ami;

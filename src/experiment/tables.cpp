@@ -5,6 +5,7 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "common/numbering.h"
 #include "experiment/paper_values.h"
 #include "experiment/statistics.h"
 
@@ -39,13 +40,53 @@ std::string drone_header(int drones, const char* prefix) {
   return h;
 }
 
+// The paper's stated setting (its Table 1 and eq. 1): a 16 km cube and five drones at these
+// starts and goals (m, from the space's lower corner, so --shift keeps it).
+bool same(Vec3 a, Vec3 b) { return distance(a, b) <= 1e-6; }
+
 std::string rule(int columns) {
   std::string r = "|";
   for (int i = 0; i < columns; ++i) r += " --- |";
   return r + "\n";
 }
 
+// Certified paths and the formation's length (not in the paper), the first table: whether the
+// planners' paths can be flown.
+std::string certified_table(const std::vector<AlgorithmSummary>& s) {
+  std::string o;
+  o += "## Certified paths and formation length (not in the paper)\n\n";
+  o += "Certified (check_feasibility, docs/flight.md): every segment at least the corridor plus "
+       "the drone radius from every obstacle surface and above the ground, every waypoint inside "
+       "the flying space, every other path at least max(sd, twice that margin) away. A certified "
+       "success is a run whose every path is certified and below the paper's failure threshold. "
+       "Length ratio: the formation's summed path length over its summed start-goal "
+       "distances.\n\n";
+  o += "| algorithm | certified paths | certified runs | certified successes | length ratio "
+       "mean | length ratio max | mean time (s) |\n";
+  o += rule(7);
+  for (const auto& a : s) {
+    double worst = 0;
+    for (double r : a.length_ratio) worst = std::isnan(r) ? r : std::max(worst, r);
+    o += fmt("| %s | %d of %d | %d of %d | %d of %d | %.5f | %.5f | %.3f |\n", a.name.c_str(),
+             a.certified_paths, a.runs * a.drones, a.certified_runs, a.runs,
+             a.certified_success_runs, a.runs, a.mean_length_ratio, worst, a.mean_seconds);
+  }
+  return o + "\n";
+}
+
 }  // namespace
+
+bool is_paper_scene(const Scene& scene) {
+  if (scene.drones.size() != 5 || !same(scene.upper - scene.lower, {16000, 16000, 16000}))
+    return false;
+  for (int d = 0; d < 5; ++d) {
+    const Vec3 start{200, 800.0 + 3000 * d, 350}, goal{16000, 4000.0 + 3000 * d, 350};
+    if (!same(scene.drones[d].start - scene.lower, start) ||
+        !same(scene.drones[d].goal - scene.lower, goal))
+      return false;
+  }
+  return true;
+}
 
 std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
                             const std::vector<AlgorithmSummary>& s, const BenchInfo& info) {
@@ -53,6 +94,8 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
   const int drones = static_cast<int>(scene.drones.size());
   const AlgorithmSummary* sca = find(s, "sca");
   const AlgorithmSummary* isca = find(s, "isca");
+  // The paper's values are shown beside ours only on its scene; elsewhere they compare nothing.
+  const bool paper = is_paper_scene(scene);
   std::string o;
 
   // 1 - What was run.
@@ -60,65 +103,88 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
   for (const auto& a : s) evaluations += static_cast<long long>(a.mean_evaluations * a.runs);
   o += "# Monte-Carlo comparison: scene " + scene.name + "\n\n";
   o += "Command: `" + info.command + "`\n\n";
-  o += fmt("%d runs per algorithm, base seed %llu (run r uses derive_seed(seed, r), the same for "
-           "every algorithm), N = %d, T = %d, D = %d, alpha = %g, sd = %g m, cost %s, boundary %s, "
-           "failure FV >= %g.\n\n",
-           config.runs, static_cast<unsigned long long>(config.seed), p.population, p.iterations,
+  o += fmt("%d runs per algorithm, base seed %s (run r uses derive_seed(seed, r), the same for "
+           "every algorithm), %d drone(s), N = %d, T = %d, D = %d, alpha = %g, sd = %g m, cost %s, "
+           "boundary %s, the paper's failure criterion FV >= %g.\n\n",
+           config.runs, seed_text(config.seed).c_str(), drones, p.population, p.iterations,
            p.waypoints, p.alpha, p.safety_distance, to_string(p.cost), to_string(p.boundary),
            p.failure_threshold);
   o += fmt("Whole protocol: %lld cost evaluations, wall time %.2f s on %d threads.\n\n",
            evaluations, info.seconds, info.threads);
-  o += "Paper values are those that survive in its text and Tables 6, 8, 11 (shared/SCENARIO.md); "
-       "n/a where the paper's table is lost. Formation FV is the sum of the drones' FV.\n\n";
+  if (paper) {
+    o += "Paper values are those that survive in its text and Tables 6, 8, 11 "
+         "(src/experiment/paper_values.h, docs/paper-reading.md); n/a where the paper's table is "
+         "lost. Formation FV is the sum of the drones' FV.\n\n";
+    if (p.population != 300 || p.iterations != 150)
+      o += "The paper ran N = 300, T = 150: with this budget its values are a loose guide.\n\n";
+  } else {
+    o += fmt("Not the paper's scene (its 16 km cube and the five drones of its Table 1): no paper "
+             "values are shown, and FV >= %g (planner.failure_threshold) is the paper's failure "
+             "criterion, not a measure of this scene. Whether a path can be flown is the "
+             "certificate's (first table). Formation FV is the sum of the drones' FV.\n\n",
+             p.failure_threshold);
+  }
+  o += certified_table(s);
 
-  // 2 - Tables 5, 9: AFV.
+  // 2 - Tables 5, 9: AFV (the paper's columns on its scene only).
   o += "## AFV per drone and of the formation (Tables 5, 9)\n\n";
+  o += fmt("FV: cost %s of the path each algorithm returns, for every algorithm (the recommended "
+           "planner optimises the segment-aware cost and is scored in this one too); AFV: its "
+           "mean over the runs, the last point of the AFV curve (curves.csv). ",
+           to_string(p.cost));
   o += "Change vs SCA = 100 (AFV - AFV_SCA) / AFV_SCA; iSCA vs it = 100 (AFV_iSCA - AFV) / AFV "
        "(negative: iSCA lower, the paper's \"x % lower than\").\n\n";
-  o += "| algorithm |" + drone_header(drones, "drone ") +
-       " formation | vs SCA (%) | paper vs SCA (%) | iSCA vs it (%) | paper iSCA vs it (%) |\n";
-  o += rule(drones + 6);
+  o += "| algorithm |" + drone_header(drones, "drone ") + " formation | vs SCA (%) |" +
+       (paper ? " paper vs SCA (%) |" : "") + " iSCA vs it (%) |" +
+       (paper ? " paper iSCA vs it (%) |" : "") + "\n";
+  o += rule(drones + (paper ? 6 : 4));
   for (const auto& a : s) {
     const PaperValues pv = paper_values(a.name);
     o += "| " + a.name + " |";
     for (int d = 0; d < drones; ++d) o += " " + num(a.afv[d]) + " |";
     o += " " + num(a.formation_afv) + " |";
     o += " " + (sca ? pct(change(a.formation_afv, sca->formation_afv)) : "n/a") + " |";
-    o += " " + pct(pv.afv_vs_sca) + " |";
+    if (paper) o += " " + pct(pv.afv_vs_sca) + " |";
     o += " " + (isca ? pct(change(isca->formation_afv, a.formation_afv)) : "n/a") + " |";
-    o += " " + pct(pv.isca_afv_vs) + " |\n";
+    if (paper) o += " " + pct(pv.isca_afv_vs) + " |";
+    o += "\n";
   }
 
   // 3 - Tables 6, 11: AMI.
   o += "\n## Average minimum iterations (Tables 6, 11)\n\n";
   o += "AMI of a drone: the first t >= 20 with |AFV(t-20) - AFV(t)| < 0.001, where AFV(t) is the "
-       "mean over the runs of the best FV so far after iteration t and AFV(0) is the initial "
-       "population's; FAMI: the mean over the drones. \">T\" marks a drone whose AFV never met the "
+       "mean over the runs of the FV of the path the algorithm would return after iteration t "
+       "(its best FV so far; for the recommended planner, its shortcut path's, which can rise) "
+       "and AFV(0) is the initial population's; FAMI: the mean over the drones. \">T\" marks a drone whose AFV never met the "
        "criterion (counted as T in FAMI, which is then a lower bound, marked >=).\n\n";
-  o += "| algorithm |" + drone_header(drones, "drone ") +
-       " FAMI | paper FAMI | paper per drone |\n";
-  o += rule(drones + 4);
+  o += "| algorithm |" + drone_header(drones, "drone ") + " FAMI |" +
+       (paper ? " paper FAMI | paper per drone |" : "") + "\n";
+  o += rule(drones + (paper ? 4 : 2));
   for (const auto& a : s) {
     const PaperValues pv = paper_values(a.name);
     o += "| " + a.name + " |";
     for (int d = 0; d < drones; ++d)
       o += a.ami[d] >= 0 ? fmt(" %d |", a.ami[d]) : fmt(" >%d |", a.last_iteration);
     o += fmt(" %s%.1f |", a.formation_ami_censored ? ">=" : "", a.formation_ami);
-    o += " " + num(pv.formation_ami, "%.1f") + " |";
-    std::string per;
-    for (int v : pv.drone_ami) per += (per.empty() ? "" : "/") + std::to_string(v);
-    o += " " + (per.empty() ? "n/a" : per) + " |\n";
+    if (paper) {
+      o += " " + num(pv.formation_ami, "%.1f") + " |";
+      std::string per;
+      for (int v : pv.drone_ami) per += (per.empty() ? "" : "/") + std::to_string(v);
+      o += " " + (per.empty() ? "n/a" : per) + " |";
+    }
+    o += "\n";
   }
 
-  // 4 - Tables 7, 10: failures.
-  o += "\n## Failure number and rate, FV >= " + fmt("%g", p.failure_threshold) +
-       " (Tables 7, 10)\n\n";
-  o += "FN per drone: runs in which that drone failed; AFN: failures per formation (FN / runs); "
-       "FR: FN / (runs x drones). Improvement vs SCA = 100 (FR_SCA - FR) / FR_SCA; iSCA vs it = "
-       "100 (FR - FR_iSCA) / FR.\n\n";
-  o += "| algorithm |" + drone_header(drones, "FN ") +
-       " FN | AFN | FR (%) | vs SCA (%) | paper vs SCA (%) | iSCA vs it (%) | paper iSCA vs it (%) |\n";
-  o += rule(drones + 8);
+  // 4 - Tables 7, 10: failures by the paper's criterion.
+  o += "\n## Failure number and rate by the paper's criterion, FV >= " +
+       fmt("%g", p.failure_threshold) + " (Tables 7, 10)\n\n";
+  o += "FN per drone: runs in which that drone's FV reached the paper's threshold; AFN: failures "
+       "per formation (FN / runs); FR: FN / (runs x drones). Improvement vs SCA = 100 (FR_SCA - "
+       "FR) / FR_SCA; iSCA vs it = 100 (FR - FR_iSCA) / FR.\n\n";
+  o += "| algorithm |" + drone_header(drones, "FN ") + " FN | AFN | FR (%) | vs SCA (%) |" +
+       (paper ? " paper vs SCA (%) |" : "") + " iSCA vs it (%) |" +
+       (paper ? " paper iSCA vs it (%) |" : "") + "\n";
+  o += rule(drones + (paper ? 8 : 6));
   for (const auto& a : s) {
     const PaperValues pv = paper_values(a.name);
     o += "| " + a.name + " |";
@@ -129,20 +195,22 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
       return base > 0 ? 100 * (base - x) / base : NAN;
     };
     o += " " + (sca ? pct(improvement(sca->failure_rate, a.failure_rate)) : "n/a") + " |";
-    o += " " + pct(pv.failure_vs_sca) + " |";
+    if (paper) o += " " + pct(pv.failure_vs_sca) + " |";
     o += " " + (isca ? pct(improvement(a.failure_rate, isca->failure_rate)) : "n/a") + " |";
-    o += " " + pct(pv.isca_failure_vs) + " |\n";
+    if (paper) o += " " + pct(pv.isca_failure_vs) + " |";
+    o += "\n";
   }
 
   // 5 - Tables 8, 12: running time.
   o += "\n## Formation running time (Tables 8, 12)\n\n";
-  o += "Mean over the runs of one formation's wall time (five drones planned in order, one "
-       "thread; runs in parallel share the machine). Improvement vs SCA = 100 (t_SCA - t) / "
-       "t_SCA; iSCA vs it = 100 (t - t_iSCA) / t. The paper's times are MATLAB on a 3.7 GHz "
-       "machine.\n\n";
-  o += "| algorithm | time (s) | evaluations | vs SCA (%) | iSCA vs it (%) | paper time (s) | "
-       "paper vs SCA (%) | paper iSCA vs it (%) |\n";
-  o += rule(8);
+  o += fmt("Mean over the runs of one formation's wall time (%d drone%s planned in order, one "
+           "thread; runs in parallel share the machine). Improvement vs SCA = 100 (t_SCA - t) / "
+           "t_SCA; iSCA vs it = 100 (t - t_iSCA) / t.",
+           drones, drones == 1 ? "" : "s");
+  o += paper ? " The paper's times are MATLAB on a 3.7 GHz machine.\n\n" : "\n\n";
+  o += std::string("| algorithm | time (s) | evaluations | vs SCA (%) | iSCA vs it (%) |") +
+       (paper ? " paper time (s) | paper vs SCA (%) | paper iSCA vs it (%) |" : "") + "\n";
+  o += rule(paper ? 8 : 5);
   for (const auto& a : s) {
     const PaperValues pv = paper_values(a.name);
     o += fmt("| %s | %.4f | %.0f |", a.name.c_str(), a.mean_seconds, a.mean_evaluations);
@@ -150,8 +218,10 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
          " |";
     o += " " + (isca ? pct(100 * (a.mean_seconds - isca->mean_seconds) / a.mean_seconds) : "n/a") +
          " |";
-    o += " " + num(pv.formation_seconds, "%.4f") + " | " + pct(pv.seconds_vs_sca) + " | " +
-         pct(pv.isca_seconds_vs) + " |\n";
+    if (paper)
+      o += " " + num(pv.formation_seconds, "%.4f") + " | " + pct(pv.seconds_vs_sca) + " | " +
+           pct(pv.isca_seconds_vs) + " |";
+    o += "\n";
   }
 
   // 6 - Beyond the paper: distribution and tests.
@@ -205,23 +275,6 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
              a.paths_crossing_passed);
   }
 
-  // 8 - Beyond the paper: certified paths (docs/peers.md) and the formation's length.
-  o += "\n## Certified paths and formation length (not in the paper)\n\n";
-  o += "Certified (check_feasibility, docs/flight.md): every segment at least the corridor plus "
-       "the drone radius from every obstacle surface and above the ground, every waypoint inside "
-       "the flying space, every other path at least max(sd, twice that margin) away. A certified "
-       "success is a run whose every path is certified and below the failure threshold. Length "
-       "ratio: the formation's summed path length over its summed start-goal distances.\n\n";
-  o += "| algorithm | certified paths | certified runs | certified successes | length ratio "
-       "mean | length ratio max | mean time (s) |\n";
-  o += rule(7);
-  for (const auto& a : s) {
-    double worst = 0;
-    for (double r : a.length_ratio) worst = std::isnan(r) ? r : std::max(worst, r);
-    o += fmt("| %s | %d of %d | %d of %d | %d of %d | %.5f | %.5f | %.3f |\n", a.name.c_str(),
-             a.certified_paths, a.runs * a.drones, a.certified_runs, a.runs,
-             a.certified_success_runs, a.runs, a.mean_length_ratio, worst, a.mean_seconds);
-  }
   return o;
 }
 

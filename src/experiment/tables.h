@@ -17,6 +17,12 @@ struct BenchInfo {
   int threads = 1;       // Worker threads used.
 };
 
+// Whether `scene` is the paper's (its stated 16 km cube and the five drones of its Table 1, as
+// scenes/paper.toml, translated or not): only there are the paper's values shown beside ours.
+bool is_paper_scene(const Scene& scene);
+
+// tables.md: the certificate's table first, then the paper's Tables 5-12 (with the paper's
+// values on its scene), then the statistics the paper does not give.
 std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
                             const std::vector<AlgorithmSummary>& summaries, const BenchInfo& info);
 

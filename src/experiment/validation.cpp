@@ -13,6 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/numbering.h"
 #include "common/rng.h"
 #include "experiment/statistics.h"
 #include "fly/flight.h"
@@ -169,7 +170,8 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
   // The model is compiled once and shared read-only; the input is checked before any thread
   // starts.
   const ModelPtr model = compile_flight_model(scene, paths, false);
-  run.drone_radius = model->geom_rbound[mj_name2id(model.get(), mjOBJ_GEOM, "drone0_hull")];
+  run.drone_radius =
+      model->geom_rbound[mj_name2id(model.get(), mjOBJ_GEOM, (drone_name(0) + "_hull").c_str())];
   check_airframe_can_fly(scene);
   run.threads = worker_count(options.threads, options.trials);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -208,7 +210,9 @@ std::string trials_csv(const ValidationRun& run) {
       std::string reasons;
       if (!t.error.empty()) reasons = "stopped";  // The simulation diverged (validation.json).
       for (const std::string& c : d.failures) reasons += (reasons.empty() ? "" : ";") + c;
-      o += std::to_string(t.trial) + "," + std::to_string(t.seed) + "," + std::to_string(i) + "," +
+      // Trials and drones by their numbers (from 1), the seed as "0x..." (src/common/numbering.h).
+      o += std::to_string(number_of(t.trial)) + "," + seed_text(t.seed) + "," +
+           std::to_string(number_of(i)) + "," +
            (d.reached_goal ? "1" : "0") + "," + (d.reached_goal ? num(d.arrival_time) : "") + "," +
            num(d.min_clearance) + "," + num(d.min_ground_clearance) + "," +
            num(d.min_separation) + "," + num(d.max_cross_track) + "," + num(d.max_tilt_deg) + "," +
@@ -256,7 +260,7 @@ std::string validation_json(const Scene& scene, const ValidationRun& run,
   j["scene"] = scene.name;
   j["paths"] = paths_file;
   j["disturbance"] = describe(scene.disturbance);
-  j["seed"] = std::to_string(options.seed);
+  j["seed"] = seed_text(options.seed);
   j["trials_asked"] = run.asked;
   j["trials_finished"] = trials;
   j["complete"] = !run.cancelled;
@@ -306,7 +310,7 @@ std::string validation_json(const Scene& scene, const ValidationRun& run,
       o = outcome(t.drones[i], run.drone_radius, sd);
       c = t.drones[i].min_clearance, gc = t.drones[i].min_ground_clearance;
     });
-    b["drone"] = i;
+    b["drone"] = number_of(i);
     j["drones"].push_back(b);
   }
   // The worst trial: failed ones first, then the most drones in contact, then the closest call.
@@ -320,24 +324,24 @@ std::string validation_json(const Scene& scene, const ValidationRun& run,
       if (closest(worst->drones[i]) < closest(worst->drones[drone])) drone = i;
     const double c = trial_clearance(*worst);
     j["worst_trial"] = {
-        {"trial", worst->trial},
-        {"seed", std::to_string(worst->seed)},
+        {"trial", number_of(worst->trial)},
+        {"seed", seed_text(worst->seed)},
         {"ranked_by", "failed first, then drones in contact, then the smallest clearance to an "
                       "obstacle or the ground"},
         {"clearance", std::isfinite(c) ? nlohmann::ordered_json(c) : nlohmann::ordered_json(nullptr)},
         {"min_clearance", finite_or_null(worst->drones[drone].min_clearance)},
         {"min_ground_clearance", finite_or_null(worst->drones[drone].min_ground_clearance)},
-        {"drone", drone},
+        {"drone", number_of(drone)},
         {"drones_in_contact", drones_in_contact(*worst)},
         {"verdict", worst->pass ? "pass" : "fail"},
         {"reasons", worst->reasons},
         {"replay", "swarmsim fly " + scene.source + " --paths " + paths_file +
-                       " --disturbance-seed " + std::to_string(worst->seed)}};
+                       " --disturbance-seed " + seed_text(worst->seed)}};
   }
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   for (const TrialRecord& t : run.trials)
     if (!t.pass && failed.size() < 50)
-      failed.push_back({{"trial", t.trial}, {"seed", std::to_string(t.seed)}});
+      failed.push_back({{"trial", number_of(t.trial)}, {"seed", seed_text(t.seed)}});
   j["failed_trials"] = failed;
   return j.dump(2) + "\n";
 }
@@ -385,12 +389,12 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
       lowest = std::min(lowest, c.front());
       closest_median = std::min(closest_median, quantile(c, 0.5));
     }
-    cdf += "# drone " + std::to_string(i) + ": min clearance (m), fraction of trials <= it\n";
+    cdf += "# drone " + std::to_string(number_of(i)) + ": min clearance (m), fraction of trials <= it\n";
     for (std::size_t k = 0; k < c.size(); ++k)
       cdf += fmt("%.6g %.6g\n", c[k], static_cast<double>(k + 1) / c.size());
     if (c.empty()) cdf += "0 0\n";
     cdf += "\n\n";
-    env += "# drone " + std::to_string(i) +
+    env += "# drone " + std::to_string(number_of(i)) +
            ": fraction of path length, median, 95th percentile, largest cross-track (m)\n";
     for (int b = 0; b < options.profile_bins; ++b) {
       std::vector<double> v;
@@ -415,7 +419,7 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
        "'#4073ff']\n";
   o += "D = " + std::to_string(n) + "\n";
   // Past 8 drones the colours repeat: only the first 8 get a legend entry.
-  o += "title_of(d) = d < 8 ? sprintf('drone %d', d) : ''\n";
+  o += "title_of(d) = d < 8 ? sprintf('drone %d', d + 1) : ''\n";  // Block d: drone d + 1.
   const std::string k = std::to_string(run.trials.size());
   const double radius = run.drone_radius, corridor = scene.flight.corridor;
   o += "set output 'clearance_cdf.png.part'\n"

@@ -4,8 +4,8 @@
 // separation below the planner's safety distance, and of passing the verdict, each with a 95 %
 // Wilson interval; clearance percentiles; the worst trial and its seed (docs/disturbance.md).
 //
-// Trial k flies with seed trial_seed(S, k): `swarmsim fly SCENE --paths P --disturbance-seed
-// <that seed>` replays it exactly. Trials run on worker threads, one mjData each, sharing one
+// Trial n (numbered from 1 in trials.csv and validation.json) flies with seed trial_seed(S, n - 1):
+// `swarmsim fly SCENE --paths P --disturbance-seed <that seed>` replays it exactly. Trials run on worker threads, one mjData each, sharing one
 // compiled model; a trial's result depends on its seed alone, so the outputs are the same for any
 // thread count.
 #pragma once
@@ -38,7 +38,7 @@ struct ValidationOptions {
 };
 
 struct TrialRecord {
-  int trial = 0;
+  int trial = 0;               // Index (0-based; the outputs write its number, index + 1).
   std::uint64_t seed = 0;
   bool finished = false;       // False when cancelled before the end.
   bool pass = false;           // The flight verdict.

@@ -194,11 +194,11 @@ class Flight {
                                                     " drones, the scene has " + std::to_string(n_));
     for (int i = 0; i < n_; ++i) {
       if (paths_[i].empty())
-        throw InputError(scene_.source, "drones[" + std::to_string(i) + "].waypoints",
+        throw InputError(scene_.source, "drone " + std::to_string(number_of(i)) + " waypoints",
                          "needs at least one waypoint");
       for (const Vec3& w : paths_[i])
         if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
-          throw InputError(scene_.source, "drones[" + std::to_string(i) + "].waypoints",
+          throw InputError(scene_.source, "drone " + std::to_string(number_of(i)) + " waypoints",
                            "must be finite");
     }
     if (!(options_.log_interval > 0)) throw InputError("options", "log_interval", "must be > 0");
@@ -260,7 +260,7 @@ class Flight {
         throw std::logic_error("the actuated model has no thrust actuators");
       gains_.push_back(tracker_gains(airframes_.back(), fs_, tau));
       references_.emplace_back(paths_[i], reference_limits(fs_));
-      const int hull = mj_name2id(m, mjOBJ_GEOM, ("drone" + std::to_string(i) + "_hull").c_str());
+      const int hull = mj_name2id(m, mjOBJ_GEOM, (drone_name(i) + "_hull").c_str());
       roles_[hull] = {GeomRole::kDrone, i};
       hull_geom_.push_back(hull);
     }
@@ -271,11 +271,11 @@ class Flight {
     frozen_.assign(n_, false);
     frozen_qpos_.resize(n_);
     for (std::size_t k = 0; k < scene_.obstacles.size(); ++k)
-      roles_[mj_name2id(m, mjOBJ_GEOM, ("obstacle" + std::to_string(k)).c_str())] = {
+      roles_[mj_name2id(m, mjOBJ_GEOM, obstacle_name(k).c_str())] = {
           GeomRole::kObstacle, static_cast<int>(k)};
     roles_[mj_name2id(m, mjOBJ_GEOM, "ground")] = {GeomRole::kGround, 0};
     // Bounding radius of the hull (m): clearance is measured from this sphere.
-    drone_radius_ = m->geom_rbound[mj_name2id(m, mjOBJ_GEOM, "drone0_hull")];
+    drone_radius_ = m->geom_rbound[hull_geom_[0]];
   }
 
   // 4 - Time limit: the slowest reference, a quarter more for the governor to wait on a drone
@@ -525,14 +525,18 @@ class Flight {
         ++sum.contacts.drone_drone;
         ++da.contacts.drone_drone;
         ++sum.drones[b.index].contacts.drone_drone;
+        DroneSummary& db = sum.drones[b.index];
+        if (da.first_drone_contact < 0) da.first_contact_drone = b.index;
+        if (db.first_drone_contact < 0) db.first_contact_drone = a.index;
         first(da.first_drone_contact);
-        first(sum.drones[b.index].first_drone_contact);
-        ev.other = "drone" + std::to_string(b.index);
+        first(db.first_drone_contact);
+        ev.other = drone_name(b.index);
       } else if (b.kind == GeomRole::kObstacle) {
         ++sum.contacts.drone_obstacle;
         ++da.contacts.drone_obstacle;
+        if (da.first_obstacle_contact < 0) da.first_contact_obstacle = b.index;
         first(da.first_obstacle_contact);
-        ev.other = "obstacle" + std::to_string(b.index);
+        ev.other = obstacle_name(b.index);
       } else if (b.kind == GeomRole::kGround) {
         ++sum.contacts.drone_ground;
         ++da.contacts.drone_ground;
@@ -563,7 +567,7 @@ class Flight {
         if (info >= lo && info < lo + width) drone = i;
       }
       result_.error = fmt("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
-                      "' on drone " + (drone >= 0 ? std::to_string(drone) : "?") +
+                      "' on drone " + (drone >= 0 ? std::to_string(number_of(drone)) : "?") +
                       (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
       return false;
     }
@@ -571,7 +575,7 @@ class Flight {
       for (int k = 0; k < 7; ++k)
         if (!std::isfinite(d_->qpos[airframes_[i].qpos + k])) {
           result_.error = fmt("flight stopped at t = %.3f s: non-finite state of drone ", t) +
-                          std::to_string(i);
+                          std::to_string(number_of(i));
           return false;
         }
     return true;
@@ -720,23 +724,26 @@ class Flight {
     sum.pass = sum.reasons.empty();
   }
 
-  // The verdict's reasons for drone i (text, appended to `why`) and its failure codes.
+  // The verdict's reasons for drone index i (text, appended to `why`, drones and obstacles by
+  // their numbers) and its failure codes.
   void verdict_reasons(int i, DroneSummary& s, std::vector<std::string>& why) const {
-    const std::string who = "drone " + std::to_string(i);
+    const std::string who = "drone " + std::to_string(number_of(i));
     auto code = [&](const char* c) { s.failures.push_back(c); };
     if (s.contacts.drone_obstacle > 0)
-      code("obstacle_contact"), why.push_back(who + fmt(" touched an obstacle at t = %.2f s", s.first_obstacle_contact) +
+      code("obstacle_contact"), why.push_back(who + " hit obstacle " + std::to_string(number_of(s.first_contact_obstacle)) +
+                    fmt(" at t = %.2f s", s.first_obstacle_contact) +
                     " (" + std::to_string(s.contacts.drone_obstacle) + " contact episode(s))");
     if (s.contacts.drone_ground > 0)
       code("ground_contact"), why.push_back(who + fmt(" touched the ground at t = %.2f s", s.first_ground_contact) + " (" +
                     std::to_string(s.contacts.drone_ground) + " contact episode(s))");
     if (s.contacts.drone_drone > 0)
-      code("drone_contact"), why.push_back(who + fmt(" touched another drone at t = %.2f s", s.first_drone_contact) +
+      code("drone_contact"), why.push_back(who + " touched drone " + std::to_string(number_of(s.first_contact_drone)) +
+                    fmt(" at t = %.2f s", s.first_drone_contact) +
                     " (" + std::to_string(s.contacts.drone_drone) + " contact episode(s))");
     if (s.min_clearance < 0)
       code("clearance"), why.push_back(who + fmt(" clearance %.2f m < 0 at t = %.2f s", s.min_clearance,
                               s.min_clearance_time) +
-                    " (obstacle " + std::to_string(s.min_clearance_obstacle) + ")");
+                    " (obstacle " + std::to_string(number_of(s.min_clearance_obstacle)) + ")");
     if (s.min_ground_clearance < 0)
       code("ground_clearance"), why.push_back(who + fmt(" ground clearance %.2f m < 0 at t = %.2f s",
                               s.min_ground_clearance, s.min_ground_clearance_time));
@@ -754,7 +761,7 @@ class Flight {
                     fmt("%.1f) m", s.space_exit_position.z));
     if (s.min_separation < 2 * drone_radius_) code("separation");
     if (s.min_separation_drone > i && s.min_separation < 2 * drone_radius_)
-      why.push_back(who + " and drone " + std::to_string(s.min_separation_drone) +
+      why.push_back(who + " and drone " + std::to_string(number_of(s.min_separation_drone)) +
                     fmt(" came %.2f m apart (< %.2f m, two drone radii) at t = %.2f s",
                         s.min_separation, 2 * drone_radius_, s.min_separation_time));
     if (!s.reached_goal)

@@ -7,20 +7,23 @@
 // - When options.frame_interval > 0 and options.on_frame is set, on_frame(m, d, t) is called at
 //   t = 0 and then every frame_interval of simulated time (s), after the step that reaches it,
 //   and once more at the final state. m and d are only valid during the call; do not step d.
-// - Names in the generated model (0-based indices, as in the scene file's order):
-//     body "drone<i>"        drone i's airframe (free joint "drone<i>_joint")
-//     geom "drone<i>_hull"   its one collision geom (a box covering the rotor discs)
+// - Names in the generated model, numbered from 1 as every output numbers drones and obstacles
+//   (src/common/numbering.h; drone_name, obstacle_name, goal_name in src/model/mjcf.h): drone
+//   n is the scene file's n-th [[drone]] (C++ index n - 1), obstacle k its k-th [[obstacle]]:
+//     body "drone<n>"        drone n's airframe (free joint "drone<n>_joint")
+//     geom "drone<n>_hull"   its one collision geom (a box covering the rotor discs)
 //     geom "obstacle<k>"     obstacle k, a static sphere in the world body
 //     geom "ground"          the ground plane z = scene.lower.z
-//     site "goal<i>"         drone i's goal marker (visual only)
+//     site "goal<n>"         drone n's goal marker (visual only)
 //   and, in scene.xml only (the model flown, and given to on_frame, leaves them out for speed):
-//     site "drone<i>_rotor<r>", r = 0..3: its rotor discs, which the thrust motors
-//                            "drone<i>_thrust<r>" act on (the model flown has no actuators:
-//                            swarmsim applies the rotors' and the drag's wrench to the free
-//                            joint, d->qfrc_applied), with the arm, fuselage and drag parts
-//     site "wp<i>_<j>"       waypoint j of drone i's planned path (visual only)
-//     site "leg<i>_<j>"      planned segment from waypoint j to j + 1 (visual only)
-//     site "bounds_edge<e>", e = 0..11: edges of the flying space (visual only)
+//     site "drone<n>_rotor<r>", r = 0..3 (the template models/quadrotor.xml's own rotor names):
+//                            its rotor discs, which the thrust motors "drone<n>_thrust<r>" act
+//                            on (the model flown has no actuators: swarmsim applies the rotors'
+//                            and the drag's wrench to the free joint, d->qfrc_applied), with the
+//                            arm, fuselage and drag parts
+//     site "wp<n>_<j>"       waypoint j of drone n's planned path, j = 1 its start (visual only)
+//     site "leg<n>_<j>"      planned segment from waypoint j to j + 1 (visual only)
+//     site "bounds_edge<e>", e = 1..12: edges of the flying space (visual only)
 //   Plan markers and bounds are sites of group 2, drone parts group 1 (both shown by default).
 //   Marker sizes are scaled to the scene (docs/flight.md), not physical.
 // - Positions are in metres in the scene's own frame (the MJCF world frame is the scene frame).

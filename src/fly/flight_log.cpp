@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/numbering.h"
+
 namespace swarmsim {
 namespace {
 
@@ -16,6 +18,10 @@ nlohmann::ordered_json finite_or_null(double v) {
 nlohmann::ordered_json vec(Vec3 v) { return {v.x, v.y, v.z}; }
 // Simulated times to the microsecond (MuJoCo's clock adds up steps in floating point).
 double us(double t) { return std::round(t * 1e6) / 1e6; }
+// The number of a drone or obstacle index as summary.json writes it, null for none (-1).
+nlohmann::ordered_json number_or_null(int index) {
+  return index >= 0 ? nlohmann::ordered_json(number_of(index)) : nlohmann::ordered_json(nullptr);
+}
 nlohmann::ordered_json counts(const ContactCounts& c) {
   return {{"drone_obstacle", c.drone_obstacle}, {"drone_drone", c.drone_drone},
           {"drone_ground", c.drone_ground}};
@@ -28,14 +34,17 @@ std::string flight_csv(const FlightLog& log) {
       "time,drone,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,tracking_error,cross_track,clearance,"
       "separation,nearest_drone,ground_clearance,tilt_deg,wind_x,wind_y,wind_z,estimate_error\n";
   out.reserve(out.size() + log.size() * 160);
-  char buf[512];
+  char buf[512], nearest[16];
   for (const LogRow& r : log) {
+    // Drones by their numbers (from 1); no nearest drone (alone): empty.
+    nearest[0] = '\0';
+    if (r.nearest_drone >= 0) std::snprintf(nearest, sizeof nearest, "%d", number_of(r.nearest_drone));
     std::snprintf(buf, sizeof buf,
-                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%.3f,"
+                  "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%.4f,%.3f,"
                   "%.4f,%.4f,%.4f,%.4f\n",
-                  r.time, r.drone, r.position.x, r.position.y, r.position.z, r.velocity.x,
+                  r.time, number_of(r.drone), r.position.x, r.position.y, r.position.z, r.velocity.x,
                   r.velocity.y, r.velocity.z, r.reference.x, r.reference.y, r.reference.z,
-                  r.tracking_error, r.cross_track, r.clearance, r.separation, r.nearest_drone,
+                  r.tracking_error, r.cross_track, r.clearance, r.separation, nearest,
                   r.ground_clearance, r.tilt_deg, r.wind.x, r.wind.y, r.wind.z,
                   r.estimate_error);
     out += buf;
@@ -46,6 +55,13 @@ std::string flight_csv(const FlightLog& log) {
 std::string summary_json(const FlightSummary& s) {
   nlohmann::ordered_json j;
   j["scene"] = s.scene;
+  // The paths flown: the file, and the algorithm and seed it names (seed as a "0x..." string).
+  j["plan"] = {{"paths", s.plan.paths_file.empty() ? nlohmann::ordered_json(nullptr)
+                                                   : nlohmann::ordered_json(s.plan.paths_file)},
+               {"algorithm", s.plan.algorithm.empty() ? nlohmann::ordered_json(nullptr)
+                                                      : nlohmann::ordered_json(s.plan.algorithm)},
+               {"seed", s.plan.has_seed ? nlohmann::ordered_json(seed_text(s.plan.seed))
+                                        : nlohmann::ordered_json(nullptr)}};
   j["verdict"] = s.pass ? "pass" : "fail";
   j["complete"] = s.error.empty();  // false: the flight stopped early (see "error").
   j["reasons"] = s.reasons;
@@ -61,7 +77,7 @@ std::string summary_json(const FlightSummary& s) {
   j["drone_radius"] = s.drone_radius;
   j["force_model"] = s.force_model;
   j["disturbance"] = {{"on", s.disturbed},
-                      {"seed", std::to_string(s.disturbance_seed)},
+                      {"seed", seed_text(s.disturbance_seed)},
                       {"what", s.disturbance}};
   j["verdict_limits"] = {{"corridor", s.limits.corridor},
                          {"tilt_limit_deg", s.limits.tilt_limit_deg},
@@ -80,12 +96,15 @@ std::string summary_json(const FlightSummary& s) {
   j["contacts"] = counts(s.contacts);
   auto& events = j["contact_events"] = nlohmann::ordered_json::array();
   for (const ContactEvent& e : s.contact_events)
-    events.push_back({{"time", us(e.time)}, {"drone", e.drone}, {"with", e.other}});
+    events.push_back({{"time", us(e.time)}, {"drone", number_of(e.drone)}, {"with", e.other}});
   auto& drones = j["drones"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     const DroneSummary& d = s.drones[i];
     nlohmann::ordered_json dj;
-    dj["drone"] = i;
+    dj["drone"] = number_of(i);
+    dj["certified"] = d.certified;
+    dj["uncertified_because"] = d.certified ? nlohmann::ordered_json(nullptr)
+                                            : nlohmann::ordered_json(d.uncertified_because);
     dj["reached_goal"] = d.reached_goal;
     dj["arrival_time"] = d.reached_goal ? nlohmann::ordered_json(us(d.arrival_time)) : nullptr;
     dj["closest_goal_distance"] = d.closest_goal_distance;
@@ -102,17 +121,15 @@ std::string summary_json(const FlightSummary& s) {
                            {"position", d.min_clearance_obstacle >= 0
                                             ? vec(d.min_clearance_position)
                                             : nlohmann::ordered_json(nullptr)},
-                           {"obstacle", d.min_clearance_obstacle >= 0
-                                            ? nlohmann::ordered_json(d.min_clearance_obstacle)
-                                            : nullptr}};
+                           {"obstacle", number_or_null(d.min_clearance_obstacle)}};
     dj["min_separation"] = {{"value", finite_or_null(d.min_separation)},
                             {"time", d.min_separation_drone >= 0
                                          ? nlohmann::ordered_json(us(d.min_separation_time))
                                          : nullptr},
-                            {"drone", d.min_separation_drone >= 0
-                                          ? nlohmann::ordered_json(d.min_separation_drone)
-                                          : nullptr}};
+                            {"drone", number_or_null(d.min_separation_drone)}};
     dj["contacts"] = counts(d.contacts);
+    dj["contacts"]["first_obstacle"] = number_or_null(d.first_contact_obstacle);
+    dj["contacts"]["first_drone"] = number_or_null(d.first_contact_drone);
     auto time_or_null = [](double t) {
       return t >= 0 ? nlohmann::ordered_json(us(t)) : nlohmann::ordered_json(nullptr);
     };
@@ -128,9 +145,6 @@ std::string summary_json(const FlightSummary& s) {
                            ? nlohmann::ordered_json{{"time", us(d.space_exit_time)},
                                                     {"position", vec(d.space_exit_position)}}
                            : nlohmann::ordered_json(nullptr);
-    dj["certified"] = d.certified;
-    dj["uncertified_because"] = d.certified ? nlohmann::ordered_json(nullptr)
-                                            : nlohmann::ordered_json(d.uncertified_because);
     drones.push_back(dj);
   }
   return j.dump(2) + "\n";
@@ -149,13 +163,13 @@ std::string summary_text(const FlightSummary& s) {
     if (d.reached_goal) std::snprintf(arrival, sizeof arrival, "%.1f", d.arrival_time);
     if (std::isfinite(d.min_clearance))
       std::snprintf(clear, sizeof clear, "%.2f (obs %d)", d.min_clearance,
-                    d.min_clearance_obstacle);
+                    number_of(d.min_clearance_obstacle));
     if (std::isfinite(d.min_separation))
       std::snprintf(sep, sizeof sep, "%.1f (drone %d)", d.min_separation,
-                    d.min_separation_drone);
+                    number_of(d.min_separation_drone));
     std::snprintf(buf, sizeof buf,
-                  "  %5zu  %4s  %4s  %10s  %8.1f  %7.2f / %-6.2f  %7.2f / %-6.2f  %9.1f  %9.2f  %12s  %s\n",
-                  i, d.certified ? "yes" : "no", d.reached_goal ? "yes" : "NO", arrival,
+                  "  %5d  %4s  %4s  %10s  %8.1f  %7.2f / %-6.2f  %7.2f / %-6.2f  %9.1f  %9.2f  %12s  %s\n",
+                  number_of(i), d.certified ? "yes" : "no", d.reached_goal ? "yes" : "NO", arrival,
                   d.flown_length, d.max_tracking, d.rms_tracking, d.max_cross_track,
                   d.rms_cross_track, d.max_tilt_deg, d.min_ground_clearance, clear, sep);
     out << buf;

@@ -1,5 +1,7 @@
 // What a flight records: one row per drone per logged instant (flight.csv) and a summary per
-// drone with the physical contacts and a verdict (summary.json).
+// drone with the physical contacts and a verdict (summary.json). Drone and obstacle fields here
+// are 0-based indices; the texts written number them from 1 (src/common/numbering.h,
+// docs/formats.md).
 #pragma once
 
 #include <cstdint>
@@ -13,7 +15,7 @@ namespace swarmsim {
 
 struct LogRow {
   double time = 0;          // Simulated time (s).
-  int drone = 0;            // Drone index (0-based).
+  int drone = 0;            // Drone index (0-based; flight.csv writes its number, index + 1).
   Vec3 position;            // Airframe centre of mass (m).
   Vec3 velocity;            // Its velocity (m/s).
   Vec3 reference;           // Tracker reference position (m).
@@ -21,7 +23,7 @@ struct LogRow {
   double cross_track = 0;     // Distance to the planned polyline (m).
   double clearance = 0;       // Distance to the nearest obstacle surface, < 0 inside (m).
   double separation = 0;      // Distance to the nearest other drone, +inf when alone (m).
-  int nearest_drone = -1;     // That drone, -1 when alone.
+  int nearest_drone = -1;     // That drone's index, -1 when alone.
   double ground_clearance = 0;  // Height above the ground less the drone radius (m).
   double tilt_deg = 0;          // Angle of the body z axis from vertical (degrees).
   Vec3 wind;                    // Wind at the drone: mean + turbulence + gusts (m/s, world).
@@ -42,7 +44,8 @@ struct ContactCounts {
 struct ContactEvent {
   double time = 0;       // First step of the episode (s).
   int drone = 0;         // Drone index.
-  std::string other;     // "obstacle<k>", "drone<j>" or "ground".
+  std::string other;     // The other geom's MJCF name: "obstacle<k>", "drone<n>" (numbers, from
+                         // 1) or "ground".
 };
 
 struct DroneSummary {
@@ -58,13 +61,15 @@ struct DroneSummary {
   double min_clearance = 0;    // Minimum obstacle clearance (m); +inf without obstacles.
   double min_clearance_time = 0;
   Vec3 min_clearance_position;
-  int min_clearance_obstacle = -1;
+  int min_clearance_obstacle = -1;  // Its index, -1 without obstacles.
   double min_separation = 0;   // Minimum distance to another drone (m); +inf when alone.
   double min_separation_time = 0;
-  int min_separation_drone = -1;
+  int min_separation_drone = -1;    // Its index, -1 when alone.
   ContactCounts contacts;      // Contacts this drone took part in.
   // First contact time with each kind (s), -1 if none.
   double first_obstacle_contact = -1, first_ground_contact = -1, first_drone_contact = -1;
+  int first_contact_obstacle = -1;  // Index of the obstacle of the first obstacle contact, or -1.
+  int first_contact_drone = -1;     // Index of the drone of the first drone contact, or -1.
   double min_ground_clearance = 0;  // Minimum height above the ground less the drone radius (m).
   double min_ground_clearance_time = 0;
   double max_tilt_deg = 0;          // Largest tilt of the body z axis from vertical (degrees).
@@ -95,8 +100,17 @@ struct VerdictLimits {
 };
 
 
+// Where the paths flown came from (summary.json "plan"), as the paths file says.
+struct PlanSource {
+  std::string paths_file;       // The paths.json flown; empty when planned by this command.
+  std::string algorithm;        // Its "algorithm", empty when unknown.
+  bool has_seed = false;        // It names the seed that planned it.
+  std::uint64_t seed = 0;       // That seed.
+};
+
 struct FlightSummary {
   std::string scene;
+  PlanSource plan;
   double goal_tolerance = 0;     // (m)
   double timestep = 0;           // Physics step (s).
   double control_interval = 0;   // Tracker update interval (s).

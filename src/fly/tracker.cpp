@@ -39,7 +39,7 @@ const mjModel* quadrotor_template_model() {
 }
 
 Airframe read_airframe(const mjModel* m, int drone) {
-  const std::string name = drone < 0 ? "drone" : "drone" + std::to_string(drone);
+  const std::string name = drone < 0 ? "drone" : drone_name(drone);
   Airframe a;
   a.body = id_of(m, mjOBJ_BODY, name);
   const int joint = id_of(m, mjOBJ_JOINT, name + "_joint");

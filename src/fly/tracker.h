@@ -36,7 +36,8 @@ struct Airframe {
   Eigen::Matrix4d unmix;       // Its inverse.
 };
 
-// Reads drone i's airframe ("drone<i>"; with i < 0 the template's own "drone"). Throws
+// Reads drone index i's airframe (body drone_name(i), "drone<i + 1>"; with i < 0 the template's
+// own "drone"). Throws
 // std::runtime_error when the model lacks a part.
 Airframe read_airframe(const mjModel* m, int drone);
 

@@ -142,30 +142,32 @@ std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths, MjcfK
       p[c] = (k & 2) ? hi[c] : lo[c];
       Vec3 q = p;
       q[a] = hi[a];
-      x << capsule_site("bounds_edge" + std::to_string(e++), p, q, edge_radius, "1 1 1 0.25");
+      x << capsule_site("bounds_edge" + std::to_string(++e), p, q, edge_radius, "1 1 1 0.25");
     }
   }
 
-  // 3 - Obstacles: static spheres of the world body.
+  // 3 - Obstacles: static spheres of the world body, "obstacle1" the scene's first.
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     const Obstacle& o = scene.obstacles[k];
-    x << "    <geom name=\"obstacle" << k << "\" type=\"sphere\" pos=\"" << vec(o.center)
+    x << "    <geom name=\"" << obstacle_name(k) << "\" type=\"sphere\" pos=\"" << vec(o.center)
       << "\" size=\"" << num(o.radius) << "\" material=\"obstacle\" contype=\"" << kWorldContype
       << "\" conaffinity=\"" << kWorldConaffinity << "\"/>\n";
   }
 
-  // 4 - Plan markers: goal, waypoints and legs of each drone.
+  // 4 - Plan markers: goal, waypoints and legs of each drone, numbered from 1 ("wp2_1" is drone
+  // 2's first waypoint, its start; "leg2_1" the segment from it to waypoint 2).
   for (std::size_t i = 0; i < scene.drones.size(); ++i) {
     const int d = static_cast<int>(i);
-    x << "    <site name=\"goal" << i << "\" type=\"sphere\" pos=\"" << vec(scene.drones[i].goal)
+    const std::string n = std::to_string(number_of(i));
+    x << "    <site name=\"" << goal_name(i) << "\" type=\"sphere\" pos=\"" << vec(scene.drones[i].goal)
       << "\" size=\"" << num(goal_radius) << "\" group=\"2\" rgba=\"" << rgba(d, 0.5) << "\"/>\n";
     if (i >= paths.size() || !plan_markers) continue;
     const Path& p = paths[i];
     for (std::size_t j = 0; j < p.size(); ++j)
-      x << "    <site name=\"wp" << i << "_" << j << "\" type=\"sphere\" pos=\"" << vec(p[j])
+      x << "    <site name=\"wp" << n << "_" << number_of(j) << "\" type=\"sphere\" pos=\"" << vec(p[j])
         << "\" size=\"" << num(wp_radius) << "\" group=\"2\" rgba=\"" << rgba(d, 0.8) << "\"/>\n";
     for (std::size_t j = 0; j + 1 < p.size(); ++j)
-      x << capsule_site("leg" + std::to_string(i) + "_" + std::to_string(j), p[j], p[j + 1],
+      x << capsule_site("leg" + n + "_" + std::to_string(number_of(j)), p[j], p[j + 1],
                         leg_radius, rgba(d, 0.5));
   }
 

@@ -9,6 +9,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "common/numbering.h"
 #include "plan/cost.h"
 #include "scene/scene.h"
 
@@ -38,6 +39,14 @@ enum class MjcfKind {
   // check the wrench model against.
   kFlownActuated,
 };
+
+// Names in the generated MJCF (the list is in src/fly/flight.h), numbered as every output numbers
+// them (src/common/numbering.h): drone index 0 is "drone1", obstacle index 0 "obstacle1".
+inline std::string drone_name(std::size_t drone) { return "drone" + std::to_string(number_of(drone)); }
+inline std::string obstacle_name(std::size_t obstacle) {
+  return "obstacle" + std::to_string(number_of(obstacle));
+}
+inline std::string goal_name(std::size_t drone) { return "goal" + std::to_string(number_of(drone)); }
 
 // MJCF text of the scene, with `paths` (one per drone) drawn as markers. Timestep and drag
 // from scene.flight.

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "model/mjcf.h"
 #include "model/quadrotor_template.h"
 
 namespace swarmsim {
@@ -24,7 +25,7 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
 
 // Renames every "drone" and "drone_..." name (the template names nothing else that way).
 std::string renamed(std::string s, int drone) {
-  const std::string name = "drone" + std::to_string(drone);
+  const std::string name = drone_name(drone);  // "drone1" for index 0
   replace_all(s, "\"drone\"", "\"" + name + "\"");
   replace_all(s, "\"drone_", "\"" + name + "_");
   return s;

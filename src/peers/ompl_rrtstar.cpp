@@ -159,11 +159,15 @@ DronePlan OmplRrtStar::plan_drone(const Scene& scene, int drone, const std::vect
   pdef->setStartAndGoalStates(s0, s1);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
-  // 3 - RRT* for the time budget (it keeps improving the path until then).
+  // 3 - RRT* for the time or iteration budget (it keeps improving the path until then).
   auto planner = std::make_shared<SeededRrtStar>(si, planner_seed);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(s_.ompl_seconds));
+  const ob::PlannerStatus status =
+      s_.ompl_iterations > 0
+          ? planner->solve(ob::PlannerTerminationCondition(
+                [&planner, n = static_cast<unsigned>(s_.ompl_iterations)] { return planner->numIterations() >= n; }))
+          : planner->solve(ob::timedPlannerTerminationCondition(s_.ompl_seconds));
 
   // 4 - The path, or the straight segment when RRT* found none.
   DronePlan dp;

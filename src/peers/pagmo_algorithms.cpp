@@ -132,13 +132,4 @@ OptimizeResult PagmoAlgorithm::optimize(const Problem& problem, Rng& rng) const 
   return r;
 }
 
-std::unique_ptr<Algorithm> make_pagmo_algorithm(const std::string& name,
-                                                const PlannerSettings& settings) {
-  const auto& names = pagmo_algorithm_names();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name)
-      return std::make_unique<PagmoAlgorithm>(static_cast<PagmoAlgorithm::Kind>(i), settings);
-  return nullptr;
-}
-
 }  // namespace swarmsim

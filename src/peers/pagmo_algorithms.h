@@ -36,11 +36,7 @@ class PagmoAlgorithm final : public Algorithm {
   PlannerSettings s_;
 };
 
-// The pagmo peers' names, in the order above.
+// The pagmo peers' names, in the order of Kind.
 const std::vector<std::string>& pagmo_algorithm_names();
-
-// The named pagmo peer, or nullptr when `name` is not one.
-std::unique_ptr<Algorithm> make_pagmo_algorithm(const std::string& name,
-                                                const PlannerSettings& settings);
 
 }  // namespace swarmsim

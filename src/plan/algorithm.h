@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "common/rng.h"
@@ -38,23 +37,6 @@ class Algorithm {
   virtual DronePlan plan_drone(const Scene& scene, int drone, const std::vector<Path>& prior,
                                Rng& rng) const;
 };
-
-// The algorithm names `make_algorithm` knows, in the paper's order.
-const std::vector<std::string>& algorithm_names();
-
-// The peer baselines built in (pagmo-*, ompl-rrtstar; docs/peers.md): empty without pagmo/OMPL.
-const std::vector<std::string>& peer_algorithm_names();
-
-// Every other name `make_algorithm` knows: random, recommended, then the peers.
-const std::vector<std::string>& extra_algorithm_names();
-
-// The population and iterations the named algorithm runs with (the recommended planner has its
-// own, planner.recommended_*), for what the commands print.
-std::pair<int, int> population_and_iterations(const std::string& name, const PlannerSettings& s);
-
-// Builds the named algorithm with the scene's planner settings. Throws InputError (field
-// "--algo") for an unknown name.
-std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const PlannerSettings& settings);
 
 // Counts every evaluation and keeps the best point seen.
 class Evaluator {

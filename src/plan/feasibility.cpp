@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/numbering.h"
+
 namespace swarmsim {
 
 double segment_segment_distance(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1) {
@@ -88,17 +90,17 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
     }
     char buf[200] = "";
     if (f.obstacle_crossings > 0)
-      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of an obstacle (closest %.2f m, obstacle[%d])",
+      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of an obstacle (closest %.2f m, obstacle %d)",
                     f.obstacle_crossings, rules.obstacle_margin, f.min_clearance,
-                    f.clearance_obstacle);
+                    number_of(f.clearance_obstacle));
     else if (f.ground_crossings > 0)
       std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of the ground (lowest %.2f m)",
                     f.ground_crossings, rules.ground_margin, f.min_ground_clearance);
     else if (f.outside_space > 0)
       std::snprintf(buf, sizeof buf, "%d waypoint(s) outside the flying space", f.outside_space);
     else if (f.min_separation < rules.separation)
-      std::snprintf(buf, sizeof buf, "path within %.2f m of drone[%d]'s (< %.2f m)",
-                    f.min_separation, f.separation_drone, rules.separation);
+      std::snprintf(buf, sizeof buf, "path within %.2f m of drone %d's (< %.2f m)",
+                    f.min_separation, number_of(f.separation_drone), rules.separation);
     f.why = buf;
     f.certified = f.why.empty();
   }

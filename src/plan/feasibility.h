@@ -42,16 +42,16 @@ CertificateRules certificate_rules(const Scene& scene);
 struct DroneFeasibility {
   double min_clearance = 0;   // Smallest distance from a segment to an obstacle surface (m);
                               // negative when a segment enters the sphere.
-  int clearance_obstacle = -1;
+  int clearance_obstacle = -1;  // Index of that obstacle, -1 without obstacles.
   int obstacle_crossings = 0;  // Segments that come within the obstacle margin of an obstacle.
   double min_ground_clearance = 0;  // Lowest waypoint above the ground z = lower.z (m).
   int ground_crossings = 0;    // Segments that come within the ground margin of the ground.
   int outside_space = 0;       // Waypoints outside the flying space.
   double min_separation = 0;   // Smallest segment-to-segment distance to another path (m).
-  int separation_drone = -1;
+  int separation_drone = -1;    // Index of that drone, -1 when alone.
   bool certified = false;      // Every rule of certificate_rules met.
   std::string why;             // The first rule broken, empty when certified (obstacles and
-                               // drones named by their index in the scene file: obstacle[2]).
+                               // drones named by their numbers, from 1: "obstacle 3").
 };
 
 // For each drone, under certificate_rules(scene): clearance of its segments to every obstacle,

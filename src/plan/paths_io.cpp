@@ -3,12 +3,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/numbering.h"
 
 namespace swarmsim {
 
@@ -16,22 +18,32 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
   nlohmann::ordered_json j;
   j["scene"] = plan.scene;
   j["algorithm"] = plan.algorithm;
-  j["seed"] = plan.seed;
+  j["seed"] = seed_text(plan.seed);  // A string: survives readers that hold numbers as doubles.
   j["cost_model"] = to_string(scene.planner.cost);
   j["failure_threshold"] = scene.planner.failure_threshold;
   j["evaluations"] = plan.evaluations();
+  int certified = 0;
+  for (const DroneFeasibility& f : plan.feasibility) certified += f.certified;
+  j["certified_drones"] = certified;
   j["drones"] = nlohmann::ordered_json::array();
   for (std::size_t d = 0; d < plan.drones.size(); ++d) {
     const DronePlan& dp = plan.drones[d];
+    const DroneFeasibility& f = plan.feasibility.at(d);
     nlohmann::ordered_json dj;
-    dj["drone"] = d;
+    dj["drone"] = number_of(d);
+    // The certificate first: whether the flight can fly it; the paper's FV criterion after.
+    dj["certified"] = f.certified;
     auto& wps = dj["waypoints"] = nlohmann::ordered_json::array();
     for (const Vec3& w : dp.path) wps.push_back({w.x, w.y, w.z});
     dj["cost"] = {{"pl", dp.cost.pl}, {"oc", dp.cost.oc}, {"mc", dp.cost.mc},
                   {"total", dp.cost.total}};
     dj["evaluations"] = dp.evaluations;
-    dj["success"] = dp.cost.total < scene.planner.failure_threshold;
-    const DroneFeasibility& f = plan.feasibility.at(d);
+    // The paper's criterion (FV < planner.failure_threshold, 1.13 in the paper): meaningful on
+    // the paper's scene only. Earlier files called it "success".
+    dj["paper_fv_below_threshold"] = dp.cost.total < scene.planner.failure_threshold;
+    auto number_or_null = [](int index) {
+      return index >= 0 ? nlohmann::ordered_json(number_of(index)) : nlohmann::ordered_json();
+    };
     auto finite_or_null = [](double v) {
       return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
     };
@@ -39,10 +51,12 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
                          {"why", f.certified ? nlohmann::ordered_json() : nlohmann::ordered_json(f.why)},
                          {"obstacle_crossings", f.obstacle_crossings},
                          {"min_clearance", finite_or_null(f.min_clearance)},
+                         {"closest_obstacle", number_or_null(f.clearance_obstacle)},
                          {"ground_crossings", f.ground_crossings},
                          {"min_ground_clearance", finite_or_null(f.min_ground_clearance)},
                          {"outside_space", f.outside_space},
-                         {"min_separation", finite_or_null(f.min_separation)}};
+                         {"min_separation", finite_or_null(f.min_separation)},
+                         {"closest_drone", number_or_null(f.separation_drone)}};
     j["drones"].push_back(dj);
   }
   return j.dump(2) + "\n";
@@ -54,12 +68,12 @@ std::string convergence_csv(const SwarmPlan& plan) {
   out << "drone,iteration,best_fv\n";
   for (std::size_t d = 0; d < plan.drones.size(); ++d)
     for (std::size_t t = 0; t < plan.drones[d].curve.size(); ++t)
-      out << d << ',' << t << ',' << plan.drones[d].curve[t] << '\n';
+      out << number_of(d) << ',' << t << ',' << plan.drones[d].curve[t] << '\n';
   return out.str();
 }
 
 std::vector<Path> parse_paths(const std::string& text, const std::string& source,
-                              const Scene& scene) {
+                              const Scene& scene, PathsFileInfo* info) {
   nlohmann::json j;
   // JSON allows a key twice in an object and the parser keeps the last: refuse it instead (a
   // second "drones" would silently replace the first).
@@ -86,13 +100,29 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
   if (!duplicate.empty()) fail(duplicate, "appears twice in one object (duplicate key)");
   if (!j.is_object()) fail("", "must be a JSON object with a \"drones\" array");
   if (!j.contains("drones") || !j["drones"].is_array()) fail("drones", "must be an array");
+  // The seed: "0x..." or decimal text, or a plain integer (files of earlier versions).
+  PathsFileInfo found;
+  if (j.contains("algorithm") && j["algorithm"].is_string()) found.algorithm = j["algorithm"];
+  if (j.contains("seed") && !j["seed"].is_null()) {
+    const auto& sj = j["seed"];
+    std::optional<std::uint64_t> seed;
+    if (sj.is_string()) seed = parse_seed_text(sj.get<std::string>());
+    if (sj.is_number_unsigned()) seed = sj.get<std::uint64_t>();
+    if (!seed)
+      fail("seed", "must be a seed: \"0x\" and up to 16 hex digits, or decimal up to "
+                   "18446744073709551615");
+    found.has_seed = true, found.seed = *seed;
+  }
   const auto& drones = j["drones"];
   if (drones.size() != scene.drones.size())
     fail("drones", "has " + std::to_string(drones.size()) + " paths, the scene has " +
                        std::to_string(scene.drones.size()) + " drones");
   std::vector<Path> paths;
   for (std::size_t d = 0; d < drones.size(); ++d) {
-    const std::string f = "drones[" + std::to_string(d) + "].waypoints";
+    // drone[n]: the n-th entry of "drones", drone n of the scene; waypoints[k] is the k-th
+    // [x, y, z] of its array (from 0, the start).
+    const std::string who = "drone " + std::to_string(number_of(d));
+    const std::string f = "drone[" + std::to_string(number_of(d)) + "].waypoints";
     if (!drones[d].is_object() || !drones[d].contains("waypoints") ||
         !drones[d]["waypoints"].is_array())
       fail(f, "must be an array of [x, y, z]");
@@ -114,16 +144,17 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
       p.push_back(w);
     }
     if (distance(p.front(), scene.drones[d].start) > 1e-6)
-      fail(f + "[0]", "must equal drone " + std::to_string(d) + "'s start in the scene");
+      fail(f + "[0]", "must equal " + who + "'s start in the scene");
     if (distance(p.back(), scene.drones[d].goal) > 1e-6)
       fail(f + "[" + std::to_string(p.size() - 1) + "]",
-           "must equal drone " + std::to_string(d) + "'s goal in the scene");
+           "must equal " + who + "'s goal in the scene");
     paths.push_back(std::move(p));
   }
+  if (info) *info = found;
   return paths;
 }
 
-std::vector<Path> read_paths(const std::string& file, const Scene& scene) {
+std::vector<Path> read_paths(const std::string& file, const Scene& scene, PathsFileInfo* info) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw InputError(file, "", "is a directory, not a paths file");
@@ -131,7 +162,7 @@ std::vector<Path> read_paths(const std::string& file, const Scene& scene) {
   if (!in) throw InputError(file, "", "cannot open paths file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_paths(ss.str(), file, scene);
+  return parse_paths(ss.str(), file, scene, info);
 }
 
 }  // namespace swarmsim

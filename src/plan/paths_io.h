@@ -1,9 +1,15 @@
-// paths.json, the planner's output and the flight's input:
-// {"scene", "algorithm", "seed", "cost_model", "evaluations",
-//  "drones": [{"drone", "waypoints": [[x, y, z], ...], "cost": {"pl", "oc", "mc", "total"},
-//              "evaluations", "success"}]}
+// paths.json, the planner's output and the flight's input (docs/formats.md):
+// {"scene", "algorithm", "seed": "0x...", "cost_model", "failure_threshold", "evaluations",
+//  "certified_drones",
+//  "drones": [{"drone": 1, "certified", "waypoints": [[x, y, z], ...],
+//              "cost": {"pl", "oc", "mc", "total"}, "evaluations", "paper_fv_below_threshold",
+//              "feasibility": {...}}]}
+// Drones are numbered from 1 in the scene file's order; the seed is a "0x..." string
+// (src/common/numbering.h). Files of earlier versions (numeric seed, 0-based "drone", "success"
+// for the paper's criterion) read the same: the reader takes the paths from the array's order.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,13 +23,22 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene);
 // convergence.csv: drone, iteration, best fitness so far.
 std::string convergence_csv(const SwarmPlan& plan);
 
+// What a paths file says beside its paths (for the flight's record of what it flew).
+struct PathsFileInfo {
+  std::string algorithm;         // "algorithm", empty when absent.
+  bool has_seed = false;         // "seed" present: a "0x..." or decimal string, or (earlier
+  std::uint64_t seed = 0;        // files) a non-negative integer.
+};
+
 // Reads paths.json and checks it against the scene: one path per drone, each at least two
 // waypoints, finite, inside the bounds, starting at its drone's start and ending at its goal
 // (within 1e-6 m). Throws InputError naming the file and the field.
-std::vector<Path> read_paths(const std::string& file, const Scene& scene);
+// A "seed" that is neither is refused. `info`, when given, receives the algorithm and seed.
+std::vector<Path> read_paths(const std::string& file, const Scene& scene,
+                             PathsFileInfo* info = nullptr);
 
 // The same from JSON text; `source` names it in errors.
 std::vector<Path> parse_paths(const std::string& text, const std::string& source,
-                              const Scene& scene);
+                              const Scene& scene, PathsFileInfo* info = nullptr);
 
 }  // namespace swarmsim

@@ -1,6 +1,8 @@
 // The planner the project recommends to users who want paths that fly (docs/peers.md): the
 // optimiser chosen from the peer benchmark, run on the segment-aware cost, then the shortcut pass
-// (src/plan/shortcut.h). Name `recommended`.
+// (src/plan/shortcut.h). Name `recommended`. The optimiser is given by the caller (the registry,
+// src/planners/registry.h, picks pagmo-cmaes, or pso in a build without pagmo), so this layer
+// does not depend on the peers.
 #pragma once
 
 #include <memory>
@@ -13,16 +15,20 @@ namespace swarmsim {
 
 class Recommended final : public Algorithm {
  public:
-  // The optimiser (docs/peers.md says why): pagmo-cmaes, or pso in a build without pagmo. Its
-  // budget is planner.recommended_population x (recommended_iterations + 1) per drone.
-  static const char* optimiser();
+  // The settings the optimiser is to be built with: the segment-aware cost and the budget
+  // planner.recommended_population x (recommended_iterations + 1) per drone.
+  static PlannerSettings optimiser_settings(const PlannerSettings& settings);
 
-  explicit Recommended(const PlannerSettings& settings);
+  // `optimiser` built with optimiser_settings(settings); must not be null.
+  Recommended(const PlannerSettings& settings, std::unique_ptr<Algorithm> optimiser);
   std::string name() const override { return "recommended"; }
   // The inner optimiser on `problem` as given (the segment cost is chosen in plan_drone).
   OptimizeResult optimize(const Problem& problem, Rng& rng) const override;
   // 1 - the optimiser on the segment-aware cost of this drone; 2 - the shortcut pass against the
   // obstacles and the prior paths; cost parts of the result under the scene's own cost model.
+  // The curve is in that cost too: entry t is the FV of the shortcut of the optimiser's best
+  // point after iteration t (what the planner would have returned then), so it ends at the
+  // reported FV; unlike a best-so-far curve it can rise.
   DronePlan plan_drone(const Scene& scene, int drone, const std::vector<Path>& prior,
                        Rng& rng) const override;
 

@@ -8,6 +8,11 @@
 //         CF = beta (1 - t/T) (eq. 25), update CF X + r1new sin|cos(r2) (r3 G - X) (eq. 26).
 //   RCN:  the same paper's Fig. 3: uniform initialisation + eqs 24-26.
 //   CL:   the same paper's Fig. 4: chaotic initialisation + SCA's r1 and update.
+//   iSCA-origin-free (ours, not the paper's): iSCA's chaotic initialisation, eq. 24 and CF of
+//         eq. 25, with eq. 26 applied to the offset from the destination instead of to the
+//         position: X <- G + CF (X - G) + r1new sin|cos(r2) r3 (G - X). Its moves, and so its
+//         results, do not depend on where the coordinate origin is (eq. 26 and SCA's r3 G do);
+//         docs/results.md, "iSCA without the origin bias (ours)".
 // Readings (docs/paper-reading.md): r3 is drawn in (0, 2) as in Mirjalili's code (the paper
 // prints (0, 1)); iteration 0 is the initial population and t = 1..T are T update iterations,
 // so a run costs N (T + 1) evaluations; SCA's a is the scene's beta (both are 2).
@@ -19,7 +24,7 @@ namespace swarmsim {
 
 class SineCosine final : public Algorithm {
  public:
-  enum class Variant { kSCA, kISCA, kRCN, kCL };
+  enum class Variant { kSCA, kISCA, kRCN, kCL, kISCAOriginFree };
 
   SineCosine(Variant variant, const PlannerSettings& settings);
   std::string name() const override;
@@ -30,6 +35,7 @@ class SineCosine final : public Algorithm {
   bool chaotic_init_;        // eqs 20-23 instead of uniform.
   bool exponential_r1_;      // eq. 24 instead of eq. 19.
   bool convergence_factor_;  // eq. 26 (CF X, no absolute value) instead of eq. 18.
+  bool origin_free_;         // eq. 26 on offsets from the destination G (with CF).
   PlannerSettings s_;
 };
 

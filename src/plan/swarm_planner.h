@@ -33,7 +33,9 @@ struct DronePlan {
   Path path;                  // Waypoints, start and goal included (m).
   CostParts cost;             // Its cost parts (every term summed).
   long long evaluations = 0;  // Cost evaluations the algorithm used.
-  std::vector<double> curve;  // Best FV per iteration, [0] = initial population.
+  // FV of the path the algorithm would return after each iteration, [0] = initial population:
+  // the best FV so far, except for the recommended planner (src/plan/recommended.h).
+  std::vector<double> curve;
   double seconds = 0;         // Wall time of this drone's optimisation (s).
 };
 

@@ -55,4 +55,19 @@ double metres_per_pixel(const FreeCamera& camera, double fovy_deg, int image_hei
   return 2 * camera.distance * std::tan(0.5 * fovy_deg * kDegree) / image_height;
 }
 
+bool project_to_image(const FreeCamera& camera, double fovy_deg, int width, int height, Vec3 p,
+                      double* col, double* row) {
+  const CameraFrame f = camera_frame(camera);
+  const Vec3 v = p - f.eye;
+  const double depth = dot(v, f.forward);
+  if (depth <= 0) return false;
+  // Normalised device coordinates in [-1, 1] across the image, y up.
+  const double tan_y = std::tan(0.5 * fovy_deg * kDegree);
+  const double tan_x = tan_y * width / height;
+  const double x = dot(v, f.right) / (depth * tan_x), y = dot(v, f.up) / (depth * tan_y);
+  *col = 0.5 * (x + 1) * width;
+  *row = 0.5 * (1 - y) * height;
+  return true;
+}
+
 }  // namespace swarmsim

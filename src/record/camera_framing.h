@@ -35,4 +35,10 @@ FreeCamera frame_box(Vec3 lower, Vec3 upper, double fovy_deg, double aspect, dou
 // pixels wide.
 double metres_per_pixel(const FreeCamera& camera, double fovy_deg, int image_height);
 
+// Where p (m) appears in a width x height image of `camera` (vertical field of view fovy (deg),
+// MuJoCo's symmetric frustum): *col from the left edge, *row from the top edge (pixels). False
+// when p is behind the camera (nothing is set then).
+bool project_to_image(const FreeCamera& camera, double fovy_deg, int width, int height, Vec3 p,
+                      double* col, double* row);
+
 }  // namespace swarmsim

@@ -32,7 +32,8 @@ CameraChoice parse_camera(const std::string& text, int drones) {
     }
     throw InputError("command line", "--camera",
                      "chase:N needs a drone number N from 1 to " + std::to_string(drones) +
-                         ", got '" + number + "'");
+                         " (drone 1 is the scene's first [[drone]], as every output numbers "
+                         "them), got '" + number + "'");
   }
   throw InputError("command line", "--camera",
                    "must be 'overview' or 'chase:N', got '" + text + "'");

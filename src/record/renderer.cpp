@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
+#include "model/mjcf.h"
 #include "record/markers.h"
 
 namespace swarmsim {
@@ -18,6 +21,12 @@ constexpr double kTrailTolerancePixels = 0.33;  // Simplification tolerance of t
 constexpr double kPlanPixels = 0.9;        // Radius of the planned path.
 constexpr double kGoalPixels = 11.0;       // Radius of a goal disc.
 constexpr double kOutlinePixels = 0.8;     // Radius of the flying space's outline.
+constexpr double kDropPixels = 0.6;        // Radius of a drone's or waypoint's drop line.
+constexpr double kShadowPixels = 6.0;      // Radius of a drone's shadow on the ground.
+constexpr double kTracePixels = 0.7;       // Radius of a planned path's trace on the ground.
+// Height of ground marks above the ground (pixels at the lookat distance): the depth buffer
+// resolves about 24 m at 20 km, so a mark must stand clear of the plane to be seen.
+constexpr double kGroundLiftPixels = 2.0;
 constexpr float kObstacleAlpha = 0.55f;    // Opacity of obstacles.
 constexpr int kDecorationBudget = 20000;   // Geoms reserved for decorations.
 constexpr double kChaseDistance = 1500.0;  // Chase camera to its drone (m).
@@ -102,9 +111,18 @@ std::unique_ptr<Renderer> Renderer::create(const mjModel* m, const FlyingSpace& 
     const char* name = mj_id2name(own, mjOBJ_GEOM, g);
     if (name && std::strncmp(name, "obstacle", 8) == 0) own->geom_rgba[4 * g + 3] = kObstacleAlpha;
     if (own->geom_type[g] == mjGEOM_PLANE) r->model_has_ground_ = true;
+    // Obstacles are labelled with the number of their name (obstacle k = the k-th [[obstacle]]).
+    if (name && std::strncmp(name, "obstacle", 8) == 0) {
+      char* end = nullptr;
+      const long k = std::strtol(name + 8, &end, 10);
+      if (end != name + 8 && *end == '\0')
+        r->obstacles_.push_back({{own->geom_pos[3 * g], own->geom_pos[3 * g + 1],
+                                  own->geom_pos[3 * g + 2]},
+                                 own->geom_rbound[g], static_cast<int>(k)});
+    }
   }
   for (int i = 0;; ++i) {
-    const int body = mj_name2id(own, mjOBJ_BODY, ("drone" + std::to_string(i)).c_str());
+    const int body = mj_name2id(own, mjOBJ_BODY, drone_name(i).c_str());
     if (body < 0) break;
     r->drone_body_.push_back(body);
   }
@@ -150,6 +168,8 @@ std::unique_ptr<Renderer> Renderer::create(const mjModel* m, const FlyingSpace& 
 }
 
 Renderer::~Renderer() {
+  // MuJoCo's render context is freed in its own GL context (several renderers may share a thread).
+  if (have_context_ && gl_) gl_->make_current();
   if (have_context_) mjr_freeContext(&context_);
   if (have_scene_) mjv_freeScene(&scene_);
   if (data_) mj_deleteData(data_);
@@ -224,13 +244,22 @@ void Renderer::add_decorations(const Trails& trails, double mpp) {
     }
   }
 
-  // 3 - Planned paths (thin, translucent) and goals.
+  // 3 - Planned paths (thin, translucent) and goals; under each path its trace on the ground and
+  // a drop line from every waypoint, so that height reads in an oblique view.
+  const double ground = lo.z + kGroundLiftPixels * mpp;
+  auto on_ground = [&](Vec3 p) { return Vec3{p.x, p.y, ground}; };
   for (size_t i = 0; i < space_.plans.size(); ++i) {
     Rgba colour = drone_colour(static_cast<int>(i));
     colour.a = 0.5f;
     const Path& p = space_.plans[i];
-    for (size_t k = 0; k + 1 < p.size(); ++k)
+    Rgba trace = {0.5f * colour.r, 0.5f * colour.g, 0.5f * colour.b, 0.45f};
+    Rgba drop = colour;
+    drop.a = 0.35f;
+    for (size_t k = 0; k + 1 < p.size(); ++k) {
       add_segment(&scene_, p[k], p[k + 1], kPlanPixels * mpp, colour, eye);
+      add_segment(&scene_, on_ground(p[k]), on_ground(p[k + 1]), kTracePixels * mpp, trace, eye);
+    }
+    for (const Vec3& w : p) add_segment(&scene_, on_ground(w), w, kDropPixels * mpp, drop, eye);
     if (!p.empty()) {
       colour.a = 0.6f;
       add_disc(&scene_, p.back(), kGoalPixels * mpp, 0.4 * mpp, colour, eye);
@@ -248,32 +277,110 @@ void Renderer::add_decorations(const Trails& trails, double mpp) {
 
   // 5 - The drones themselves, larger than life; the chased drone's marker scales with its
   // own distance (the camera stands close to it).
+  // Under each, a drop line to the ground and a dark shadow there.
   const std::vector<Vec3> drones = drone_positions();
   for (size_t i = 0; i < drones.size(); ++i) {
-    const double scale = distance(drones[i], eye) / camera_.distance;
-    add_sphere(&scene_, drones[i], kDronePixels * mpp * std::max(0.2, scale),
-               drone_colour(static_cast<int>(i)), eye);
+    const double scale = std::max(0.2, distance(drones[i], eye) / camera_.distance);
+    const Rgba colour = drone_colour(static_cast<int>(i));
+    add_sphere(&scene_, drones[i], kDronePixels * mpp * scale, colour, eye);
+    const Vec3 below = on_ground(drones[i]);
+    add_segment(&scene_, below, drones[i], kDropPixels * mpp * scale, {colour.r, colour.g, colour.b, 0.7f},
+                eye);
+    add_disc(&scene_, below, kShadowPixels * mpp * scale, 0.3 * mpp, {0.05f, 0.05f, 0.05f, 0.6f}, eye);
+  }
+}
+
+namespace {
+
+// Width of a text in pixels with a font's character widths.
+int text_width(const std::string& text, const int* widths) {
+  int w = 0;
+  for (char ch : text) w += widths[static_cast<unsigned char>(ch) & 127];
+  return w;
+}
+
+}  // namespace
+
+bool Renderer::obstacle_label_centre(const Obstacle& o, double* col, double* row) const {
+  // Half a plate above the top of the obstacle's outline: the point of its sphere highest in
+  // the image is the centre plus the radius along the camera's up.
+  const Vec3 top = o.centre + o.radius * camera_frame(camera_).up;
+  if (!project_to_image(camera_, fovy_, width_, height_, top, col, row)) return false;
+  const int h = context_.charHeight + 4;
+  *row -= 0.5 * h + 2;
+  const std::string label = "obstacle " + std::to_string(o.number);
+  const double w = text_width(label, context_.charWidth) + context_.charHeight / 2;
+  return *col - w / 2 >= 0 && *col + w / 2 <= width_ && *row - h / 2.0 >= 0 &&
+         *row + h / 2.0 <= height_;
+}
+
+void Renderer::draw_obstacle_labels() {
+  // "obstacle k" on a dark plate (mjr_label takes a rectangle in pixels from the bottom left and
+  // centres its text in it).
+  for (const Obstacle& o : obstacles_) {
+    double col, row;
+    if (!obstacle_label_centre(o, &col, &row)) continue;
+    const std::string label = "obstacle " + std::to_string(o.number);
+    const int w = text_width(label, context_.charWidth) + context_.charHeight / 2;
+    const int h = context_.charHeight + 4;
+    const mjrRect plate = {static_cast<int>(std::lround(col)) - w / 2,
+                           height_ - static_cast<int>(std::lround(row)) - h / 2, w, h};
+    mjr_label(plate, mjFONT_NORMAL, label.c_str(), 0.1f, 0.1f, 0.12f, 0.75f, 1, 1, 1, &context_);
   }
 }
 
 void Renderer::draw_text(const FrameText& text) {
-  // 1 - Legend first: mjr_text places text relative to the current viewport, which is still the
-  // whole frame here (mjr_overlay narrows it). Each drone's name in its colour, bottom left.
+  // mjr_text places text relative to the current viewport: the whole frame until mjr_overlay,
+  // mjr_rectangle or mjr_label narrow it to their rectangle. So: the legend first, then each
+  // plate and the text on it.
+  // 1 - Bottom left, each drone's name in its colour and its height above the ground.
   const int n = std::max(drones(), static_cast<int>(space_.plans.size()));
+  const std::vector<Vec3> at = drone_positions();
+  const float line = 1.2f * static_cast<float>(context_.charHeight) / static_cast<float>(height_);
   for (int i = 0; i < n; ++i) {
     const Rgba c = drone_colour(i);
-    const std::string label = "drone " + std::to_string(i + 1);
-    const float y = 0.02f + 0.04f * static_cast<float>(n - 1 - i);
+    std::string label = "drone " + std::to_string(i + 1);
+    if (i < static_cast<int>(at.size())) {
+      char up[48];
+      std::snprintf(up, sizeof up, "  %.0f m up", at[i].z - space_.lower.z);
+      label += up;
+    }
+    const float y = 0.02f + line * static_cast<float>(n - 1 - i);
     mjr_text(mjFONT_SHADOW, label.c_str(), &context_, 0.01f, y, c.r, c.g, c.b);
   }
-  // 2 - The two tables.
+  // 2 - The banner (heading and its lines on a dark plate at the top left), else the left table.
   const mjrRect viewport = {0, 0, width_, height_};
-  if (!text.labels.empty())
+  if (!text.heading.empty()) {
+    const int margin = context_.charHeight / 2, step = context_.charHeight + 4;
+    int widest = text_width(text.heading, context_.charWidthBig);
+    for (const std::string& l : text.banner_lines)
+      widest = std::max(widest, text_width(l, context_.charWidth));
+    const int plate_w = std::min(width_, widest + 2 * margin);
+    const int plate_h = std::min(height_, 2 * margin + context_.charHeightBig + 4 +
+                                              static_cast<int>(text.banner_lines.size()) * step);
+    const mjrRect plate = {0, height_ - plate_h, plate_w, plate_h};
+    mjr_rectangle(plate, 0.08f, 0.08f, 0.1f, 0.7f);  // The viewport is now the plate.
+    int baseline = plate_h - margin - context_.charHeightBig + 4;  // Pixels from its bottom.
+    auto at_plate = [&](int font, const std::string& t, const float* rgb) {
+      mjr_text(font, t.c_str(), &context_, static_cast<float>(margin) / plate_w,
+               static_cast<float>(baseline) / plate_h, rgb[0], rgb[1], rgb[2]);
+    };
+    const float white[3] = {1, 1, 1};
+    at_plate(mjFONT_BIG, text.heading, white);
+    baseline -= 4;
+    for (const std::string& l : text.banner_lines) {
+      baseline -= step;
+      at_plate(mjFONT_SHADOW, l, text.banner_colour);
+    }
+  } else if (!text.labels.empty()) {
     mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, text.labels.c_str(),
                 text.values.c_str(), &context_);
+  }
+  // 3 - The right table; the obstacles' labels.
   if (!text.right_labels.empty())
-    mjr_overlay(mjFONT_SHADOW, mjGRID_TOPRIGHT, viewport, text.right_labels.c_str(),
+    mjr_overlay(mjFONT_SHADOW, text.right_corner, viewport, text.right_labels.c_str(),
                 text.right_values.c_str(), &context_);
+  draw_obstacle_labels();
 }
 
 const std::vector<unsigned char>& Renderer::render(const Trails& trails, CameraChoice camera,

@@ -5,7 +5,8 @@
 //
 // The renderer keeps its own copy of the flight's model (with the visual settings it needs:
 // offscreen size, clip planes, headlight, translucent obstacles) and of its data, so it never
-// changes the flight. It reads the model's names: bodies "drone<i>" and geoms "obstacle<k>".
+// changes the flight. It reads the model's names: bodies "drone<n>" and geoms "obstacle<k>",
+// numbered from 1 (src/fly/flight.h).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -36,10 +37,16 @@ struct CameraChoice {
 };
 
 // Text drawn on a frame: a two-column table at the top left (labels, values; lines separated by
-// '\n') and one at the top right.
+// '\n') and one at the top right; and, when `heading` is set, a banner at the top left instead of
+// the left table: the heading in the big font and `banner_lines` under it in `banner_colour`
+// (a compared flight's planner and verdict).
 struct FrameText {
   std::string labels, values;
   std::string right_labels, right_values;
+  int right_corner = mjGRID_TOPRIGHT;  // Where the right table goes (mjtGridPos).
+  std::string heading;
+  std::vector<std::string> banner_lines;
+  float banner_colour[3] = {1, 1, 1};  // RGB in [0, 1].
 };
 
 // Wall time spent in each phase of render() since the renderer was made (s).
@@ -79,6 +86,17 @@ class Renderer {
   const mjvGLCamera& gl_camera() const { return scene_.camera[0]; }
   // The fixed overview camera.
   const FreeCamera& overview() const { return overview_; }
+  // Obstacles as labelled in the frame: centre and bounding radius (m), number (the k of geom
+  // "obstacle<k>"). The label sits just above the obstacle's top as seen by the camera.
+  struct Obstacle {
+    Vec3 centre;
+    double radius;
+    int number;
+  };
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  // Where obstacle o's label is centred in the last frame's camera (pixels from the top left);
+  // false when it is behind the camera or its plate would leave the frame (not drawn then).
+  bool obstacle_label_centre(const Obstacle& o, double* col, double* row) const;
   const RenderTimes& times() const { return times_; }
 
  private:
@@ -86,6 +104,7 @@ class Renderer {
   FreeCamera chase_camera(int drone, Vec3 position);
   void add_decorations(const Trails& trails, double metres_per_pixel);
   void draw_text(const FrameText& text);
+  void draw_obstacle_labels();
 
   std::unique_ptr<OffscreenContext> gl_;
   mjModel* model_ = nullptr;  // Copy of the flight's model with the renderer's visual settings.
@@ -97,6 +116,7 @@ class Renderer {
 
   FlyingSpace space_;
   std::vector<int> drone_body_;  // Body id of each drone.
+  std::vector<Obstacle> obstacles_;
   bool model_has_ground_ = false;
   int width_ = 0, height_ = 0;   // Frame size (pixels).
   double fovy_ = 45;             // Vertical field of view (deg).

@@ -62,6 +62,9 @@ struct PlannerSettings {
   // OMPL RRT* peer (docs/peers.md): time budget per drone (s), by default iSCA's measured
   // planning time per drone on the paper scene.
   double ompl_seconds = 0.022;
+  // When > 0, RRT* stops after this many iterations instead of the time budget: the same path on
+  // any machine and under any load (campaigns require it).
+  int ompl_iterations = 0;
   // The recommended planner (docs/peers.md): its optimiser's population and iterations.
   int recommended_population = 20;
   int recommended_iterations = 150;
@@ -167,6 +170,11 @@ Scene load_scene(const std::string& path);
 
 // Parses and validates scene text; `source` names it in errors.
 Scene parse_scene(const std::string& text, const std::string& source);
+
+// TOML text rewritten as pure ASCII of the same meaning on the same lines, for toml++ (which
+// mishandles some non-ASCII code points): UTF-8 in comments is replaced, in strings escaped;
+// elsewhere, and invalid UTF-8 anywhere, throws InputError naming line and column.
+std::string ascii_toml(const std::string& text, const std::string& source);
 
 // Checks the scene's rules (bounds, radii, starts and goals inside the space and outside every
 // obstacle, D >= 3, N >= 2, T >= 1, finite numbers). Throws InputError.

@@ -9,170 +9,17 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <toml++/toml.h>
 
 #include "common/error.h"
+#include "common/numbering.h"
 #include "scene/scene.h"
+#include "scene/toml_reader.h"
 
 namespace swarmsim {
 namespace {
-
-// Edit distance, for "did you mean" suggestions.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
-
-// Reads the keys of one TOML table, remembering which were asked for, so that the rest can be
-// rejected as unknown.
-class TableReader {
- public:
-  TableReader(const toml::table& table, std::string path, std::string file)
-      : table_(table), path_(std::move(path)), file_(std::move(file)) {}
-
-  const std::string& file() const { return file_; }
-  std::string field(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& rule,
-                         const toml::node* n = nullptr) const {
-    int line = n ? line_of(*n) : line_of(table_);
-    throw InputError(file_, field(key), rule, line);
-  }
-
-  const toml::node* find(const std::string& key) {
-    known_.insert(key);
-    return table_.get(key);
-  }
-  const toml::node& require(const std::string& key) {
-    const toml::node* n = find(key);
-    if (!n) {
-      // A near-miss spelling among the table's keys is the likely cause: name it.
-      for (const auto& [k, v] : table_) {
-        const std::string other(k.str());
-        if (other != key && edit_distance(other, key) <= 2)
-          throw InputError(file_, field(other), "unknown key (did you mean '" + field(key) +
-                                                    "'?)", line_of(v));
-      }
-      fail(key, "is missing (required)");
-    }
-    return *n;
-  }
-
-  double number(const std::string& key, const toml::node& n) const {
-    double v;
-    if (n.is_integer()) {
-      v = static_cast<double>(n.as_integer()->get());
-    } else if (n.is_floating_point()) {
-      v = n.as_floating_point()->get();
-    } else {
-      fail(key, std::string("must be a number, got ") + type_name(n), &n);
-    }
-    if (!std::isfinite(v)) fail(key, "must be a finite number", &n);
-    if (std::fabs(v) > 1e12) fail(key, "must be at most 1e12 in magnitude", &n);
-    return v;
-  }
-  double number(const std::string& key) { return number(key, require(key)); }
-  double number_or(const std::string& key, double fallback) {
-    const toml::node* n = find(key);
-    return n ? number(key, *n) : fallback;
-  }
-  long long integer(const std::string& key, const toml::node& n) const {
-    if (!n.is_integer()) fail(key, std::string("must be an integer, got ") + type_name(n), &n);
-    return n.as_integer()->get();
-  }
-  long long integer(const std::string& key) { return integer(key, require(key)); }
-  long long integer_or(const std::string& key, long long fallback) {
-    const toml::node* n = find(key);
-    return n ? integer(key, *n) : fallback;
-  }
-  bool boolean_or(const std::string& key, bool fallback) {
-    const toml::node* n = find(key);
-    if (!n) return fallback;
-    if (!n->is_boolean()) fail(key, std::string("must be true or false, got ") + type_name(*n), n);
-    return n->as_boolean()->get();
-  }
-  std::string string(const std::string& key) {
-    const toml::node& n = require(key);
-    if (!n.is_string()) fail(key, std::string("must be a string, got ") + type_name(n), &n);
-    return n.as_string()->get();
-  }
-  std::string string_or(const std::string& key, const std::string& fallback) {
-    const toml::node* n = find(key);
-    if (!n) return fallback;
-    if (!n->is_string()) fail(key, std::string("must be a string, got ") + type_name(*n), n);
-    return n->as_string()->get();
-  }
-  Vec3 vec3(const std::string& key) {
-    const toml::node& n = require(key);
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != 3) fail(key, "must be an array of 3 numbers [x, y, z]", &n);
-    Vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = number(key + "[" + std::to_string(i) + "]", *a->get(i));
-    return v;
-  }
-  Vec3 vec3_or(const std::string& key, Vec3 fallback) { return find(key) ? vec3(key) : fallback; }
-  const toml::table* subtable(const std::string& key, bool required) {
-    const toml::node* n = required ? &require(key) : find(key);
-    if (!n) return nullptr;
-    if (!n->is_table()) fail(key, "must be a table [" + field(key) + "]", n);
-    return n->as_table();
-  }
-  const toml::array* array_of_tables(const std::string& key, bool required) {
-    const toml::node* n = required ? &require(key) : find(key);
-    if (!n) return nullptr;
-    if (!n->is_array_of_tables() && !(n->is_array() && n->as_array()->empty()))
-      fail(key, "must be an array of tables [[" + field(key) + "]]", n);
-    return n->as_array();
-  }
-
-  // Rejects every key that was never asked for, suggesting the nearest known one.
-  void reject_unknown() const {
-    for (const auto& [k, v] : table_) {
-      const std::string key(k.str());
-      if (known_.count(key)) continue;
-      std::string best;
-      std::size_t best_d = std::numeric_limits<std::size_t>::max();
-      for (const auto& cand : known_) {
-        const std::size_t d = edit_distance(key, cand);
-        if (d < best_d) best_d = d, best = cand;
-      }
-      std::string rule = "unknown key";
-      if (!best.empty() && best_d <= std::max<std::size_t>(2, key.size() / 3))
-        rule += " (did you mean '" + field(best) + "'?)";
-      throw InputError(file_, field(key), rule, line_of(v));
-    }
-  }
-
- private:
-  static const char* type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a float";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date/time";
-    }
-  }
-  const toml::table& table_;
-  std::string path_, file_;
-  std::set<std::string> known_;
-};
 
 int checked_int(TableReader& r, const std::string& key, long long v, long long lo, long long hi) {
   if (v < lo || v > hi)
@@ -222,6 +69,7 @@ void read_planner(TableReader& r, PlannerSettings& p) {
   p.ipso_vmax = r.number_or("ipso_vmax", p.ipso_vmax);
   p.abc_limit = checked_int(r, "abc_limit", r.integer_or("abc_limit", p.abc_limit), 0, 100000000);
   p.ompl_seconds = r.number_or("ompl_seconds", p.ompl_seconds);
+  p.ompl_iterations = checked_int(r, "ompl_iterations", r.integer_or("ompl_iterations", p.ompl_iterations), 0, 100000000);
   p.recommended_population = checked_int(r, "recommended_population",
                                          r.integer_or("recommended_population", p.recommended_population), 5, 1000000);
   p.recommended_iterations = checked_int(r, "recommended_iterations",
@@ -346,56 +194,220 @@ void read_disturbance(TableReader& r, DisturbanceSettings& d) {
   r.reject_unknown();
 }
 
-// toml++ 3.3 reaches an unreachable branch (undefined behaviour) when it tests some non-ASCII
-// characters for whitespace (found by fuzz/scene_fuzzer.cpp; its is_non_ascii_horizontal_
-// whitespace() lacks cases for them). Those code points are rejected, anywhere in the file,
-// before the text reaches the parser: U+00A1-U+0499, U+2C5E-U+3057 except U+3000, and
-// U+FB26-U+FEFE. Other UTF-8 (and these characters' neighbours) is left to toml++.
-void reject_code_points_the_parser_mishandles(const std::string& text, const std::string& source) {
-  int line = 1;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto b0 = static_cast<unsigned char>(text[i]);
-    if (b0 == '\n') ++line;
-    if (b0 < 0x80) continue;
-    // Decode one UTF-8 sequence (invalid sequences are left to toml++, which rejects them).
-    const int extra = b0 >= 0xF0 ? 3 : b0 >= 0xE0 ? 2 : b0 >= 0xC0 ? 1 : 0;
-    if (extra == 0 || i + extra >= text.size()) continue;
-    char32_t c = b0 & (0x3F >> extra);
-    bool valid = true;
-    for (int k = 1; k <= extra; ++k) {
-      const auto b = static_cast<unsigned char>(text[i + k]);
-      valid &= (b & 0xC0) == 0x80;
-      c = (c << 6) | (b & 0x3F);
+// The text of a TOML file rewritten so that toml++ never reads a byte above 0x7F. toml++ 3.3
+// tests some non-ASCII code points for whitespace with a function that lacks cases for them and
+// reaches an unreachable branch (undefined behaviour; found by fuzz/scene_fuzzer.cpp, inputs in
+// tests/fuzz_regressions/). Where it runs that test depends on how it tokenises malformed input
+// (it scans past a quote inside a malformed token), so no rule about where those code points are
+// safe holds. This lexer knows comments, basic and literal strings (single- and multi-line) and
+// so quoted keys, and writes ASCII of the same meaning on the same lines (no newline added or
+// removed, so the parser's errors name the right line):
+// - in a comment each non-ASCII code point becomes '?' (the comment is dropped anyway);
+// - in a basic string each becomes its escape \uXXXX or \UXXXXXXXX, which toml++ decodes back
+//   to the same UTF-8;
+// - a literal string that holds one becomes the basic string of the same value (backslash and
+//   double quote escaped too, single quotes kept);
+// - anywhere else (bare keys, values, malformed tokens, after a backslash) it is refused with
+//   its line and column; invalid UTF-8 is refused anywhere; a leading byte order mark is
+//   dropped (toml++ skips it too).
+// Whatever the lexer decides on malformed input, the parser then sees pure ASCII and reports
+// the syntax error itself. Closing quotes are counted as toml++ counts them: in a multi-line
+// string a run of 3 to 5 quotes closes it, the ones beyond 3 belonging to the string.
+class AsciiLexer {
+ public:
+  AsciiLexer(const std::string& text, const std::string& source) : text_(text), source_(source) {}
+
+  std::string run() {
+    out_.reserve(text_.size() + text_.size() / 4);
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) i_ = 3;
+    while (i_ < text_.size()) {
+      const char c = text_[i_];
+      if (c == '#') comment();
+      else if (c == '"') basic_string();
+      else if (c == '\'') literal_string();
+      else if (is_ascii(c)) out_ += c, ++i_;
+      else refuse(i_, code_point_name(decode().first) +
+                          " is not allowed here: non-ASCII only in comments and strings");
     }
-    if (!valid) continue;
-    const bool bad = (c >= 0xA1 && c <= 0x499) || (c >= 0x2C5E && c <= 0x3057 && c != 0x3000) ||
-                     (c >= 0xFB26 && c <= 0xFEFE);
-    if (bad) {
-      char hex[16];
-      std::snprintf(hex, sizeof hex, "U+%04X", static_cast<unsigned>(c));
-      throw InputError(source, "", std::string("character ") + hex +
-                                       " is not supported in scene files (the TOML library "
-                                       "mishandles it; docs/robustness.md)", line);
-    }
-    i += extra;
+    return std::move(out_);
   }
-}
+
+ private:
+  static bool is_ascii(char c) { return static_cast<unsigned char>(c) < 0x80; }
+
+  // How many copies of `quote` start at i_, at most 5 (a run toml++ reads as one closing).
+  std::size_t quote_run(char quote) const {
+    std::size_t n = 0;
+    while (n < 5 && i_ + n < text_.size() && text_[i_ + n] == quote) ++n;
+    return n;
+  }
+
+  // The code point of the UTF-8 sequence at i_ (text_[i_] >= 0x80) and its length in bytes;
+  // anything but the shortest encoding of a Unicode scalar value is refused.
+  std::pair<char32_t, std::size_t> decode() const {
+    const auto b0 = static_cast<unsigned char>(text_[i_]);
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", b0);
+    if (b0 < 0xC0) refuse(i_, std::string("invalid UTF-8: continuation byte ") + hex +
+                                  " without a lead byte");
+    if (b0 >= 0xF8)
+      refuse(i_, std::string("invalid UTF-8: byte ") + hex + " never occurs in UTF-8");
+    const std::size_t length = b0 < 0xE0 ? 2 : b0 < 0xF0 ? 3 : 4;
+    char32_t c = b0 & (0x7F >> length);
+    for (std::size_t k = 1; k < length; ++k) {
+      if (i_ + k >= text_.size() || (static_cast<unsigned char>(text_[i_ + k]) & 0xC0) != 0x80)
+        refuse(i_, "invalid UTF-8: a sequence cut short (lead byte " + std::string(hex) + ")");
+      c = (c << 6) | (static_cast<unsigned char>(text_[i_ + k]) & 0x3F);
+    }
+    const char32_t shortest = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
+    if (c < shortest) refuse(i_, "invalid UTF-8: overlong encoding of " + code_point_name(c));
+    if (c >= 0xD800 && c <= 0xDFFF) refuse(i_, "invalid UTF-8: surrogate " + code_point_name(c));
+    if (c > 0x10FFFF) refuse(i_, "invalid UTF-8: " + code_point_name(c) + " is beyond U+10FFFF");
+    return {c, length};
+  }
+
+  static std::string code_point_name(char32_t c) {
+    char name[24];
+    std::snprintf(name, sizeof name, "character U+%04X", static_cast<unsigned>(c));
+    return name;
+  }
+
+  // The TOML escape of a code point: \uXXXX, or \UXXXXXXXX beyond U+FFFF.
+  static std::string escape(char32_t c) {
+    char e[16];
+    if (c <= 0xFFFF) std::snprintf(e, sizeof e, "\\u%04X", static_cast<unsigned>(c));
+    else std::snprintf(e, sizeof e, "\\U%08X", static_cast<unsigned>(c));
+    return e;
+  }
+
+  // Refuses the text at byte `at`: its line, and its column in code points (1-based).
+  [[noreturn]] void refuse(std::size_t at, const std::string& rule) const {
+    std::size_t from = at;
+    while (from > 0 && text_[from - 1] != '\n') --from;
+    std::size_t column = 1;
+    for (std::size_t k = from; k < at; ++k)
+      column += (static_cast<unsigned char>(text_[k]) & 0xC0) != 0x80;
+    if (from == 0 && text_.compare(0, 3, "\xEF\xBB\xBF") == 0 && at >= 3) --column;
+    const int line = 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + at, '\n'));
+    throw InputError(source_, "", rule + " (column " + std::to_string(column) + ")", line);
+  }
+
+  // '#' to the end of the line.
+  void comment() {
+    for (; i_ < text_.size() && text_[i_] != '\n';) {
+      if (is_ascii(text_[i_])) {
+        out_ += text_[i_++];
+      } else {
+        out_ += '?';
+        i_ += decode().second;
+      }
+    }
+  }
+
+  // "..." or """...""": non-ASCII as escapes, everything else as it is. An unterminated string
+  // (the line's or the text's end) is left for the parser to report.
+  void basic_string() {
+    const bool multi = text_.compare(i_, 3, "\"\"\"") == 0;
+    out_.append(multi ? "\"\"\"" : "\"");
+    i_ += multi ? 3 : 1;
+    while (i_ < text_.size()) {
+      const char c = text_[i_];
+      if (c == '\n' && !multi) return;
+      if (c == '\\') {
+        // An escape (or a line-ending backslash): the next byte is not the closing quote.
+        out_ += c;
+        if (++i_ == text_.size()) return;
+        if (!is_ascii(text_[i_]))
+          refuse(i_, code_point_name(decode().first) + " after a backslash is not an escape");
+        out_ += text_[i_++];
+      } else if (c == '"') {
+        const std::size_t run = multi ? quote_run('"') : 1;
+        out_.append(run, '"');
+        i_ += run;
+        if (!multi || run >= 3) return;
+      } else if (is_ascii(c)) {
+        out_ += c;
+        ++i_;
+      } else {
+        const auto [code_point, length] = decode();
+        out_ += escape(code_point);
+        i_ += length;
+      }
+    }
+  }
+
+  // '...' or '''...''': kept as it is when ASCII, else written as the basic string of the same
+  // value.
+  void literal_string() {
+    const std::size_t start = i_;
+    const bool multi = text_.compare(i_, 3, "'''") == 0;
+    std::string basic = multi ? "\"\"\"" : "\"";
+    bool ascii = true;
+    i_ += multi ? 3 : 1;
+    while (i_ < text_.size()) {
+      const char c = text_[i_];
+      if (c == '\n' && !multi) break;
+      if (c == '\'') {
+        const std::size_t run = multi ? quote_run('\'') : 1;
+        i_ += run;
+        if (!multi) {
+          basic += '"';
+          break;
+        }
+        if (run >= 3) {
+          basic.append(run - 3, '\'');
+          basic += "\"\"\"";
+          break;
+        }
+        basic.append(run, '\'');
+      } else if (c == '\\' || c == '"') {
+        basic += '\\';
+        basic += c;
+        ++i_;
+      } else if (is_ascii(c)) {
+        basic += c;
+        ++i_;
+      } else {
+        const auto [code_point, length] = decode();
+        basic += escape(code_point);
+        ascii = false;
+        i_ += length;
+      }
+    }
+    if (ascii) out_.append(text_, start, i_ - start);
+    else out_ += basic;
+  }
+
+  const std::string& text_;
+  const std::string& source_;
+  std::string out_;
+  std::size_t i_ = 0;  // Next byte of text_ to read.
+};
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& source) {
+std::string ascii_toml(const std::string& text, const std::string& source) {
+  return AsciiLexer(text, source).run();
+}
+
+toml::table parse_toml(const std::string& text, const std::string& source) {
   if (text.find('\0') != std::string::npos)
     throw InputError(source, "", "not a text file (contains NUL bytes)");
-  reject_code_points_the_parser_mishandles(text, source);
-  toml::table root;
+  const std::string ascii = ascii_toml(text, source);
   try {
-    root = toml::parse(text, source);
+    return toml::parse(ascii, source);
   } catch (const toml::parse_error& e) {
     std::string what(e.description());
     std::replace(what.begin(), what.end(), '\n', ' ');
     throw InputError(source, "", "TOML syntax: " + what,
                      static_cast<int>(e.source().begin.line));
   }
+}
+
+void read_planner_settings(TableReader& r, PlannerSettings& p) { read_planner(r, p); }
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+  toml::table root = parse_toml(text, source);
   if (root.empty())
     throw InputError(source, "", "empty scene (needs [space] and at least one [[drone]])");
 
@@ -414,7 +426,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
 
   if (const toml::array* obs = top.array_of_tables("obstacle", false)) {
     for (std::size_t i = 0; i < obs->size(); ++i) {
-      TableReader o(*obs->get(i)->as_table(), "obstacle[" + std::to_string(i) + "]", source);
+      TableReader o(*obs->get(i)->as_table(), "obstacle[" + std::to_string(number_of(i)) + "]", source);
       Obstacle ob{o.vec3("center"), o.number("radius")};
       if (!(ob.radius > 0)) o.fail("radius", "must be > 0", o.find("radius"));
       o.reject_unknown();
@@ -426,7 +438,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (drones->size() > 1000) top.fail("drone", "at most 1000 drones are supported, got " +
                                                    std::to_string(drones->size()));
   for (std::size_t i = 0; i < drones->size(); ++i) {
-    TableReader d(*drones->get(i)->as_table(), "drone[" + std::to_string(i) + "]", source);
+    TableReader d(*drones->get(i)->as_table(), "drone[" + std::to_string(number_of(i)) + "]", source);
     s.drones.push_back({d.vec3("start"), d.vec3("goal")});
     d.reject_unknown();
   }
@@ -469,16 +481,16 @@ void validate_scene(const Scene& s) {
   };
   for (std::size_t i = 0; i < s.obstacles.size(); ++i)
     if (!(s.obstacles[i].radius > 0))
-      throw InputError(f, "obstacle[" + std::to_string(i) + "].radius", "must be > 0");
+      throw InputError(f, "obstacle[" + std::to_string(number_of(i)) + "].radius", "must be > 0");
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
-    const std::string d = "drone[" + std::to_string(i) + "]";
+    const std::string d = "drone[" + std::to_string(number_of(i)) + "]";
     const Drone& dr = s.drones[i];
     for (const auto& [name, p] : {std::pair{"start", dr.start}, std::pair{"goal", dr.goal}}) {
       if (!inside(p)) throw InputError(f, d + "." + name, "must lie inside the space bounds");
       for (std::size_t k = 0; k < s.obstacles.size(); ++k)
         if (distance(p, s.obstacles[k].center) <= s.obstacles[k].radius)
           throw InputError(f, d + "." + name,
-                           "lies inside obstacle[" + std::to_string(k) + "]");
+                           "lies inside obstacle[" + std::to_string(number_of(k)) + "]");
     }
     if (dr.start == dr.goal)
       throw InputError(f, d + ".goal", "must differ from the start (path length ratio undefined)");

@@ -1,0 +1,675 @@
+#include "scene/generate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "common/error.h"
+#include "common/rng.h"
+
+namespace swarmsim {
+namespace {
+
+const char* kCli = "command line";
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kLayoutAttempts = 10;  // Whole layouts drawn before giving up.
+constexpr int kPlacementTries = 200;  // Draws per obstacle (or per start) within one layout.
+
+// Every coordinate and radius is rounded to the centimetre before it is checked, so that the
+// guarantees hold for the numbers as written (round-trip exact: k / 100 prints as k / 100).
+double round_cm(double v) { return std::round(v * 100) / 100; }
+Vec3 round_cm(Vec3 v) { return {round_cm(v.x), round_cm(v.y), round_cm(v.z)}; }
+
+// A number as written: at most two decimals, trailing zeros dropped ("160", "64.5").
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::string s(buf);
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s == "-0" ? "0" : s;
+}
+std::string vec(Vec3 v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
+
+template <class... A>
+std::string format(const char* f, A... a) {
+  std::string out(std::snprintf(nullptr, 0, f, a...), '\0');
+  std::snprintf(out.data(), out.size() + 1, f, a...);
+  return out;
+}
+
+// The flying space [lo, hi] and the inset of starts and goals from its faces.
+struct Space {
+  Vec3 lo, hi, size;
+  Vec3 edge;  // Per axis: max(kFaceMargin, 2.5 % of the extent) (m).
+  double horizontal() const { return std::min(size.x, size.y); }
+  // Obstacle radii (m): 8 m or 0.4 % of the horizontal extent, up to 5 % of it and 15 % of the
+  // height (so that a drone can pass over or under an obstacle at the cruise altitude).
+  double radius_min() const { return std::max(8.0, 0.004 * horizontal()); }
+  double radius_max() const {
+    return std::max(radius_min(), std::min(0.05 * horizontal(), 0.15 * size.z));
+  }
+};
+
+struct PlacedObstacle {
+  Obstacle sphere;
+  std::string note;  // Comment written beside it.
+};
+struct PlacedDrone {
+  Drone drone;
+  std::string note;
+};
+
+// What a family decides; the rest of the file is common.
+struct Layout {
+  std::vector<PlacedDrone> drones;
+  std::vector<PlacedObstacle> obstacles;
+  double spacing = 0;          // Nominal spacing of starts and of goals (m).
+  double safety_distance = 0;  // sd written into [planner] (m).
+  std::vector<std::string> description;  // The family's part of the header comment, in pieces.
+};
+
+// How one drawn layout ended.
+enum class Outcome { kPlaced, kDronesFailed, kObstaclesFailed };
+
+// sd from the nominal spacing: a quarter of it, whole metres, at least kMinSafetyDistance, at
+// most 5 % of the horizontal extent.
+double safety_distance_for(double spacing, const Space& sp) {
+  const double cap = std::max(kMinSafetyDistance, std::floor(0.05 * sp.horizontal()));
+  return std::clamp(std::floor(0.25 * spacing), kMinSafetyDistance, cap);
+}
+
+// Refuses a swarm whose nominal spacing is below kMinSpacing, naming what the family needed.
+void require_spacing(double spacing, const std::string& what) {
+  if (!(spacing >= kMinSpacing))
+    throw InputError(kCli, "--drones",
+                     what + format(" would be %s m apart, below the %s m minimum (fewer drones or "
+                                   "a larger --space)", num(round_cm(spacing)).c_str(),
+                                   num(kMinSpacing).c_str()));
+}
+
+// Mean radius of m spheres covering `fraction` of a plan area (m^2), or filling `fraction` of a
+// volume (m^3), clamped to the space's radius range.
+double mean_radius_2d(double fraction, double area, int m, const Space& sp) {
+  return std::clamp(std::sqrt(fraction * area / (std::max(m, 1) * kPi)), sp.radius_min(),
+                    sp.radius_max());
+}
+double mean_radius_3d(double fraction, double volume, int m, const Space& sp) {
+  return std::clamp(std::cbrt(fraction * volume / (std::max(m, 1) * 4.0 / 3.0 * kPi)),
+                    sp.radius_min(), sp.radius_max());
+}
+// A radius drawn in [0.6, 1.4] of the mean, within the space's range.
+double draw_radius(Rng& rng, double mean, const Space& sp) {
+  return round_cm(std::clamp(mean * rng.uniform(0.6, 1.4), sp.radius_min(), sp.radius_max()));
+}
+
+// Whether a group of spheres (one obstacle, or the column of an urban building, whose spheres
+// overlap) keeps the guarantees with what is placed: centres inside the space, every surface at
+// least 2 sd from every start and goal and at least kObstacleGap from every placed sphere.
+bool fits(const std::vector<PlacedObstacle>& group, const Layout& layout, const Space& sp) {
+  for (const PlacedObstacle& o : group) {
+    const Obstacle& s = o.sphere;
+    for (int a = 0; a < 3; ++a)
+      if (s.center[a] < sp.lo[a] || s.center[a] > sp.hi[a]) return false;
+    for (const PlacedDrone& d : layout.drones)
+      if (distance(d.drone.start, s.center) - s.radius < 2 * layout.safety_distance ||
+          distance(d.drone.goal, s.center) - s.radius < 2 * layout.safety_distance)
+        return false;
+    for (const PlacedObstacle& p : layout.obstacles)
+      if (distance(p.sphere.center, s.center) - p.sphere.radius - s.radius < kObstacleGap)
+        return false;
+  }
+  return true;
+}
+
+// Places m single spheres, each from up to kPlacementTries draws of draw(rng).
+template <class Draw>
+bool place_spheres(int m, Rng& rng, const Space& sp, Layout& layout, Draw draw) {
+  for (int k = 0; k < m; ++k) {
+    bool placed = false;
+    for (int t = 0; t < kPlacementTries && !placed; ++t) {
+      const std::vector<PlacedObstacle> one{draw(rng)};
+      if (fits(one, layout, sp)) layout.obstacles.push_back(one[0]), placed = true;
+    }
+    if (!placed) return false;
+  }
+  return true;
+}
+
+// Drones on parallel lanes along +x at altitude z, lanes evenly spread over the y range (the
+// lanes and urban families). Each end is jittered by up to a tenth of the spacing in y.
+// Returns the lanes' y.
+std::vector<double> lane_drones(int n, double z, Rng& rng, const Space& sp, Layout& layout) {
+  const double y0 = sp.lo.y + sp.edge.y, y1 = sp.hi.y - sp.edge.y;
+  std::vector<double> lane(n);
+  for (int i = 0; i < n; ++i) {
+    lane[i] = n > 1 ? y0 + i * layout.spacing : 0.5 * (y0 + y1);
+    const double s = layout.spacing;
+    const double ys = std::clamp(lane[i] + rng.uniform(-0.1, 0.1) * s, y0, y1);
+    const double yg = std::clamp(lane[i] + rng.uniform(-0.1, 0.1) * s, y0, y1);
+    layout.drones.push_back({{round_cm(Vec3{sp.lo.x + sp.edge.x, ys, z}),
+                              round_cm(Vec3{sp.hi.x - sp.edge.x, yg, z})},
+                             "lane " + std::to_string(i + 1)});
+  }
+  return lane;
+}
+
+// The nominal spacing of n lanes over the y range (m).
+double lane_spacing(int n, const Space& sp) {
+  const double width = sp.size.y - 2 * sp.edge.y;
+  return n > 1 ? width / (n - 1) : width;
+}
+
+// 1 - lanes: parallel lanes along +x at one altitude, as in the paper; obstacles on or near
+// the lanes.
+Outcome lanes(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
+  const int n = o.drones;
+  layout.spacing = lane_spacing(n, sp);
+  require_spacing(layout.spacing, std::to_string(n) + " lanes over " +
+                                      num(sp.size.y - 2 * sp.edge.y) + " m of width");
+  layout.safety_distance = safety_distance_for(layout.spacing, sp);
+  const double z = round_cm(sp.lo.z + 0.4 * sp.size.z);
+  const std::vector<double> lane = lane_drones(n, z, rng, sp, layout);
+  // Obstacles over the middle 60 % in x, centred within half a spacing of a lane in y, at the
+  // cruise altitude give or take half their radius; together they cover 15 % of that strip.
+  const double x0 = sp.lo.x + 0.2 * sp.size.x, x1 = sp.lo.x + 0.8 * sp.size.x;
+  const double area = (x1 - x0) * (sp.size.y - 2 * sp.edge.y);
+  const double mean = mean_radius_2d(0.15, area, o.obstacles, sp);
+  layout.description = {
+      format("lanes: %d parallel lanes along +x at z = %s m, %s m apart in y (starts at x = %s m,",
+             n, num(z).c_str(), num(round_cm(layout.spacing)).c_str(),
+             num(sp.lo.x + sp.edge.x).c_str()),
+      format("goals at x = %s m; each end jittered by up to a tenth of the spacing in y).",
+             num(sp.hi.x - sp.edge.x).c_str()),
+      format("Obstacles on or near the lanes: centres in x = %s-%s m, within half a spacing of a "
+             "lane", num(x0).c_str(), num(x1).c_str()),
+      format("in y, at the cruise altitude give or take half the radius; radii %s-%s m (mean %s).",
+             num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
+             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
+             num(round_cm(mean)).c_str())};
+  const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
+    const int k = static_cast<int>(r.below(n));
+    const double radius = draw_radius(r, mean, sp);
+    const Vec3 c{r.uniform(x0, x1), lane[k] + r.uniform(-0.5, 0.5) * layout.spacing,
+                 z + r.uniform(-0.5, 0.5) * radius};
+    return PlacedObstacle{{round_cm(c), radius}, "near lane " + std::to_string(k + 1)};
+  });
+  return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
+}
+
+// 2 - crossing: a +x flow and a +y flow over the middle 60 % of the space, meeting mid-space;
+// the +y flow cruises a flight level above the +x flow (as hemispherical cruising levels), so
+// the straight paths cross with vertical separation.
+Outcome crossing(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
+  const int na = (o.drones + 1) / 2, nb = o.drones / 2;
+  const double bx = 0.6 * sp.size.x, by = 0.6 * sp.size.y;  // Widths of the flows (m).
+  const double sa = na > 1 ? by / (na - 1) : by, sb = nb > 1 ? bx / (nb - 1) : bx;
+  layout.spacing = nb > 0 ? std::min(sa, sb) : sa;
+  require_spacing(layout.spacing, format("%d and %d drones over %s and %s m wide flows", na, nb,
+                                         num(by).c_str(), num(bx).c_str()));
+  const double sd = layout.safety_distance = safety_distance_for(layout.spacing, sp);
+  const double za = round_cm(sp.lo.z + 0.3 * sp.size.z);
+  const double zb = round_cm(za + std::max(2 * sd, 0.1 * sp.size.z));
+  if (zb > sp.hi.z - std::max(sp.edge.z, 0.1 * sp.size.z))
+    throw InputError(kCli, "--space",
+                     format("%s m high is too low for the crossing's two flight levels (%s and %s "
+                            "m, at least 2 sd = %s m apart, the upper one 10 %% below the top)",
+                            num(sp.size.z).c_str(), num(za).c_str(), num(zb).c_str(),
+                            num(2 * sd).c_str()));
+  const double ya0 = sp.lo.y + 0.2 * sp.size.y, xb0 = sp.lo.x + 0.2 * sp.size.x;
+  // Drones alternate between the flows, so that neither is planned wholly first.
+  for (int i = 0, a = 0, b = 0; i < o.drones; ++i) {
+    if (i % 2 == 0 || b >= nb) {
+      const double y = na > 1 ? ya0 + a * sa : sp.lo.y + 0.5 * sp.size.y;
+      layout.drones.push_back(
+          {{round_cm(Vec3{sp.lo.x + sp.edge.x, y + rng.uniform(-0.1, 0.1) * sa, za}),
+            round_cm(Vec3{sp.hi.x - sp.edge.x, y + rng.uniform(-0.1, 0.1) * sa, za})},
+           "+x flow, lane " + std::to_string(++a)});
+    } else {
+      const double x = nb > 1 ? xb0 + b * sb : sp.lo.x + 0.5 * sp.size.x;
+      layout.drones.push_back(
+          {{round_cm(Vec3{x + rng.uniform(-0.1, 0.1) * sb, sp.lo.y + sp.edge.y, zb}),
+            round_cm(Vec3{x + rng.uniform(-0.1, 0.1) * sb, sp.hi.y - sp.edge.y, zb})},
+           "+y flow, lane " + std::to_string(++b)});
+    }
+  }
+  // Obstacles in the middle 70 % of the plan, between the flight levels give or take a radius;
+  // together they cover 12 % of that square.
+  const double x0 = sp.lo.x + 0.15 * sp.size.x, x1 = sp.lo.x + 0.85 * sp.size.x;
+  const double y0 = sp.lo.y + 0.15 * sp.size.y, y1 = sp.lo.y + 0.85 * sp.size.y;
+  const double mean = mean_radius_2d(0.12, (x1 - x0) * (y1 - y0), o.obstacles, sp);
+  layout.description = {
+      format("crossing: %d drones along +x at z = %s m (y = %s-%s m, %s m apart) and %d along +y",
+             na, num(za).c_str(), num(ya0).c_str(), num(ya0 + by).c_str(),
+             num(round_cm(sa)).c_str(), nb),
+      format("a flight level higher, at z = %s m (x = %s-%s m, %s m apart): the flows meet "
+             "mid-space,", num(zb).c_str(), num(xb0).c_str(), num(xb0 + bx).c_str(),
+             num(round_cm(sb)).c_str()),
+      "their straight paths crossing with vertical separation; each end jittered by up to a "
+      "tenth",
+      "of the spacing across the flow. Obstacles in the middle 70 % of the plan, between the two",
+      format("levels give or take a radius; radii %s-%s m (mean %s).",
+             num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
+             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
+             num(round_cm(mean)).c_str())};
+  const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
+    const double radius = draw_radius(r, mean, sp);
+    const Vec3 c{r.uniform(x0, x1), r.uniform(y0, y1), r.uniform(za - radius, zb + radius)};
+    return PlacedObstacle{{round_cm(c), radius}, "mid-space"};
+  });
+  return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
+}
+
+// 3 - converging: starts around a circle of 45 % of the horizontal extent, goals packed in one
+// goal area at the centre: rings of goals kMinSpacing-ish apart, stacked in height when one
+// ring of at most 12 % of the extent cannot hold them; each start on its goal's radius.
+Outcome converging(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
+  const int n = o.drones;
+  const double s = layout.spacing = std::max(kMinSpacing, 0.02 * sp.horizontal());
+  layout.safety_distance = safety_distance_for(s, sp);
+  const double ring_max = 0.12 * sp.horizontal();
+  const double start_radius =
+      std::min(0.45 * sp.horizontal(), 0.5 * sp.horizontal() - std::max(sp.edge.x, sp.edge.y));
+  // Goals a ring of radius R holds s apart: n with s / (2 sin(pi / n)) <= R.
+  const int per_ring = std::max(1, static_cast<int>(std::floor(kPi / std::asin(std::min(1.0, s / (2 * ring_max))))));
+  const int rings = (n + per_ring - 1) / per_ring;
+  const double zc = sp.lo.z + 0.4 * sp.size.z, band = (rings - 1) * s;
+  if (zc - band / 2 < sp.lo.z + sp.edge.z || zc + band / 2 > sp.hi.z - sp.edge.z)
+    throw InputError(kCli, "--drones",
+                     format("%d converging drones need %d goal rings %s m apart in height, %s m, "
+                            "more than the space's %s m allow (fewer drones or a larger --space)",
+                            n, rings, num(s).c_str(), num(band).c_str(), num(sp.size.z).c_str()));
+  const Vec3 centre{sp.lo.x + 0.5 * sp.size.x, sp.lo.y + 0.5 * sp.size.y, 0};
+  const double offset = rng.uniform(0, 2 * kPi);
+  double widest = 0;
+  for (int l = 0; l < rings; ++l) {
+    const int nl = n / rings + (l < n % rings ? 1 : 0);
+    const double radius = nl > 1 ? s / (2 * std::sin(kPi / nl)) : 0;
+    widest = std::max(widest, radius);
+    const double z = round_cm(zc + (l - 0.5 * (rings - 1)) * s);
+    const double step = 2 * kPi / nl;
+    for (int i = 0; i < nl; ++i) {
+      // Angle jittered by up to a tenth of the step; rings offset against each other.
+      const double a = offset + step * (i + double(l) / rings + rng.uniform(-0.1, 0.1));
+      const Vec3 dir{std::cos(a), std::sin(a), 0};
+      const double rs = start_radius * rng.uniform(0.95, 1.0);
+      layout.drones.push_back({{round_cm(Vec3{centre.x + rs * dir.x, centre.y + rs * dir.y, z}),
+                                round_cm(Vec3{centre.x + radius * dir.x, centre.y + radius * dir.y, z})},
+                               "ring " + std::to_string(l + 1)});
+    }
+  }
+  // Obstacles anywhere inside the start circle (the margins keep them off the goal area), at
+  // the rings' altitudes give or take a radius; together they cover 10 % of the disc.
+  const double mean = mean_radius_2d(0.1, kPi * start_radius * start_radius, o.obstacles, sp);
+  layout.description = {
+      format("converging: %d starts around a circle of radius %s-%s m about the centre (%s, %s),",
+             n, num(round_cm(0.95 * start_radius)).c_str(), num(round_cm(start_radius)).c_str(),
+             num(centre.x).c_str(), num(centre.y).c_str()),
+      rings == 1
+          ? format("goals packed in one goal area: a ring of goals %s m apart, radius %s m, at z "
+                   "= %s m; each start at its goal's altitude on", num(s).c_str(),
+                   num(round_cm(widest)).c_str(), num(round_cm(zc)).c_str())
+          : format("goals packed in one goal area: %d rings of goals %s m apart, radius up to %s "
+                   "m, stacked %s m apart in height about z = %s m; each start at its goal's "
+                   "altitude on", rings, num(s).c_str(), num(round_cm(widest)).c_str(),
+                   num(s).c_str(), num(round_cm(zc)).c_str()),
+      "its goal's radius (angles jittered by up to a tenth of a ring's step). Obstacles inside",
+      format("the start circle at the rings' altitudes give or take a radius; radii %s-%s m (mean %s).",
+             num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
+             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
+             num(round_cm(mean)).c_str())};
+  const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
+    const double radius = draw_radius(r, mean, sp);
+    const double rho = 0.95 * start_radius * std::sqrt(r.uniform()), a = r.uniform(0, 2 * kPi);
+    const Vec3 c{centre.x + rho * std::cos(a), centre.y + rho * std::sin(a),
+                 zc + r.uniform(-1, 1) * (band / 2 + radius)};
+    return PlacedObstacle{{round_cm(c), radius}, "inside the start circle"};
+  });
+  return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
+}
+
+// 4 - dense: starts scattered over the west face of the space (random, kept a spacing apart),
+// goals opposite on the east face, and a random obstacle field in between.
+Outcome dense(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
+  const int n = o.drones;
+  const double y0 = sp.lo.y + sp.edge.y, y1 = sp.hi.y - sp.edge.y;
+  const double z0 = std::max(sp.lo.z + 0.2 * sp.size.z, sp.lo.z + sp.edge.z);
+  const double z1 = std::min(sp.lo.z + 0.6 * sp.size.z, sp.hi.z - sp.edge.z);
+  // Random sequential placement at 0.7 of the even spacing fills 38 % of the face with the
+  // drones' discs, well below where it jams (55 %).
+  const double spacing = 0.7 * std::sqrt((y1 - y0) * (z1 - z0) / n);
+  layout.spacing = spacing;
+  require_spacing(spacing, format("%d starts scattered over %s x %s m", n, num(y1 - y0).c_str(),
+                                  num(round_cm(z1 - z0)).c_str()));
+  layout.safety_distance = safety_distance_for(spacing, sp);
+  const double xs = sp.lo.x + sp.edge.x, xg = sp.hi.x - sp.edge.x;
+  for (int i = 0; i < n; ++i) {
+    bool placed = false;
+    for (int t = 0; t < kPlacementTries && !placed; ++t) {
+      const Vec3 start = round_cm(Vec3{xs, rng.uniform(y0, y1), rng.uniform(z0, z1)});
+      placed = true;
+      for (const PlacedDrone& d : layout.drones) placed &= distance(d.drone.start, start) >= spacing;
+      if (!placed) continue;
+      // The goal opposite, jittered by up to a fifth of the spacing in y and z.
+      const Vec3 goal = round_cm(Vec3{xg, std::clamp(start.y + rng.uniform(-0.2, 0.2) * spacing, y0, y1),
+                                      std::clamp(start.z + rng.uniform(-0.2, 0.2) * spacing, z0, z1)});
+      layout.drones.push_back({{start, goal}, ""});
+    }
+    if (!placed) return Outcome::kDronesFailed;
+  }
+  // Obstacles in the middle 70 % in x, over the whole width, from the ground to 75 % of the
+  // height; together they fill 6 % of that volume.
+  const double x0 = sp.lo.x + 0.15 * sp.size.x, x1 = sp.lo.x + 0.85 * sp.size.x;
+  const double top = sp.lo.z + 0.75 * sp.size.z;
+  const double mean = mean_radius_3d(0.06, (x1 - x0) * sp.size.y * (top - sp.lo.z), o.obstacles, sp);
+  layout.description = {
+      format("dense: %d starts scattered at random over the west face x = %s m (y = %s-%s m,",
+             n, num(xs).c_str(), num(y0).c_str(), num(y1).c_str()),
+      format("z = %s-%s m; at least %s m apart), each goal opposite at x = %s m (jittered by up to",
+             num(round_cm(z0)).c_str(), num(round_cm(z1)).c_str(), num(round_cm(spacing)).c_str(),
+             num(xg).c_str()),
+      format("a fifth of that in y and z). A random obstacle field in between: centres in x = %s-%s m,",
+             num(x0).c_str(), num(x1).c_str()),
+      format("over the whole width, z = %s-%s m; radii %s-%s m (mean %s).", num(sp.lo.z).c_str(),
+             num(top).c_str(), num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
+             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
+             num(round_cm(mean)).c_str())};
+  const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
+    const double radius = draw_radius(r, mean, sp);
+    const Vec3 c{r.uniform(x0, x1), r.uniform(sp.lo.y, sp.hi.y), r.uniform(sp.lo.z, top)};
+    return PlacedObstacle{{round_cm(c), radius}, ""};
+  });
+  return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
+}
+
+// 5 - urban: drones on lanes along +x crossing a city: a grid of lots in the middle 60 % in x,
+// buildings on a random part of them, each a column of stacked spheres (one centre every radius
+// up from half a radius: the column's waist is 0.87 of the radius), tops drawn around the cruise
+// altitude so that some buildings stand taller than it.
+Outcome urban(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
+  const int n = o.drones;
+  layout.spacing = lane_spacing(n, sp);
+  require_spacing(layout.spacing, std::to_string(n) + " lanes over " +
+                                      num(sp.size.y - 2 * sp.edge.y) + " m of width");
+  layout.safety_distance = safety_distance_for(layout.spacing, sp);
+  const double z = round_cm(sp.lo.z + 0.35 * sp.size.z);
+  lane_drones(n, z, rng, sp, layout);
+  const double cruise = z - sp.lo.z;  // Cruise height above the ground (m).
+  // The city and its sphere radius: M spheres of columns averaging the cruise height on lots 4
+  // radii square fill about a third of the lots (r^3 = area * height / (48 M)); the streets are
+  // then at least 1.6 radii wide, so the radius is at least 8 m (kObstacleGap / 1.6 = 7.5).
+  const double x0 = sp.lo.x + 0.2 * sp.size.x, x1 = sp.lo.x + 0.8 * sp.size.x;
+  const double y0 = sp.lo.y + 0.05 * sp.size.y, y1 = sp.hi.y - 0.05 * sp.size.y;
+  const int m = o.obstacles;
+  const double rb = round_cm(std::clamp(std::cbrt((x1 - x0) * (y1 - y0) * cruise / (48.0 * std::max(m, 1))),
+                                        8.0, std::max(8.0, sp.radius_max())));
+  const double pitch = 4 * rb;
+  const int nx = static_cast<int>((x1 - x0) / pitch), ny = static_cast<int>((y1 - y0) / pitch);
+  const int kmax = std::max(1, static_cast<int>(std::floor(0.85 * sp.size.z / rb - 0.5)));
+  // Lots in a seeded order (Fisher-Yates), built one after another until M spheres stand.
+  std::vector<int> lots(std::max(nx, 0) * std::max(ny, 0));
+  for (std::size_t k = 0; k < lots.size(); ++k) lots[k] = static_cast<int>(k);
+  for (std::size_t k = lots.size(); k > 1; --k)
+    std::swap(lots[k - 1], lots[rng.below(k)]);
+  int spheres = 0, buildings = 0, tallest = 0;
+  for (std::size_t k = 0; k < lots.size() && spheres < m; ++k) {
+    const int ix = lots[k] % nx, iy = lots[k] / nx;
+    // Top uniform in [0.5, 1.5] of the cruise height: k spheres reach (k + 0.5) radii.
+    const double height = rng.uniform(0.5, 1.5) * cruise;
+    const int count = std::min({kmax, m - spheres,
+                                std::max(1, static_cast<int>(std::lround(height / rb - 0.5)))});
+    const double cx = x0 + (ix + 0.5 + rng.uniform(-0.05, 0.05)) * pitch;
+    const double cy = y0 + (iy + 0.5 + rng.uniform(-0.05, 0.05)) * pitch;
+    std::vector<PlacedObstacle> building;
+    for (int j = 0; j < count; ++j)
+      building.push_back({{round_cm(Vec3{cx, cy, sp.lo.z + rb * (j + 0.5)}), rb},
+                          format("building %d, sphere %d of %d", buildings + 1, j + 1, count)});
+    if (!fits(building, layout, sp)) continue;  // Too near a start or goal: leave the lot empty.
+    layout.obstacles.insert(layout.obstacles.end(), building.begin(), building.end());
+    spheres += count, ++buildings, tallest = std::max(tallest, count);
+  }
+  layout.description = {
+      format("urban: %d lanes along +x at z = %s m, %s m apart in y, crossing a city (starts at",
+             n, num(z).c_str(), num(round_cm(layout.spacing)).c_str()),
+      format("x = %s m, goals at x = %s m; each end jittered by up to a tenth of the spacing in y).",
+             num(sp.lo.x + sp.edge.x).c_str(), num(sp.hi.x - sp.edge.x).c_str()),
+      format("The city: a %d x %d grid of %s m lots over x = %s-%s m, y = %s-%s m, built on at",
+             nx, ny, num(pitch).c_str(), num(x0).c_str(), num(x1).c_str(), num(y0).c_str(),
+             num(y1).c_str()),
+      m == 0 ? std::string("random. M counts spheres, not buildings: none here.")
+             : format("random. M counts spheres, not buildings: %d spheres in %d buildings, each a "
+                      "column of 1-%d stacked spheres of radius %s m (centres every radius up from "
+                      "half a radius), tops drawn between half and 1.5 times the cruise height "
+                      "above the ground.", spheres, buildings, tallest, num(rb).c_str())};
+  return spheres == m ? Outcome::kPlaced : Outcome::kObstaclesFailed;
+}
+
+struct Family {
+  const char* name;
+  Outcome (*generate)(const GenerateOptions&, const Space&, Rng&, Layout&);
+};
+const Family kFamilies[] = {{"lanes", lanes}, {"crossing", crossing}, {"converging", converging},
+                            {"dense", dense}, {"urban", urban}};
+
+Scene scene_of(const Layout& layout, const Space& sp) {
+  Scene s;
+  s.lower = sp.lo;
+  s.upper = sp.hi;
+  for (const PlacedDrone& d : layout.drones) s.drones.push_back(d.drone);
+  for (const PlacedObstacle& o : layout.obstacles) s.obstacles.push_back(o.sphere);
+  return s;
+}
+
+// The first guarantee the layout breaks, empty when it keeps them all (obstacle gaps are kept
+// by construction, in fits()).
+std::string broken_guarantee(const Layout& layout, const Space& sp) {
+  const SceneMargins m = scene_margins(scene_of(layout, sp));
+  const double sd = layout.safety_distance;
+  if (m.face_clearance < kFaceMargin)
+    return format("a start or goal lies %s m from a face of the space, under the %s m asked",
+                  num(round_cm(m.face_clearance)).c_str(), num(kFaceMargin).c_str());
+  if (m.obstacle_clearance < 2 * sd)
+    return format("a start or goal lies %s m from an obstacle surface, under 2 sd = %s m",
+                  num(round_cm(m.obstacle_clearance)).c_str(), num(2 * sd).c_str());
+  if (!(m.start_separation > sd) || !(m.goal_separation > sd))
+    return format("two starts or goals lie %s m apart, not more than sd = %s m",
+                  num(round_cm(std::min(m.start_separation, m.goal_separation))).c_str(),
+                  num(sd).c_str());
+  return "";
+}
+
+// Text as comment lines of at most 96 characters, broken between words, but never before a
+// unit ("50 m,") nor around the x of a size ("5 x 7").
+std::string comment(const std::string& text) {
+  auto unit = [](const std::string& w) {
+    return w == "x" || (!w.empty() && w[0] == 'm' && w.find_first_not_of("m,.;)", 1) == std::string::npos);
+  };
+  std::string out, line = "#", previous;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find(' ', pos), text.size());
+    const std::string word = text.substr(pos, end - pos);
+    if (line.size() + 1 + word.size() > 96 && line != "#" && !unit(word) && previous != "x")
+      out += line + "\n", line = "#";
+    line += " " + word;
+    previous = word;
+    pos = end + 1;
+  }
+  return out + line + "\n";
+}
+
+std::string margin_text(double v) {
+  return std::isinf(v) ? std::string("none to measure") : num(round_cm(v)) + " m";
+}
+
+// The scene file: header comment, space, obstacles, drones, [planner] and [flight].
+std::string compose(const GenerateOptions& o, const Space& sp, const Layout& layout) {
+  const SceneMargins m = scene_margins(scene_of(layout, sp));
+  const double sd = layout.safety_distance;
+  std::string t;
+  t += comment(format("Generated scene: family %s, %d drone%s, %d obstacle%s, seed %llu, space %s x %s x "
+                      "%s m.", o.family.c_str(), o.drones, o.drones == 1 ? "" : "s", o.obstacles,
+                      o.obstacles == 1 ? "" : "s", static_cast<unsigned long long>(o.seed),
+                      num(sp.size.x).c_str(), num(sp.size.y).c_str(), num(sp.size.z).c_str()));
+  t += "# Made by: " + generate_command(o) + " --out FILE\n#\n";
+  std::string description;
+  for (const std::string& piece : layout.description) description += (description.empty() ? "" : " ") + piece;
+  t += comment(description) + "#\n";
+  t += comment(format("Guarantees, checked before writing: every start and goal inside the space, at "
+                      "least %s m from its faces (here %s) and at least 2 sd = %s m from every obstacle "
+                      "surface (here %s); starts pairwise and goals pairwise more than sd = %s m apart "
+                      "(here %s and %s); obstacle surfaces at least %s m apart%s. Units: metres. The "
+                      "same command gives the same bytes.",
+                      num(kFaceMargin).c_str(), margin_text(m.face_clearance).c_str(),
+                      num(2 * sd).c_str(), margin_text(m.obstacle_clearance).c_str(),
+                      num(sd).c_str(), margin_text(m.start_separation).c_str(),
+                      margin_text(m.goal_separation).c_str(), num(kObstacleGap).c_str(),
+                      o.family == "urban" ? " (between buildings)" : ""));
+  t += "\n";
+  t += format("name = \"%s-n%d-m%d-s%llu\"\n\n", o.family.c_str(), o.drones, o.obstacles,
+              static_cast<unsigned long long>(o.seed));
+  t += "[space]\nlower = " + vec(sp.lo) + "\nupper = " + vec(sp.hi) + "\n\n";
+
+  auto padded = [](std::string head, const std::string& note) {
+    if (note.empty()) return head + "\n";
+    head.resize(std::max<std::size_t>(head.size() + 1, 35), ' ');
+    return head + "# " + note + "\n";
+  };
+  if (!layout.obstacles.empty()) t += format("# Obstacles: %zu spheres.\n", layout.obstacles.size());
+  for (const PlacedObstacle& ob : layout.obstacles)
+    t += padded("[[obstacle]]", ob.note) + "center = " + vec(ob.sphere.center) +
+         "\nradius = " + num(ob.sphere.radius) + "\n";
+  if (!layout.obstacles.empty()) t += "\n";
+  t += "# Drones, planned one after another in this order.\n";
+  for (const PlacedDrone& d : layout.drones)
+    t += padded("[[drone]]", d.note) + "start = " + vec(d.drone.start) + "\ngoal = " +
+         vec(d.drone.goal) + "\n";
+
+  double longest = 0;
+  for (const PlacedDrone& d : layout.drones)
+    longest = std::max(longest, distance(d.drone.start, d.drone.goal));
+  const FlightSettings flight;
+  t += "\n[planner]\n";
+  t += format("safety_distance = %-8s# sd of eq. 10 (m): a quarter of the nominal spacing of %s m,\n",
+              num(sd).c_str(), num(round_cm(layout.spacing)).c_str());
+  t += format("                          # whole metres, at least %s m, at most 5 %% of the horizontal extent\n",
+              num(kMinSafetyDistance).c_str());
+  t += "\n[flight]\n";
+  t += format("cruise_speed = %-11s# m/s: the longest straight start-goal line, %s m, takes %s s\n",
+              num(flight.cruise_speed).c_str(), num(round_cm(longest)).c_str(),
+              num(std::round(longest / flight.cruise_speed)).c_str());
+  return t;
+}
+
+Space space_of(const GenerateOptions& o) {
+  Space sp;
+  sp.size = o.space ? *o.space : kDefaultSpace;
+  for (int a = 0; a < 3; ++a)
+    if (!(std::isfinite(sp.size[a]) && sp.size[a] >= 100 && sp.size[a] <= 100000))
+      throw InputError(kCli, "--space",
+                       "must be X,Y,Z: three sizes in [100, 100000] m, got " + num(sp.size.x) +
+                           "," + num(sp.size.y) + "," + num(sp.size.z));
+  sp.size = round_cm(sp.size);
+  sp.lo = {0, 0, 0};
+  sp.hi = sp.size;
+  for (int a = 0; a < 3; ++a) sp.edge[a] = round_cm(std::max(kFaceMargin, 0.025 * sp.size[a]));
+  return sp;
+}
+
+}  // namespace
+
+const std::vector<std::string>& scene_family_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const Family& f : kFamilies) v.push_back(f.name);
+    return v;
+  }();
+  return names;
+}
+
+std::string generate_command(const GenerateOptions& o) {
+  const Vec3 size = o.space ? *o.space : kDefaultSpace;
+  return format("swarmsim scene generate --family %s --drones %d --obstacles %d --seed %llu "
+                "--space %s,%s,%s",
+                o.family.c_str(), o.drones, o.obstacles, static_cast<unsigned long long>(o.seed),
+                num(size.x).c_str(), num(size.y).c_str(), num(size.z).c_str());
+}
+
+std::string generate_scene_toml(const GenerateOptions& o) {
+  // 1 - The options.
+  const Family* family = nullptr;
+  for (const Family& f : kFamilies)
+    if (o.family == f.name) family = &f;
+  if (!family) {
+    std::string names;
+    for (const std::string& n : scene_family_names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(kCli, "--family", "unknown family '" + o.family + "' (one of " + names + ")");
+  }
+  if (o.drones < 1 || o.drones > kMaxGeneratedDrones)
+    throw InputError(kCli, "--drones", format("must be in [1, %d], got %d", kMaxGeneratedDrones, o.drones));
+  if (o.obstacles < 0 || o.obstacles > kMaxGeneratedObstacles)
+    throw InputError(kCli, "--obstacles",
+                     format("must be in [0, %d], got %d", kMaxGeneratedObstacles, o.obstacles));
+  const Space sp = space_of(o);
+
+  // 2 - Layouts drawn from the seeded stream until one keeps every guarantee.
+  Rng rng(o.seed);
+  Layout layout;
+  Outcome outcome = Outcome::kPlaced;
+  std::string broken;
+  for (int attempt = 0; attempt < kLayoutAttempts; ++attempt) {
+    layout = Layout{};
+    outcome = family->generate(o, sp, rng, layout);
+    if (outcome != Outcome::kPlaced) continue;
+    broken = broken_guarantee(layout, sp);
+    if (broken.empty()) break;
+  }
+  const std::string tries = format("in %d tries", kLayoutAttempts);
+  if (outcome == Outcome::kDronesFailed)
+    throw InputError(kCli, "--drones",
+                     format("the %s family could not place %d starts at least %s m apart ", family->name,
+                            o.drones, num(round_cm(layout.spacing)).c_str()) +
+                         tries + " (fewer drones or a larger --space)");
+  if (outcome == Outcome::kObstaclesFailed)
+    throw InputError(kCli, "--obstacles",
+                     format("the %s family could not place %d obstacle spheres with surfaces at "
+                            "least %s m apart and 2 sd = %s m from every start and goal ",
+                            family->name, o.obstacles, num(kObstacleGap).c_str(),
+                            num(2 * layout.safety_distance).c_str()) +
+                         tries + " (fewer obstacles or a larger --space)");
+  if (!broken.empty())
+    throw InputError(kCli, "--space", "the " + std::string(family->name) + " family: " + broken +
+                                          " " + tries + " (a larger --space or fewer drones)");
+
+  // 3 - The file, read back as load_scene reads it.
+  const std::string text = compose(o, sp, layout);
+  try {
+    parse_scene(text, "generated scene");
+  } catch (const InputError& e) {
+    throw std::logic_error(std::string("the generated scene does not load: ") + e.what());
+  }
+  return text;
+}
+
+SceneMargins scene_margins(const Scene& s) {
+  const double inf = std::numeric_limits<double>::infinity();
+  SceneMargins m{inf, inf, inf, inf};
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    const Drone& d = s.drones[i];
+    for (std::size_t j = 0; j < i; ++j) {
+      m.start_separation = std::min(m.start_separation, distance(d.start, s.drones[j].start));
+      m.goal_separation = std::min(m.goal_separation, distance(d.goal, s.drones[j].goal));
+    }
+    for (const Vec3 p : {d.start, d.goal}) {
+      for (const Obstacle& o : s.obstacles)
+        m.obstacle_clearance = std::min(m.obstacle_clearance, distance(p, o.center) - o.radius);
+      for (int a = 0; a < 3; ++a)
+        m.face_clearance = std::min({m.face_clearance, p[a] - s.lower[a], s.upper[a] - p[a]});
+    }
+  }
+  return m;
+}
+
+}  // namespace swarmsim

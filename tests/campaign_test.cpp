@@ -1,0 +1,223 @@
+// swarmsim campaign: campaign files, job lists, results that do not depend on threads or MPI
+// ranks, kill-and-resume, and bad input (one line, exit 2, nothing written).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "common/error.h"
+#include "experiment/campaign.h"
+#include "experiment/statistics.h"
+#include "test_util.h"
+
+namespace swarmsim {
+namespace {
+
+using testing::read_text;
+using testing::run_shell;
+using testing::run_swarmsim;
+using testing::source_path;
+using testing::temp_dir;
+using testing::write_text;
+namespace fs = std::filesystem;
+
+const char* kTiny = R"(name = "tiny"
+[[scenes]]
+family = "lanes"
+drones = [1, 2]
+obstacles = 2
+seeds = [3, 4]
+space = [500, 500, 150]
+[[planner]]
+name = "recommended"
+recommended_iterations = 20
+[[planner]]
+name = "pso"
+label = "pso-small"
+population = 10
+iterations = 10
+[jobs]
+action = "plan"
+seeds = [1, 3]
+)";
+
+// results.csv without its timing columns (plan_seconds, fly_seconds: the last two).
+std::string without_timings(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    auto f = split_csv_line(line);
+    EXPECT_GE(f.size(), 3u);
+    f.resize(f.size() - 2);
+    for (const auto& x : f) out += x + "|";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(CampaignFile, JobsAreScenesTimesPlannersTimesSeeds) {
+  const CampaignSpec spec = parse_campaign(kTiny, "tiny.toml");
+  ASSERT_EQ(spec.planners.size(), 2u);
+  EXPECT_EQ(spec.planners[1].label, "pso-small");
+  EXPECT_EQ(spec.action, CampaignAction::kPlan);
+  const auto scenes = materialize_scenes(spec);
+  // Two sizes x scene seeds 3..4.
+  ASSERT_EQ(scenes.size(), 4u);
+  EXPECT_EQ(scenes[0].id, "lanes-n1-m2-s3");
+  EXPECT_EQ(scenes[3].id, "lanes-n2-m2-s4");
+  const auto jobs = make_jobs(spec, scenes);
+  ASSERT_EQ(jobs.size(), 4u * 2u * 3u);
+  std::set<std::string> keys;
+  for (const auto& j : jobs) keys.insert(j.key);
+  EXPECT_EQ(keys.size(), jobs.size());
+  EXPECT_EQ(jobs[0].key, "lanes-n1-m2-s3/recommended/0x1");
+  EXPECT_EQ(jobs[5].key, "lanes-n1-m2-s3/pso-small/0x3");
+  // The planner's keys are applied over the scene's own settings.
+  const Scene s = job_scene(spec, scenes, jobs[3]);
+  EXPECT_EQ(s.planner.population, 10);
+  EXPECT_EQ(s.planner.iterations, 10);
+  // A larger swarm is a larger job.
+  EXPECT_GT(jobs[12].weight, jobs[0].weight);
+}
+
+TEST(CampaignFile, BadFilesNameTheFieldAndTheRule) {
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      const CampaignSpec spec = parse_campaign(text, "c.toml");
+      make_jobs(spec, materialize_scenes(spec));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string t = kTiny;
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = t;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  EXPECT_NE(error_of(with("name = \"pso\"", "name = \"psoo\"")).find("planner[2].name"), std::string::npos);
+  EXPECT_NE(error_of(with("seeds = [1, 3]", "seeds = [3, 1]")).find("empty seed range"), std::string::npos);
+  EXPECT_NE(error_of(with("family = \"lanes\"", "family = \"highway\"")).find("unknown family"), std::string::npos);
+  EXPECT_NE(error_of(with("population = 10", "populaton = 10")).find("population"), std::string::npos);
+  EXPECT_NE(error_of(with("label = \"pso-small\"", "label = \"recommended\"")).find("listed twice"), std::string::npos);
+  EXPECT_NE(error_of(with("action = \"plan\"", "action = \"dance\"")).find("jobs.action"), std::string::npos);
+  EXPECT_NE(error_of(with("name = \"pso\"", "name = \"ompl-rrtstar\"")).find("ompl_iterations"), std::string::npos);
+  EXPECT_NE(error_of(with("drones = [1, 2]", "drones = [1, 200]")).find("scenes[1]"), std::string::npos);
+}
+
+// campaigns/smoke.toml (what CI runs): one process on one thread is the reference; two threads,
+// two MPI ranks, and a run killed with SIGKILL then started again give the same rows.
+TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
+  const std::string dir = temp_dir("campaign");
+  const std::string smoke = source_path("campaigns/smoke.toml");
+  const auto ref = run_swarmsim("campaign " + smoke + " --threads 1 --out " + dir + "/ref");
+  ASSERT_EQ(ref.exit_code, 0) << ref.output;
+  const std::string reference = read_text(dir + "/ref/results.csv");
+
+  // 1 - One row per job and drone: lanes 2 and 3 drones x scene seeds 1..2, crossing 4 drones x
+  //     seed 1; 2 planners x planning seeds 1..2: (2 + 2 + 3 + 3 + 4) x 2 x 2 = 56 rows, 20 jobs.
+  {
+    std::istringstream in(reference);
+    std::string header, line;
+    std::getline(in, header);
+    EXPECT_EQ(header, results_header());
+    int rows = 0;
+    std::set<std::string> jobs;
+    while (std::getline(in, line)) {
+      const auto f = split_csv_line(line);
+      ASSERT_EQ(f.size(), split_csv_line(header).size()) << line;
+      EXPECT_EQ(f[10], "ok") << line;
+      jobs.insert(f[0]);
+      ++rows;
+    }
+    EXPECT_EQ(rows, 56);
+    EXPECT_EQ(jobs.size(), 20u);
+    const std::string summary = read_text(dir + "/ref/summary.md");
+    EXPECT_NE(summary.find("| recommended | lanes | 8 | 0 |"), std::string::npos) << summary;
+    EXPECT_TRUE(fs::exists(dir + "/ref/success_vs_drones.png"));
+    EXPECT_EQ(read_text(dir + "/ref/campaign.toml"), read_text(smoke));
+  }
+
+  // 2 - Two threads.
+  const auto t2 = run_swarmsim("campaign " + smoke + " --threads 2 --out " + dir + "/t2");
+  ASSERT_EQ(t2.exit_code, 0) << t2.output;
+  EXPECT_EQ(without_timings(read_text(dir + "/t2/results.csv")), without_timings(reference));
+
+  // 3 - Two MPI ranks of one thread (as root, Open MPI needs to be told it may run).
+  ASSERT_EQ(run_shell("command -v mpirun >/dev/null 2>&1").exit_code, 0)
+      << "mpirun not installed (scripts/deps.sh installs openmpi-bin)";
+  const auto mpi = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+                             "--oversubscribe " SWARMSIM_BINARY " campaign " + smoke +
+                             " --threads 1 --out " + dir + "/mpi 2>&1");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  EXPECT_NE(mpi.output.find("2 rank(s) x 1 thread(s)"), std::string::npos) << mpi.output;
+  EXPECT_EQ(without_timings(read_text(dir + "/mpi/results.csv")), without_timings(reference));
+
+  // 4 - Killed with SIGKILL once a few jobs are in the log, a block then torn by hand as a crash
+  //     mid-write would leave it, and started again with the same command.
+  const std::string out = dir + "/killed";
+  const auto k = run_shell("( " SWARMSIM_BINARY " campaign " + smoke + " --threads 1 --out " + out +
+                           " >/dev/null 2>&1 & pid=$!; "
+                           "for i in $(seq 1 1200); do n=$(grep -c '^#done' " + out +
+                           "/jobs.log 2>/dev/null || true); [ \"${n:-0}\" -ge 4 ] && break; sleep 0.05; done; "
+                           "kill -9 $pid; wait $pid 2>/dev/null; true )");
+  ASSERT_EQ(k.exit_code, 0);
+  const std::string log = read_text(out + "/jobs.log");
+  ASSERT_NE(log.find("#done"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/results.csv"));  // Never written before the end.
+  write_text(out + "/jobs.log", log + "#job 20 torn/block/0x1\n20,torn");
+  const auto r = run_swarmsim("campaign " + smoke + " --threads 1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("dropping an unfinished last record"), std::string::npos) << r.output;
+  EXPECT_EQ(without_timings(read_text(out + "/results.csv")), without_timings(reference));
+  // A third start has nothing left to do and gives the same file.
+  const auto again = run_swarmsim("campaign " + smoke + " --threads 1 --out " + out);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("0 to run, 20 done before"), std::string::npos) << again.output;
+  EXPECT_EQ(without_timings(read_text(out + "/results.csv")), without_timings(reference));
+}
+
+TEST(CampaignCli, ChangedCampaignAgainstItsDirectoryIsRefused) {
+  const std::string dir = temp_dir("campaign_changed");
+  write_text(dir + "/c.toml", kTiny);
+  const auto first = run_swarmsim("campaign " + dir + "/c.toml --threads 1 --out " + dir + "/out");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string before = read_text(dir + "/out/jobs.log");
+  std::string text = kTiny;
+  text.replace(text.find("seeds = [1, 3]"), 14, "seeds = [1, 4]");
+  write_text(dir + "/c.toml", text);
+  const auto r = run_swarmsim("campaign " + dir + "/c.toml --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("holds another campaign"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_EQ(read_text(dir + "/out/jobs.log"), before);
+}
+
+TEST(CampaignCli, BadInputIsOneLineExitTwoNothingWritten) {
+  const std::string dir = temp_dir("campaign_bad");
+  auto check = [&](const std::string& text, const std::string& args, const std::string& expect) {
+    write_text(dir + "/c.toml", text);
+    const auto r = run_swarmsim("campaign " + dir + "/c.toml " + args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(expect), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  };
+  std::string t = kTiny;
+  const std::string out = "--out " + dir + "/out";
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = t;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  check(with("name = \"pso\"", "name = \"nope\""), out, "unknown algorithm 'nope'");
+  check(with("seeds = [1, 3]", "seeds = [2, 1]"), out, "empty seed range");
+  check(with("family = \"lanes\"", "family = \"suburb\""), out, "unknown family 'suburb'");
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+  write_text(dir + "/file", "x");
+  check(t, "--out " + dir + "/file/sub", "--out");
+  check(t, "--out /proc/swarmsim-campaign", "--out");
+}
+
+}  // namespace
+}  // namespace swarmsim

@@ -1,0 +1,89 @@
+// The planner registry (src/planners/registry.h): every name builds the planner of that name, the
+// lists are the documented ones in the documented order, unknown names are input errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "plan/recommended.h"
+#include "planners/registry.h"
+
+namespace swarmsim {
+namespace {
+
+std::vector<std::string> every_name() {
+  std::vector<std::string> all = algorithm_names();
+  for (const auto& n : extra_algorithm_names()) all.push_back(n);
+  return all;
+}
+
+TEST(RegistryTest, ThePapersSevenInThePapersOrder) {
+  EXPECT_EQ(algorithm_names(),
+            (std::vector<std::string>{"sca", "isca", "rcn", "cl", "pso", "ipso", "abc"}));
+}
+
+TEST(RegistryTest, ExtrasStartWithRandomAndEndWithThePeers) {
+  const auto& extra = extra_algorithm_names();
+  const auto& peers = peer_algorithm_names();
+  ASSERT_GE(extra.size(), peers.size() + 2);
+  EXPECT_EQ(extra.front(), "random");
+  // The project's own planners, recommended among them, then the peers in their own order.
+  const std::vector<std::string> own(extra.begin(), extra.end() - peers.size());
+  EXPECT_NE(std::find(own.begin(), own.end(), "recommended"), own.end());
+  EXPECT_EQ(std::vector<std::string>(extra.end() - peers.size(), extra.end()), peers);
+#ifdef SWARMSIM_HAVE_PAGMO
+  EXPECT_EQ(std::vector<std::string>(peers.begin(), peers.begin() + 5),
+            (std::vector<std::string>{"pagmo-pso", "pagmo-abc", "pagmo-sade", "pagmo-de",
+                                      "pagmo-cmaes"}));
+#endif
+#ifdef SWARMSIM_HAVE_OMPL
+  EXPECT_EQ(peers.back(), "ompl-rrtstar");
+#endif
+}
+
+TEST(RegistryTest, EveryNameIsUniqueAndBuildsThePlannerOfThatName) {
+  const PlannerSettings s;
+  const std::vector<std::string> all = every_name();
+  EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size());
+  for (const std::string& name : all) {
+    const auto algorithm = make_algorithm(name, s);
+    ASSERT_NE(algorithm, nullptr) << name;
+    EXPECT_EQ(algorithm->name(), name);
+  }
+}
+
+TEST(RegistryTest, AnUnknownNameIsAnInputErrorListingEveryName) {
+  try {
+    make_algorithm("isca2", PlannerSettings{});
+    FAIL() << "no error for an unknown name";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "command line");
+    EXPECT_EQ(e.field(), "--algo");
+    for (const std::string& name : every_name())
+      EXPECT_NE(e.rule().find(name), std::string::npos) << name;
+  }
+}
+
+TEST(RegistryTest, TheRecommendedPlannersOptimiserAndItsBudget) {
+#ifdef SWARMSIM_HAVE_PAGMO
+  EXPECT_STREQ(recommended_optimiser(), "pagmo-cmaes");
+#else
+  EXPECT_STREQ(recommended_optimiser(), "pso");
+#endif
+  PlannerSettings s;
+  s.population = 300, s.iterations = 150;
+  s.recommended_population = 20, s.recommended_iterations = 40;
+  // Its own budget, on the segment-aware cost; the others run with N and T.
+  const PlannerSettings inner = Recommended::optimiser_settings(s);
+  EXPECT_EQ(inner.cost, CostModel::kSegment);
+  EXPECT_EQ(inner.population, 20);
+  EXPECT_EQ(inner.iterations, 40);
+  EXPECT_EQ(population_and_iterations("recommended", s), std::make_pair(20, 40));
+  EXPECT_EQ(population_and_iterations("isca", s), std::make_pair(300, 150));
+}
+
+}  // namespace
+}  // namespace swarmsim
