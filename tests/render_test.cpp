@@ -176,6 +176,93 @@ TEST_F(RenderTest, ChaseCameraCentresItsDrone) {
   EXPECT_GE(share_with_hue(img, p, hue_of(drone_colour(1)), 12), 0.9);
 }
 
+TEST_F(RenderTest, ProjectionIsMujocosCamera) {
+  renderer_->render(trails_, CameraChoice{}, FrameText{});
+  // Our projection of the obstacle's centre and of a drone lands where MuJoCo's GL camera puts
+  // them, to a hundredth of a pixel.
+  for (const Vec3& p : {kObstacleCentre, kDrone0Start, testing::kDrone1Start}) {
+    double col = 0, row = 0;
+    ASSERT_TRUE(project_to_image(renderer_->camera(), renderer_->fovy(), kWidth, kHeight, p, &col,
+                                 &row));
+    const Pixel gl = project(renderer_->gl_camera(), p, kWidth, kHeight);
+    EXPECT_NEAR(col, gl.col, 0.01);
+    EXPECT_NEAR(row, gl.row, 0.01);
+  }
+  // A point behind the camera does not project.
+  const CameraFrame f = camera_frame(renderer_->camera());
+  double col, row;
+  EXPECT_FALSE(project_to_image(renderer_->camera(), renderer_->fovy(), kWidth, kHeight,
+                                f.eye - 10.0 * f.forward, &col, &row));
+}
+
+TEST_F(RenderTest, ObstacleIsLabelledWithItsNumberAboveIt) {
+  const auto& img = renderer_->render(trails_, CameraChoice{}, FrameText{});
+  keep_for_viewing(img, "labels");
+  // Obstacle 1 of the model (geom "obstacle1") with its radius.
+  ASSERT_EQ(renderer_->obstacles().size(), 1u);
+  const Renderer::Obstacle& o = renderer_->obstacles()[0];
+  EXPECT_EQ(o.number, 1);
+  EXPECT_EQ(o.centre, kObstacleCentre);
+  EXPECT_NEAR(o.radius, kObstacleRadius, 1e-9);
+  // The label's centre is above the obstacle's centre in the image (rows grow downwards) ...
+  double col, row;
+  ASSERT_TRUE(renderer_->obstacle_label_centre(o, &col, &row));
+  const Pixel centre = project(renderer_->gl_camera(), kObstacleCentre, kWidth, kHeight);
+  EXPECT_LT(row, centre.row - 10);
+  // ... and there the frame shows white text on a dark plate: within 8 rows and 40 columns of
+  // it, some pixels near white and many dark; none of the obstacle's red.
+  int white = 0, dark = 0, red = 0;
+  for (int r = static_cast<int>(row) - 8; r <= static_cast<int>(row) + 8; ++r)
+    for (int c = static_cast<int>(col) - 40; c <= static_cast<int>(col) + 40; ++c) {
+      const unsigned char* p = &img[(static_cast<size_t>(r) * kWidth + c) * 3];
+      white += p[0] > 220 && p[1] > 220 && p[2] > 220;
+      dark += p[0] < 70 && p[1] < 70 && p[2] < 70;
+      red += p[0] > 150 && p[1] < 60 && p[2] < 60;
+    }
+  EXPECT_GT(white, 20);
+  EXPECT_GT(dark, 200);
+  EXPECT_LT(red, 5);
+}
+
+TEST_F(RenderTest, DronesCastAShadowOnTheGround) {
+  const auto& img = renderer_->render(trails_, CameraChoice{}, FrameText{});
+  // Under drone 0 (150 m up) on the ground z = 0 a dark disc 60 % opaque, (0.05, 0.05, 0.05):
+  // there the ground is darker than 40 m beside it by more than half the blend, 0.6 (g - 0.05).
+  // (The disc stands 2 pixels above the ground, well inside its 6-pixel radius.)
+  const Pixel under = project(renderer_->gl_camera(), {kDrone0Start.x, kDrone0Start.y, 0},
+                              kWidth, kHeight);
+  const Pixel beside = project(renderer_->gl_camera(), {kDrone0Start.x, kDrone0Start.y - 40, 0},
+                               kWidth, kHeight);
+  auto grey = [&](Pixel p) {
+    const unsigned char* q =
+        &img[(static_cast<size_t>(std::lround(p.row)) * kWidth + std::lround(p.col)) * 3];
+    return (q[0] + q[1] + q[2]) / 3.0;
+  };
+  EXPECT_LT(grey(under), grey(beside) - 0.3 * (grey(beside) - 0.05 * 255))
+      << "under " << grey(under) << ", beside " << grey(beside);
+}
+
+TEST_F(RenderTest, BannerInItsColourAtTheTopLeft) {
+  FrameText text;
+  text.heading = "planner";
+  text.banner_lines = {"PASS: every drone"};
+  text.banner_colour[0] = 0, text.banner_colour[1] = 1, text.banner_colour[2] = 0;
+  const auto& img = renderer_->render(trails_, CameraChoice{}, text);
+  keep_for_viewing(img, "banner");
+  auto greens = [&](int col0, int col1, int row0, int row1) {
+    int n = 0;
+    for (int r = row0; r < row1; ++r)
+      for (int c = col0; c < col1; ++c) {
+        const unsigned char* p = &img[(static_cast<size_t>(r) * kWidth + c) * 3];
+        n += p[1] > 200 && p[0] < 100 && p[2] < 100;
+      }
+    return n;
+  };
+  EXPECT_GT(greens(0, kWidth / 2, 0, kHeight / 3), 30);  // The line, top left.
+  EXPECT_EQ(greens(kWidth / 2, kWidth, 0, kHeight), 0);   // Nothing green elsewhere.
+  EXPECT_EQ(greens(0, kWidth, kHeight / 3, kHeight), 0);
+}
+
 TEST(CameraFraming, FramesABoxSeenStraightDown) {
   // A flat 2000 m square seen from above with a 90 deg field of view and a square image: its
   // half-width 1000 m fills the half-angle tan 45 = 1 at distance 1000 m; with 10 % margins,

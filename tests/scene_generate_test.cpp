@@ -52,6 +52,7 @@ TEST(SceneGenerateTest, SameSeedSameBytesDifferentSeedDifferentFile) {
 struct Size {
   int drones, obstacles;
 };
+void PrintTo(const Size& s, std::ostream* os) { *os << s.drones << " drones, " << s.obstacles << " obstacles"; }
 class SceneGenerateGuarantees
     : public ::testing::TestWithParam<std::tuple<std::string, Size>> {};
 
@@ -241,6 +242,7 @@ struct BadCase {
   std::string args;
   const char* expect;  // The option the one line names.
 };
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 class SceneGenerateBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(SceneGenerateBadInput, ExitsTwoWithOneLineAndNothingWritten) {

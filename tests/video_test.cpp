@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "record/recorder.h"
+#include "record/side_by_side.h"
 #include "record_scene.h"
 
 namespace swarmsim {
@@ -202,6 +203,163 @@ TEST(VideoCli, WithoutFfmpegTheFlightIsLoggedAndExitIsFive) {
   EXPECT_TRUE(fs::exists(dir + "/o/flight.csv"));
   EXPECT_TRUE(fs::exists(dir + "/o/summary.json"));
   EXPECT_FALSE(fs::exists(dir + "/f.mp4"));
+}
+
+// The pixels of a PNG (rgb24, rows top first), decoded by ffmpeg; empty when it cannot.
+std::vector<unsigned char> read_png(const std::string& png, int width, int height) {
+  const std::string raw = png + ".rgb";
+  testing::run_shell("ffmpeg -v error -y -i " + png + " -f rawvideo -pix_fmt rgb24 " + raw);
+  const std::string bytes = testing::read_text(raw);
+  if (bytes.size() != static_cast<size_t>(width) * height * 3) return {};
+  return std::vector<unsigned char>(bytes.begin(), bytes.end());
+}
+
+// Pixels in the rectangle [col0, col1) x [row0, row1) for which `is` holds.
+template <class Test>
+int count_pixels(const std::vector<unsigned char>& img, int width, int col0, int col1, int row0,
+                 int row1, Test is) {
+  int n = 0;
+  for (int row = row0; row < row1; ++row)
+    for (int col = col0; col < col1; ++col) n += is(&img[(static_cast<size_t>(row) * width + col) * 3]);
+  return n;
+}
+
+// A taped synthetic flight: `frames` states every `interval` s, the two test drones moving at
+// `speed` (m/s) along +x.
+void tape_synthetic(FlightTape& tape, int frames, double interval, double speed) {
+  const testing::ModelPtr m = testing::load_record_model();
+  testing::DataPtr d(mj_makeData(m.get()));
+  for (int k = 0; k < frames; ++k) {
+    const double t = k * interval;
+    testing::place_drone(m.get(), d.get(), 0, testing::kDrone0Start + Vec3{speed * t, 0, 0});
+    testing::place_drone(m.get(), d.get(), 1, testing::kDrone1Start + Vec3{speed * t, 0, 0});
+    tape.on_frame(m.get(), d.get(), t);
+  }
+}
+
+TEST(SideBySide, TapeKeepsTheDronesPositions) {
+  FlightTape tape;
+  tape_synthetic(tape, 4, 0.5, 20);
+  ASSERT_EQ(tape.frames(), 4);
+  ASSERT_EQ(tape.drones(), 2);
+  EXPECT_DOUBLE_EQ(tape.time(3), 1.5);
+  // At t = 1.5 s, 20 m/s: 30 m along +x from the start.
+  EXPECT_EQ(tape.drone_position(3, 0), (testing::kDrone0Start + Vec3{30, 0, 0}));
+  EXPECT_EQ(tape.drone_position(3, 1), (testing::kDrone1Start + Vec3{30, 0, 0}));
+}
+
+TEST(SideBySide, TwoPanesOneVideoAndPosterLabelledWithTheirVerdicts) {
+  const std::string dir = testing::temp_dir("side_by_side");
+  // Left: 11 states to t = 5 s at 20 m/s; right: 21 states to t = 10 s at 60 m/s.
+  FlightTape left_tape, right_tape;
+  tape_synthetic(left_tape, 11, 0.5, 20);
+  tape_synthetic(right_tape, 21, 0.5, 60);
+  ComparedFlight left, right;
+  left.tape = &left_tape;
+  right.tape = &right_tape;
+  left.space = right.space = testing::record_space();
+  left.heading = "left planner";
+  left.verdict_lines = {"FAIL: drone 1 hit obstacle 1"};
+  left.pass = false;
+  right.heading = "right planner";
+  right.verdict_lines = {"PASS: 2 of 2 drones at their goals, no contact"};
+  right.pass = true;
+  RecordOptions o;
+  o.video = dir + "/both.mp4";
+  o.poster = dir + "/both.png";
+  o.width = 640;
+  o.height = 240;
+  o.fps = 10;
+  o.timelapse = 10;  // A frame every 1 s simulated.
+  std::FILE* log = std::tmpfile();
+  SideBySideStats stats;
+  ASSERT_TRUE(record_side_by_side(left, right, o, "record_test", log, &stats)) << read_log(log);
+
+  // 1 - Frames at t = 0, 1, ..., 10 s (the longer flight's end is a whole interval): 11, the
+  // full width of both panes.
+  EXPECT_EQ(stats.frames, 11);
+  const std::string probe = shell(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + o.video);
+  int width = 0, height = 0, frames = 0;
+  char codec[32] = "";
+  ASSERT_EQ(std::sscanf(probe.c_str(), "%31[^,],%d,%d,%d", codec, &width, &height, &frames), 4)
+      << probe;
+  EXPECT_STREQ(codec, "h264");
+  EXPECT_EQ(width, 640);
+  EXPECT_EQ(height, 240);
+  EXPECT_NEAR(frames, 11, 1);
+
+  // 2 - The poster: the two panes differ (different flights), the divider between them is dark.
+  const std::vector<unsigned char> img = read_png(o.poster, 640, 240);
+  ASSERT_FALSE(img.empty());
+  const int half = 320;
+  int differing = 0;
+  for (int row = 0; row < 240; ++row)
+    for (int col = 0; col < half - 1; ++col)
+      for (int c = 0; c < 3; ++c)
+        differing += img[(row * 640 + col) * 3 + c] != img[(row * 640 + col + half + 1) * 3 + c];
+  EXPECT_GT(differing, 1000);
+  EXPECT_EQ(pane_of_column(0, 640), 0);
+  EXPECT_EQ(pane_of_column(half - 1, 640), -1);
+  EXPECT_EQ(pane_of_column(half, 640), -1);
+  EXPECT_EQ(pane_of_column(half + 1, 640), 1);
+  auto dark = [](const unsigned char* p) { return p[0] < 40 && p[1] < 40 && p[2] < 40; };
+  EXPECT_EQ(count_pixels(img, 640, half - 1, half + 1, 0, 240, dark), 2 * 240);
+
+  // 3 - The verdicts in their colours in the banner at the top left of each pane: red (fail) on
+  // the left only, green (pass) on the right only. Nothing else drawn is saturated red or green.
+  auto red = [](const unsigned char* p) { return p[0] > 200 && p[1] < 130 && p[2] < 130; };
+  auto green = [](const unsigned char* p) { return p[1] > 200 && p[0] < 130 && p[2] < 130; };
+  const int banner_rows = 80;
+  EXPECT_GT(count_pixels(img, 640, 0, half - 1, 0, banner_rows, red), 30);
+  EXPECT_EQ(count_pixels(img, 640, 0, half - 1, 0, banner_rows, green), 0);
+  EXPECT_GT(count_pixels(img, 640, half + 1, 640, 0, banner_rows, green), 30);
+  EXPECT_EQ(count_pixels(img, 640, half + 1, 640, 0, banner_rows, red), 0);
+  // The heading, white on the dark plate, in both.
+  auto white = [](const unsigned char* p) { return p[0] > 235 && p[1] > 235 && p[2] > 235; };
+  EXPECT_GT(count_pixels(img, 640, 0, half - 1, 0, banner_rows / 2, white), 30);
+  EXPECT_GT(count_pixels(img, 640, half + 1, 640, 0, banner_rows / 2, white), 30);
+  const std::string text = read_log(log);
+  EXPECT_NE(text.find("wrote video"), std::string::npos) << text;
+  EXPECT_NE(text.find("wrote poster"), std::string::npos) << text;
+  std::fclose(log);
+}
+
+TEST(CompareCli, TwoPlannersTwoFlightsOneVideo) {
+  const std::string dir = testing::temp_dir("compare_cli");
+  testing::write_text(dir + "/s.toml", kFlightScene);
+  // 320x240 (two 160-pixel panes), 5 fps at 10 s simulated per video second: a frame every 2 s.
+  const auto r = testing::run_swarmsim("compare " + dir + "/s.toml --algos pso,abc --out " + dir +
+                                       "/o --video " + dir + "/v.mp4 --poster " + dir +
+                                       "/p.png --width 320 --height 240 --fps 5 --timelapse 10");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* algo : {"pso", "abc"})
+    for (const char* file : {"paths.json", "scene.xml", "flight.csv", "summary.json"})
+      EXPECT_TRUE(fs::exists(dir + "/o/" + algo + "/" + file)) << algo << "/" << file;
+  // Each flight's summary names its planner; the verdict of each is printed.
+  EXPECT_NE(testing::read_text(dir + "/o/pso/summary.json").find("\"pso\""), std::string::npos);
+  EXPECT_NE(testing::read_text(dir + "/o/abc/summary.json").find("\"abc\""), std::string::npos);
+  EXPECT_NE(r.output.find("\n  pso          "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n  abc          "), std::string::npos) << r.output;
+  const std::string probe = shell("ffprobe -v error -select_streams v:0 -show_entries "
+                                  "stream=codec_name,width,height -of csv=p=0 " + dir + "/v.mp4");
+  EXPECT_EQ(probe, "h264,320,240");
+  EXPECT_EQ(shell("ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 " +
+                  dir + "/p.png"), "png,320,240");
+}
+
+TEST(CompareCli, BadWidthIsBadInputAndWritesNothing) {
+  const std::string dir = testing::temp_dir("compare_cli_bad");
+  testing::write_text(dir + "/s.toml", kFlightScene);
+  const auto r = testing::run_swarmsim("compare " + dir + "/s.toml --out " + dir +
+                                       "/o --video " + dir + "/v.mp4 --width 322");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--width"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/o"));
+  const auto same = testing::run_swarmsim("compare " + dir + "/s.toml --algos pso,pso --out " + dir + "/o");
+  EXPECT_EQ(same.exit_code, 2) << same.output;
+  EXPECT_FALSE(fs::exists(dir + "/o"));
 }
 
 }  // namespace

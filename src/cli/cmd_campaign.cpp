@@ -425,7 +425,7 @@ int run_campaign(int argc, char** argv) {
   write_file_atomic((fs::path(out) / "summary.md").string(),
                     summary + "\nProgram: swarmsim " + kVersion + "; campaign file: campaign.toml "
                     "(a copy of " + c.spec.source + ").\n");
-  const FigureOutcome figures = write_campaign_figures(rows, out);
+  const FigureOutcome figures = write_campaign_figures(c.spec, rows, out);
   const double wall = since(progress.start);
   std::printf("  %d of %d jobs done (%d failed) in %.1f s on %d rank(s): %.3f jobs/s; "
               "bookkeeping %.3f s (%.2f %% of job time)\n",

@@ -680,8 +680,12 @@ std::string campaign_summary(const CampaignSpec& spec, const std::vector<std::st
   return o.str();
 }
 
-FigureOutcome write_campaign_figures(const std::vector<std::string>& rows, const std::string& dir) {
-  const std::vector<JobRow> jobs = read_jobs(rows);
+FigureOutcome write_campaign_figures(const CampaignSpec& spec, const std::vector<std::string>& rows,
+                                     const std::string& dir) {
+  // Failed jobs count as neither success nor failure (as in summary.md): they are left out.
+  std::vector<JobRow> jobs = read_jobs(rows);
+  jobs.erase(std::remove_if(jobs.begin(), jobs.end(), [](const JobRow& j) { return j.failed; }), jobs.end());
+  const bool flown = spec.action != CampaignAction::kPlan;
   std::vector<std::string> planners, families;
   std::map<std::tuple<std::string, std::string, int>, Group> g;
   for (const JobRow& j : jobs) {
@@ -689,7 +693,7 @@ FigureOutcome write_campaign_figures(const std::vector<std::string>& rows, const
     if (std::find(families.begin(), families.end(), j.family) == families.end()) families.push_back(j.family);
     g[{j.family, j.planner, j.drones}].add(j);
   }
-  if (jobs.empty()) return {false, {}, "no jobs finished"};
+  if (jobs.empty()) return {false, {}, "no job finished without failing"};
   // One data block per (family, planner): drones, success %, its CI, median plan time.
   std::set<int> sizes;
   for (const JobRow& j : jobs) sizes.insert(j.drones);
@@ -705,15 +709,14 @@ FigureOutcome write_campaign_figures(const std::vector<std::string>& rows, const
       data << "# " << f << " " << p << "\n";
       for (const auto& [k, v] : g) {
         if (std::get<0>(k) != f || std::get<1>(k) != p) continue;
-        const bool flights = v.flights > 0;
-        const long long kk = flights ? v.formation_pass : v.certified_formations;
-        const long long nn = flights ? v.flights : v.jobs;
+        const long long kk = flown ? v.formation_pass : v.certified_formations;
+        const long long nn = flown ? v.flights : v.jobs;
         const Interval ci = nn ? wilson_interval(kk, nn) : Interval{0, 0};
         // Planners side by side around each swarm size, so that their intervals do not hide
         // one another.
         const double shift = (static_cast<double>(pi_of(p)) - (planners.size() - 1) / 2.0) * jitter;
         data << std::get<2>(k) + shift << " " << (nn ? 100.0 * kk / nn : 0) << " " << 100 * ci.lower << " "
-             << 100 * ci.upper << " " << (v.plan_seconds.empty() ? 0 : median(v.plan_seconds)) << "\n";
+             << 100 * ci.upper << " " << std::max(1e-3, median(v.plan_seconds)) << "\n";
       }
       data << "\n\n";
     }

@@ -107,12 +107,13 @@ JobOutcome run_job(const CampaignSpec& spec, const std::vector<CampaignScene>& s
 // The header of results.csv (its columns are documented in docs/formats.md).
 const std::string& results_header();
 
-// summary.md from the rows of results.csv (header excluded), and the data files and gnuplot
-// script of the figures (success_vs_drones.png, plan_time_vs_drones.png) in `dir`. Returns the
-// markdown.
+// summary.md from the rows of results.csv (header excluded); and the figures
+// (success_vs_drones.png, plan_time_vs_drones.png, with their data file and gnuplot script) in
+// `dir`, from the jobs that did not fail.
 std::string campaign_summary(const CampaignSpec& spec, const std::vector<std::string>& rows);
 struct FigureOutcome;
-FigureOutcome write_campaign_figures(const std::vector<std::string>& rows, const std::string& dir);
+FigureOutcome write_campaign_figures(const CampaignSpec& spec, const std::vector<std::string>& rows,
+                                     const std::string& dir);
 
 // Splits one CSV line of results.csv (RFC 4180 quoting).
 std::vector<std::string> split_csv_line(const std::string& line);

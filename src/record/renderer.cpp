@@ -50,6 +50,7 @@ void overview_box(const mjModel* m, const FlyingSpace& space, Vec3* lower, Vec3*
   double top = space.lower.z;
   for (const Path& p : space.plans)
     for (const Vec3& w : p) top = std::max(top, w.z);
+  for (const Vec3& w : space.also_framed) top = std::max(top, w.z);
   for (int g = 0; g < m->ngeom; ++g) {
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     if (name && std::strncmp(name, "obstacle", 8) == 0)

@@ -27,6 +27,9 @@ namespace swarmsim {
 struct FlyingSpace {
   Vec3 lower, upper;        // Bounds of the flying space (m).
   std::vector<Path> plans;  // Planned path of each drone, start and goal included (m).
+  // Points the overview frames besides the plans (m): another flight's waypoints, so that two
+  // panes side by side share one camera.
+  std::vector<Vec3> also_framed;
 };
 
 enum class CameraKind { kOverview, kChase };

@@ -144,8 +144,12 @@ bool record_side_by_side(const ComparedFlight& left, const ComparedFlight& right
     return std::max(1e-3, 0.002 * std::max(s.upper.x - s.lower.x, s.upper.y - s.lower.y));
   };
   Pane panes[2] = {Pane(&left, spacing(left.space)), Pane(&right, spacing(right.space))};
-  for (Pane& p : panes) {
-    const FlyingSpace& s = p.flight->space;
+  for (int k = 0; k < 2; ++k) {
+    Pane& p = panes[k];
+    // One camera for both: each pane frames the other's waypoints too.
+    FlyingSpace s = p.flight->space;
+    for (const Path& path : panes[1 - k].flight->space.plans)
+      s.also_framed.insert(s.also_framed.end(), path.begin(), path.end());
     p.renderer = Renderer::create(p.flight->tape->model(), s, pane_width, height, &why);
     if (!p.renderer) {
       fail(outputs, why);
