@@ -194,6 +194,18 @@ TEST(CampaignCli, ChangedCampaignAgainstItsDirectoryIsRefused) {
   EXPECT_EQ(read_text(dir + "/out/jobs.log"), before);
 }
 
+TEST(CampaignCli, ASecondProcessOnTheSameDirectoryIsRefused) {
+  const std::string dir = temp_dir("campaign_lock");
+  const std::string smoke = source_path("campaigns/smoke.toml");
+  const auto r = run_shell("( " SWARMSIM_BINARY " campaign " + smoke + " --threads 1 --out " + dir +
+                           "/out >/dev/null 2>&1 & pid=$!; "
+                           "for i in $(seq 1 600); do [ -f " + dir + "/out/jobs.log ] && break; sleep 0.05; done; " +
+                           SWARMSIM_BINARY " campaign " + smoke + " --threads 1 --out " + dir +
+                           "/out 2>&1; echo \"exit $?\"; kill -9 $pid; wait $pid 2>/dev/null; true )");
+  EXPECT_NE(r.output.find("another swarmsim campaign is running"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("exit 2"), std::string::npos) << r.output;
+}
+
 TEST(CampaignCli, BadInputIsOneLineExitTwoNothingWritten) {
   const std::string dir = temp_dir("campaign_bad");
   auto check = [&](const std::string& text, const std::string& args, const std::string& expect) {

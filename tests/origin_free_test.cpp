@@ -126,7 +126,8 @@ TEST(OriginFreeIscaTest, PaperIscaFirstStepMovesWithTheOrigin) {
   // The same problem moved by s = 10 in every coordinate. Eq. 26 in the moved frame gives
   //   CF (X + s) + r1 w (r3 (G + s) - (X + s)) = [CF X + r1 w (r3 G - X)] + s (CF + r1 w (r3 - 1)),
   // so before clamping the move differs from the translated one by s (CF - 1 + r1 w (r3 - 1)):
-  // at least s (1.5 - 1 - 0.98450) = -4.8 and at most s (0.5 + 0.98450) = 14.8, zero only by chance.
+  // at least s (1.5 - 1 - 0.98450) = -4.8 and at most s (0.5 + 0.98450) = 14.8, zero only by
+  // chance.
   const PlannerSettings s = tiny_settings();
   const double shift = 10;
   const std::vector<double> lo = {0, 0, 0}, hi = {100, 100, 100}, centre = {70, 20, 55};

@@ -132,9 +132,10 @@ TEST(RecommendedTest, PlanEndToEndOnAReducedBudget) {
   // The printed verdict is check_feasibility's on these paths.
   int certified = 0;
   for (const auto& f : check_feasibility(s, paths)) certified += f.certified;
-  EXPECT_NE(r.output.find("m apart): " + std::to_string(certified) + " of 5"),
+  EXPECT_NE(r.output.find("  certified " + std::to_string(certified) + " of 5; "),
             std::string::npos)
       << r.output;
+  EXPECT_EQ(j["certified_drones"], certified);
 }
 
 TEST(RecommendedTest, BenchAcceptsPeerNamesAndFlyRejectsUnknownAlgo) {

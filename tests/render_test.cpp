@@ -227,11 +227,11 @@ TEST_F(RenderTest, ObstacleIsLabelledWithItsNumberAboveIt) {
 TEST_F(RenderTest, DronesCastAShadowOnTheGround) {
   const auto& img = renderer_->render(trails_, CameraChoice{}, FrameText{});
   // Under drone 0 (150 m up) on the ground z = 0 a dark disc 60 % opaque, (0.05, 0.05, 0.05):
-  // there the ground is darker than 40 m beside it by more than half the blend, 0.6 (g - 0.05).
-  // (The disc stands 2 pixels above the ground, well inside its 6-pixel radius.)
+  // there the ground is darker than 60 m beside it (the disc's radius is 6 pixels, 33 m) by more
+  // than half the blend, 0.6 (g - 0.05). (The disc stands 2 pixels above the ground.)
   const Pixel under = project(renderer_->gl_camera(), {kDrone0Start.x, kDrone0Start.y, 0},
                               kWidth, kHeight);
-  const Pixel beside = project(renderer_->gl_camera(), {kDrone0Start.x, kDrone0Start.y - 40, 0},
+  const Pixel beside = project(renderer_->gl_camera(), {kDrone0Start.x - 60, kDrone0Start.y, 0},
                                kWidth, kHeight);
   auto grey = [&](Pixel p) {
     const unsigned char* q =

@@ -68,6 +68,13 @@ struct MpiSession {
     active = true;
 #else
     (void)argc, (void)argv;
+    // Started as one of several ranks by a binary without MPI: every copy would think it is
+    // rank 0 and run the whole campaign into the same DIR.
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+      if (const char* n = std::getenv(v); n && std::atoi(n) > 1)
+        throw InputError("command line", "mpirun", std::string("this swarmsim was built without "
+                         "MPI (SWARMSIM_WITH_MPI off: install libopenmpi-dev and rebuild), but ") +
+                         v + " = " + n + " says it runs as one of several ranks");
 #endif
   }
   ~MpiSession() {
@@ -421,7 +428,12 @@ int run_campaign(int argc, char** argv) {
   std::string csv = results_header() + "\n";
   for (const std::string& r : rows) csv += r + "\n";
   write_file_atomic((fs::path(out) / "results.csv").string(), csv);
-  const std::string summary = campaign_summary(c.spec, rows);
+  std::string summary = campaign_summary(c.spec, rows);
+  if (progress.done < progress.total)
+    summary.insert(summary.find("\n\n") + 2,
+                   "**Incomplete: " + std::to_string(progress.done) + " of " +
+                       std::to_string(progress.total) + " jobs finished.** Run the same command "
+                       "again to go on; this summary is of the finished jobs only.\n\n");
   write_file_atomic((fs::path(out) / "summary.md").string(),
                     summary + "\nProgram: swarmsim " + kVersion + "; campaign file: campaign.toml "
                     "(a copy of " + c.spec.source + ").\n");

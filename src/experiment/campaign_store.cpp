@@ -2,6 +2,7 @@
 #include "experiment/campaign_store.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -139,6 +140,10 @@ void CampaignStore::prepare() {
   const std::string log = (fs::path(dir_) / "jobs.log").string();
   fd_ = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError("command line", "--out", "cannot write " + log + ": " + std::strerror(errno));
+  // One campaign process a directory: a second one would run the same jobs into the same log.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+    throw InputError("command line", "--out", "another swarmsim campaign is running in " + dir_ +
+                     " (its jobs.log is locked): wait for it, or use another --out");
   if (::ftruncate(fd_, static_cast<off_t>(fresh_ ? 0 : log_valid_size_)) != 0)
     throw InputError("command line", "--out", "cannot truncate " + log + ": " + std::strerror(errno));
 }

@@ -44,13 +44,14 @@ int font_scale(int height) {
 
 // The box the overview frames: the flying space's horizontal extent, and vertically from its
 // floor to the highest point of any path or obstacle (a 16 km-tall empty box would shrink all).
-void overview_box(const mjModel* m, const FlyingSpace& space, Vec3* lower, Vec3* upper) {
+void overview_box(const mjModel* m, const FlyingSpace& space, const std::vector<Vec3>& also,
+                  Vec3* lower, Vec3* upper) {
   *lower = space.lower;
   *upper = space.upper;
   double top = space.lower.z;
   for (const Path& p : space.plans)
     for (const Vec3& w : p) top = std::max(top, w.z);
-  for (const Vec3& w : space.also_framed) top = std::max(top, w.z);
+  for (const Vec3& w : also) top = std::max(top, w.z);
   for (int g = 0; g < m->ngeom; ++g) {
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     if (name && std::strncmp(name, "obstacle", 8) == 0)
@@ -159,13 +160,21 @@ std::unique_ptr<Renderer> Renderer::create(const mjModel* m, const FlyingSpace& 
 
   // 4 - The overview camera.
   Vec3 lo, hi;
-  overview_box(own, space, &lo, &hi);
+  overview_box(own, space, {}, &lo, &hi);
   r->overview_ = frame_box(lo, hi, r->fovy_, static_cast<double>(width) / height,
                            kOverviewAzimuth, kOverviewElevation, 0.03);
   r->camera_ = r->overview_;
   r->pixels_.resize(static_cast<size_t>(width) * height * 3);
   r->flipped_.resize(r->pixels_.size());
   return r;
+}
+
+void Renderer::frame_also(const std::vector<Vec3>& points) {
+  Vec3 lo, hi;
+  overview_box(model_, space_, points, &lo, &hi);
+  overview_ = frame_box(lo, hi, fovy_, static_cast<double>(width_) / height_, kOverviewAzimuth,
+                        kOverviewElevation, 0.03);
+  camera_ = overview_;
 }
 
 Renderer::~Renderer() {

@@ -27,9 +27,6 @@ namespace swarmsim {
 struct FlyingSpace {
   Vec3 lower, upper;        // Bounds of the flying space (m).
   std::vector<Path> plans;  // Planned path of each drone, start and goal included (m).
-  // Points the overview frames besides the plans (m): another flight's waypoints, so that two
-  // panes side by side share one camera.
-  std::vector<Vec3> also_framed;
 };
 
 enum class CameraKind { kOverview, kChase };
@@ -89,6 +86,9 @@ class Renderer {
   const mjvGLCamera& gl_camera() const { return scene_.camera[0]; }
   // The fixed overview camera.
   const FreeCamera& overview() const { return overview_; }
+  // Makes the overview frame `points` (m) too, e.g. another flight's waypoints, so that two
+  // panes side by side share one camera.
+  void frame_also(const std::vector<Vec3>& points);
   // Obstacles as labelled in the frame: centre and bounding radius (m), number (the k of geom
   // "obstacle<k>"). The label sits just above the obstacle's top as seen by the camera.
   struct Obstacle {

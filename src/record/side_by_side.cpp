@@ -146,16 +146,17 @@ bool record_side_by_side(const ComparedFlight& left, const ComparedFlight& right
   Pane panes[2] = {Pane(&left, spacing(left.space)), Pane(&right, spacing(right.space))};
   for (int k = 0; k < 2; ++k) {
     Pane& p = panes[k];
-    // One camera for both: each pane frames the other's waypoints too.
-    FlyingSpace s = p.flight->space;
-    for (const Path& path : panes[1 - k].flight->space.plans)
-      s.also_framed.insert(s.also_framed.end(), path.begin(), path.end());
+    const FlyingSpace& s = p.flight->space;
     p.renderer = Renderer::create(p.flight->tape->model(), s, pane_width, height, &why);
     if (!p.renderer) {
       fail(outputs, why);
       return false;
     }
     p.data.reset(mj_makeData(p.flight->tape->model()));
+    // One camera for both: each pane frames the other's waypoints too.
+    std::vector<Vec3> other;
+    for (const Path& path : panes[1 - k].flight->space.plans) other.insert(other.end(), path.begin(), path.end());
+    p.renderer->frame_also(other);
   }
 
   // 3 - The encoder.
