@@ -144,17 +144,7 @@ TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
   ASSERT_EQ(t2.exit_code, 0) << t2.output;
   EXPECT_EQ(without_timings(read_text(dir + "/t2/results.csv")), without_timings(reference));
 
-  // 3 - Two MPI ranks of one thread (as root, Open MPI needs to be told it may run).
-  ASSERT_EQ(run_shell("command -v mpirun >/dev/null 2>&1").exit_code, 0)
-      << "mpirun not installed (scripts/deps.sh installs openmpi-bin)";
-  const auto mpi = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
-                             "--oversubscribe " SWARMSIM_BINARY " campaign " + smoke +
-                             " --threads 1 --out " + dir + "/mpi 2>&1");
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
-  EXPECT_NE(mpi.output.find("2 rank(s) x 1 thread(s)"), std::string::npos) << mpi.output;
-  EXPECT_EQ(without_timings(read_text(dir + "/mpi/results.csv")), without_timings(reference));
-
-  // 4 - Killed with SIGKILL once a few jobs are in the log, a block then torn by hand as a crash
+  // 3 - Killed with SIGKILL once a few jobs are in the log, a block then torn by hand as a crash
   //     mid-write would leave it, and started again with the same command.
   const std::string out = dir + "/killed";
   const auto k = run_shell("( " SWARMSIM_BINARY " campaign " + smoke + " --threads 1 --out " + out +
@@ -176,6 +166,26 @@ TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("0 to run, 20 done before"), std::string::npos) << again.output;
   EXPECT_EQ(without_timings(read_text(out + "/results.csv")), without_timings(reference));
+
+  // 4 - Two MPI ranks of one thread (as root, Open MPI needs to be told it may run). A build
+  //     without MPI (SWARMSIM_WITH_MPI off) refuses to run as one of several ranks instead.
+  ASSERT_EQ(run_shell("command -v mpirun >/dev/null 2>&1").exit_code, 0)
+      << "mpirun not installed (scripts/deps.sh installs openmpi-bin)";
+  if (!SWARMSIM_TEST_MPI) {
+    const auto no = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+                              "--oversubscribe " SWARMSIM_BINARY " campaign " + smoke +
+                              " --threads 1 --out " + dir + "/nompi 2>&1");
+    EXPECT_NE(no.exit_code, 0);
+    EXPECT_NE(no.output.find("built without MPI"), std::string::npos) << no.output;
+    EXPECT_FALSE(fs::exists(dir + "/nompi"));
+    GTEST_SKIP() << "built without MPI: the two-rank comparison needs SWARMSIM_WITH_MPI";
+  }
+  const auto mpi = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+                             "--oversubscribe " SWARMSIM_BINARY " campaign " + smoke +
+                             " --threads 1 --out " + dir + "/mpi 2>&1");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  EXPECT_NE(mpi.output.find("2 rank(s) x 1 thread(s)"), std::string::npos) << mpi.output;
+  EXPECT_EQ(without_timings(read_text(dir + "/mpi/results.csv")), without_timings(reference));
 }
 
 TEST(CampaignCli, ChangedCampaignAgainstItsDirectoryIsRefused) {

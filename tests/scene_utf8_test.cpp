@@ -101,6 +101,15 @@ TEST(SceneUtf8Test, CommentsRead) {
   EXPECT_EQ(error_of(all + "\n" + with_name("name = \"x\" # " + kZurich)), "");
 }
 
+// A name goes into scene.xml, where XML 1.0 allows no control character but tab and line
+// breaks, not even escaped.
+TEST(SceneUtf8Test, ControlCharactersInNamesAreRefused) {
+  EXPECT_NE(error_of(with_name("name = \"a\\u0001b\"")).find("field 'name': must not hold control characters"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_name("name = \"a\\u001bb\"")).find("control characters"), std::string::npos);
+  EXPECT_EQ(error_of(with_name("name = \"a\\tb\\nc\"")), "");  // XML allows tab and line breaks
+}
+
 TEST(SceneUtf8Test, LinesOfLaterErrorsUnchanged) {
   // The rewrite keeps every newline: an error after UTF-8 comments and strings names its line.
   const std::string text = "# " + kZurich + "\nname = '''" + kChinese + "\n" + kZurich +

@@ -418,6 +418,11 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   std::string stem = std::filesystem::path(source).stem().string();
   s.name = top.string_or("name", stem.empty() ? "scene" : stem);
   if (s.name.empty()) top.fail("name", "must not be empty");
+  // Names go into XML (scene.xml), where control characters are not allowed even escaped.
+  for (unsigned char c : s.name)
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r')
+      top.fail("name", "must not hold control characters (U+0000 to U+001F but tab and line breaks)",
+               top.find("name"));
 
   TableReader space(*top.subtable("space", true), "space", source);
   s.lower = space.vec3("lower");
