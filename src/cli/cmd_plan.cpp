@@ -14,9 +14,12 @@
 namespace swarmsim {
 
 int run_plan(int argc, char** argv) {
+  // Every name the registry knows, in its order.
+  std::string names;
+  for (const auto* list : {&algorithm_names(), &extra_algorithm_names()})
+    for (const std::string& n : *list) names += n + ", ";
   std::vector<OptionSpec> specs = {
-      {"--algo", true, "sca, isca, rcn, cl, pso, ipso, abc, random, recommended, pagmo-pso, "
-                        "pagmo-abc, pagmo-sade, pagmo-de, pagmo-cmaes, ompl-rrtstar (default isca)"},
+      {"--algo", true, names.substr(0, names.size() - 2) + " (default isca)"},
       {"--out", true, "output directory (default renders/plan-SCENE-ALGO)"},
       {"--help", false, "this text"}};
   for (auto& s : scene_option_specs()) specs.push_back(s);
