@@ -99,4 +99,21 @@ std::string usage(const std::string& synopsis, const std::vector<OptionSpec>& sp
   return u;
 }
 
+Vec3 parse_vec3_option(const std::string& name, const std::string& text, double lo, double hi,
+                       const std::string& what) {
+  Vec3 v;
+  std::size_t pos = 0;
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t end = a < 2 ? text.find(',', pos) : text.size();
+    const std::string part = end == std::string::npos ? "" : text.substr(pos, end - pos);
+    char* stop = nullptr;
+    const double x = std::strtod(part.c_str(), &stop);
+    if (part.empty() || *stop != '\0' || !std::isfinite(x) || x < lo || x > hi)
+      throw InputError("command line", name, "must be X,Y,Z: " + what + ", got '" + text + "'");
+    (a == 0 ? v.x : a == 1 ? v.y : v.z) = x;
+    pos = end + 1;
+  }
+  return v;
+}
+
 }  // namespace swarmsim

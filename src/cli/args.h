@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/vec3.h"
+
 namespace swarmsim {
 
 struct OptionSpec {
@@ -31,6 +33,11 @@ class Args {
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
 };
+
+// "X,Y,Z" given to option `name`: three numbers, each in [lo, hi]. Throws InputError naming the
+// option and `what` ("three finite numbers up to 1e9 (m)").
+Vec3 parse_vec3_option(const std::string& name, const std::string& text, double lo, double hi,
+                       const std::string& what);
 
 // Usage text of a command.
 std::string usage(const std::string& synopsis, const std::vector<OptionSpec>& specs);

@@ -26,19 +26,7 @@ std::string family_list() {
 
 // "X,Y,Z" as the sizes of the space (m). Throws InputError naming --space.
 Vec3 parse_space(const std::string& text) {
-  Vec3 v;
-  std::size_t pos = 0;
-  for (int a = 0; a < 3; ++a) {
-    const std::size_t end = a < 2 ? text.find(',', pos) : text.size();
-    const std::string part = end == std::string::npos ? "" : text.substr(pos, end - pos);
-    char* stop = nullptr;
-    v[a] = std::strtod(part.c_str(), &stop);
-    if (part.empty() || *stop != '\0' || !std::isfinite(v[a]) || v[a] < 100 || v[a] > 100000)
-      throw InputError(kCli, "--space",
-                       "must be X,Y,Z: three sizes in [100, 100000] m, got '" + text + "'");
-    pos = end + 1;
-  }
-  return v;
+  return parse_vec3_option("--space", text, 100, 100000, "three sizes in [100, 100000] m");
 }
 
 int run_generate(int argc, char** argv) {

@@ -28,19 +28,7 @@ Scene load_scene_with_overrides(const Args& args) {
 }
 
 Vec3 parse_shift(const std::string& text) {
-  Vec3 v;
-  std::size_t pos = 0;
-  for (int a = 0; a < 3; ++a) {
-    const std::size_t end = a < 2 ? text.find(',', pos) : text.size();
-    const std::string part = end == std::string::npos ? "" : text.substr(pos, end - pos);
-    char* stop = nullptr;
-    v[a] = std::strtod(part.c_str(), &stop);
-    if (part.empty() || *stop != '\0' || !std::isfinite(v[a]) || std::fabs(v[a]) > 1e9)
-      throw InputError("command line", "--shift",
-                       "must be X,Y,Z: three finite numbers up to 1e9 (m), got '" + text + "'");
-    pos = end + 1;
-  }
-  return v;
+  return parse_vec3_option("--shift", text, -1e9, 1e9, "three finite numbers up to 1e9 (m)");
 }
 
 std::uint64_t seed_of(const Args& args, const Scene& scene) {
