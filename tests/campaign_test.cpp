@@ -172,7 +172,7 @@ TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
   ASSERT_EQ(run_shell("command -v mpirun >/dev/null 2>&1").exit_code, 0)
       << "mpirun not installed (scripts/deps.sh installs openmpi-bin)";
   if (!SWARMSIM_TEST_MPI) {
-    const auto no = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+    const auto no = run_shell("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
                               "--oversubscribe " SWARMSIM_BINARY " campaign " + smoke +
                               " --threads 1 --out " + dir + "/nompi 2>&1");
     EXPECT_NE(no.exit_code, 0);
@@ -180,7 +180,11 @@ TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
     EXPECT_FALSE(fs::exists(dir + "/nompi"));
     GTEST_SKIP() << "built without MPI: the two-rank comparison needs SWARMSIM_WITH_MPI";
   }
-  const auto mpi = run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+  // Under the sanitizers (scripts/sanitize.sh), Open MPI's plugins keep allocations that
+  // LeakSanitizer reports from unloaded modules, which no suppression can name: leak checks are
+  // off for the ranks (every other run of this test keeps them).
+  const auto mpi = run_shell("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" "
+                             "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
                              "--oversubscribe " SWARMSIM_BINARY " campaign " + smoke +
                              " --threads 1 --out " + dir + "/mpi 2>&1");
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;

@@ -194,7 +194,7 @@ FrameText Recorder::frame_text(double sim_time, CameraChoice camera, bool poster
                                                    : "chase drone " + std::to_string(camera.drone + 1);
   t.right_labels = "scene\nflying space";
   const Vec3 size = space_.upper - space_.lower;
-  t.right_values = scene_name_ + ", " + std::to_string(space_.plans.size()) + " drones\n" +
+  t.right_values = scene_name_ + ", " + std::to_string(space_.plans.size()) + (space_.plans.size() == 1 ? " drone\n" : " drones\n") +
                    fixed(size.x / 1000, 1) + " x " + fixed(size.y / 1000, 1) + " x " +
                    fixed(size.z / 1000, 1) + " km";
   return t;
