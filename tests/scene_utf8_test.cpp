@@ -16,21 +16,10 @@
 namespace swarmsim {
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scene(text, "u.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return testing::scene_error_of(text, "u.toml"); }
 
 void expect_rejected(const std::string& text, const std::string& piece) {
-  const std::string msg = error_of(text);
-  ASSERT_FALSE(msg.empty()) << "accepted: " << text.substr(0, 200);
-  EXPECT_EQ(msg.rfind("u.toml", 0), 0u) << msg;
-  EXPECT_NE(msg.find(piece), std::string::npos) << msg;
-  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  testing::expect_scene_rejected(text, "u.toml", piece);
 }
 
 // The small test scene with its name line replaced by `name_line`.

@@ -10,10 +10,33 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "common/error.h"
 #include "plan/cost.h"
 #include "scene/scene.h"
 
 namespace swarmsim::testing {
+
+// The one-line InputError parse_scene gives for `text` read as `source`; "" when it reads.
+inline std::string scene_error_of(const std::string& text, const std::string& source) {
+  try {
+    parse_scene(text, source);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// `text` is refused with one line that starts with `source` and holds `piece`.
+inline void expect_scene_rejected(const std::string& text, const std::string& source,
+                                  const std::string& piece) {
+  const std::string msg = scene_error_of(text, source);
+  ASSERT_FALSE(msg.empty()) << "accepted: " << text.substr(0, 200);
+  EXPECT_EQ(msg.rfind(source, 0), 0u) << msg;
+  EXPECT_NE(msg.find(piece), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
 
 inline std::string source_path(const std::string& rel) {
   return std::string(SWARMSIM_SOURCE_DIR) + "/" + rel;
