@@ -37,6 +37,7 @@
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/stopwatch.h"
 #include "common/version.h"
 #include "experiment/campaign.h"
 #include "experiment/campaign_store.h"
@@ -49,8 +50,6 @@ using Clock = std::chrono::steady_clock;
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_campaign_interrupt(int) { g_interrupted.store(true); }
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // MPI when this process was started by mpirun/srun (their environment says so); else none, and
 // the campaign runs on local threads without touching MPI.
@@ -230,7 +229,7 @@ struct Progress {
   void report(bool force) {
     if (!force && Clock::now() < next) return;
     next = Clock::now() + std::chrono::seconds(2);
-    const double elapsed = since(start);
+    const double elapsed = seconds_since(start);
     const double left = done_weight > 0 ? std::max(0.0, elapsed / done_weight * left_weight) : 0;
     std::fprintf(stderr, "  campaign: %d of %d jobs, %d failed, %.0f s elapsed, ~%.0f s left\n",
                  done, total, failed, elapsed, left);
@@ -407,7 +406,7 @@ int run_campaign(int argc, char** argv) {
         }
       }
 #endif
-      progress.bookkeeping_seconds += since(t);
+      progress.bookkeeping_seconds += seconds_since(t);
       progress.report(false);
       if (pool.busy() == 0 && open_slots == 0 && ranks_to_hear == 0 && !message) {
         // Every slot has been told there is no more work and has handed its last job back.
@@ -438,7 +437,7 @@ int run_campaign(int argc, char** argv) {
                     summary + "\nProgram: swarmsim " + kVersion + "; campaign file: campaign.toml "
                     "(a copy of " + c.spec.source + ").\n");
   const FigureOutcome figures = write_campaign_figures(c.spec, rows, out);
-  const double wall = since(progress.start);
+  const double wall = seconds_since(progress.start);
   std::printf("  %d of %d jobs done (%d failed) in %.1f s on %d rank(s): %.3f jobs/s; "
               "bookkeeping %.3f s (%.2f %% of job time)\n",
               progress.done, progress.total, progress.failed, wall, mpi.size,

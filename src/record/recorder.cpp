@@ -3,18 +3,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "common/stopwatch.h"
+#include "record/overlay_text.h"
+
 namespace swarmsim {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fixed(double v, int decimals) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
-}
 
 // A number without trailing zeros ("30", "2.5").
 std::string compact(double v) {

@@ -5,21 +5,13 @@
 #include <cstring>
 #include <memory>
 
+#include "common/stopwatch.h"
+#include "record/overlay_text.h"
 #include "record/trails.h"
 #include "record/video_encoder.h"
 
 namespace swarmsim {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fixed(double v, int decimals) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
-}
 
 // Colours of the verdict banners: a pass in green, a fail in red (RGB in [0, 1]).
 constexpr float kPassColour[3] = {0.35f, 1.0f, 0.35f};
