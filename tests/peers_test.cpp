@@ -3,6 +3,8 @@
 // goal), and the recommended planner end to end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include "plan/feasibility.h"
 #include "plan/random_search.h"
 #include "plan/swarm_planner.h"
+#include "scene/generate.h"
 #include "planners/registry.h"
 #include "test_util.h"
 
@@ -136,6 +139,22 @@ TEST(RecommendedTest, PlanEndToEndOnAReducedBudget) {
             std::string::npos)
       << r.output;
   EXPECT_EQ(j["certified_drones"], certified);
+}
+
+TEST(RecommendedTest, StaysTheGroundMarginAboveTheFloor) {
+  // On this generated crossing (10 drones, seed 2) the optimiser's clamp used to put waypoints
+  // of two drones on the floor z = 0, where no path can be certified and a flight touches down.
+  // The certificate's ground margin is corridor 5 m + drone radius 0.5 m = 5.5 m.
+  GenerateOptions g;
+  g.family = "crossing", g.drones = 10, g.obstacles = 10, g.seed = 2;
+  const Scene s = parse_scene(generate_scene_toml(g), "crossing.toml");
+  ASSERT_DOUBLE_EQ(certificate_rules(s).ground_margin, 5.5);
+  const SwarmPlan plan = plan_swarm(s, *make_algorithm("recommended", s.planner), 1);
+  double lowest = INFINITY;
+  for (const Path& p : plan.paths())
+    for (std::size_t j = 1; j + 1 < p.size(); ++j) lowest = std::min(lowest, p[j].z);
+  EXPECT_GE(lowest, s.lower.z + 5.5);
+  for (const auto& f : check_feasibility(s, plan.paths())) EXPECT_EQ(f.ground_crossings, 0);
 }
 
 TEST(RecommendedTest, BenchAcceptsPeerNamesAndFlyRejectsUnknownAlgo) {

@@ -1,9 +1,11 @@
 #include "plan/recommended.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
+#include "plan/feasibility.h"
 #include "plan/shortcut.h"
 #include "plan/swarm_planner.h"
 
@@ -85,6 +87,11 @@ DronePlan Recommended::plan_drone(const Scene& scene, int drone, const std::vect
   // 1 - The optimiser on the segment-aware cost, its improvements watched.
   Scene segment = scene;
   segment.planner = s_;
+  // The optimiser's box starts the certificate's ground margin above the ground: at the space's
+  // floor a waypoint (where the optimiser's clamp puts many) can never be certified, and a flown
+  // path there touches down (docs/campaigns.md measured this on generated scenes). Straight
+  // segments between waypoints above the margin stay above it.
+  segment.lower.z = std::min(scene.upper.z, scene.lower.z + certificate_rules(scene).ground_margin);
   const PathProblem problem(segment, drone, prior);
   const AnswerWatch watch(problem, scene, drone, prior);
   const OptimizeResult r = inner_->optimize(watch, rng);
