@@ -103,9 +103,29 @@ TEST(FlightVerdictTest, GatedCollisionDetectionChangesNoNumber) {
   EXPECT_EQ(a.summary.drones[0].max_tilt_deg, b.summary.drones[0].max_tilt_deg);
 }
 
-// A drone flown into an obstacle has crashed once it has touched it for 1 s: it is frozen where
-// it came to rest (no divergence of a wreck pushing into the sphere), the other drone's flight
-// goes on and passes, and the flight ends when that one has arrived.
+// A path with a leg on the ground, flown at 1 m/s: the drone bounces along it, then slides on
+// it never upside down, and the crash rule that freezes it is the 1 s of contact on end (at 20
+// steps or more), not the flip.
+TEST(FlightVerdictTest, DroneSlidingOnTheGroundIsFrozenAfterOneSecondOfContact) {
+  const Path p = {{50, 100, 30}, {60, 100, 0}, {300, 100, 0}, {350, 100, 30}};
+  Scene s = box_scene({0, 0, 0}, {400, 200, 200}, {p}, {});
+  s.flight.cruise_speed = 1;
+  FlightOptions o;
+  o.log_interval = s.flight.timestep;
+  const FlightResult r = fly(s, {p}, o);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const DroneSummary& a = r.summary.drones[0];
+  ASSERT_GE(a.first_ground_contact, 0);
+  ASSERT_GE(a.crash_time, 0);
+  EXPECT_LT(a.max_tilt_deg, 90);
+  EXPECT_GE(a.crash_time, a.first_ground_contact + 1 - 1e-9);
+  EXPECT_EQ(r.summary.ended, "every drone not at its goal has crashed");
+}
+
+// A drone flown into an obstacle has crashed once it has touched it for 1 s, or sooner when the
+// hit has turned it upside down (this one, head on at cruise speed: 35 ms after the contact): it
+// is frozen where it came to rest (no divergence of a wreck pushing into the sphere), the other
+// drone's flight goes on and passes, and the flight ends when that one has arrived.
 TEST(FlightVerdictTest, CrashedDroneIsFrozenAndTheOthersFlyOn) {
   const Obstacle ob{{200, 100, 60}, 30};
   const Path into = {{50, 100, 60}, {350, 100, 60}};
@@ -117,7 +137,9 @@ TEST(FlightVerdictTest, CrashedDroneIsFrozenAndTheOthersFlyOn) {
   const DroneSummary& b = r.summary.drones[1];
   EXPECT_GT(a.contacts.drone_obstacle, 0);
   ASSERT_GE(a.crash_time, 0);
-  EXPECT_GE(a.crash_time, a.first_obstacle_contact + 1 - 1e-9);
+  EXPECT_GE(a.crash_time, a.first_obstacle_contact);
+  EXPECT_LT(a.crash_time, a.first_obstacle_contact + 0.2);
+  EXPECT_GT(a.max_tilt_deg, 90);  // Upside down when frozen.
   EXPECT_FALSE(a.reached_goal);
   EXPECT_TRUE(b.failures.empty()) << reasons(r);
   EXPECT_TRUE(b.reached_goal);

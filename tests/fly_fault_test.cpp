@@ -43,12 +43,12 @@ TEST(FlyFaultTest, AbsurdGainIsRejectedAsBadInputByDefault) {
 TEST(FlyFaultTest, DivergingFlightStopsWithIncompleteLogAndExitFour) {
   const std::string dir = testing::temp_dir("fault_diverge");
   // Rotor commands are clamped, so no gain alone can make the physics blow up; a 1 s step with
-  // an absurd attitude gain does: the drone tumbles onto an obstacle below its start, whose
-  // contact (time constant 0.02 s) the step cannot resolve, and MuJoCo reports a bad
-  // acceleration. (On the ground alone it would come to rest, be disarmed, and the flight end.)
+  // an absurd attitude gain does: the drone tumbles and falls onto the ground, whose contact
+  // (time constant 0.02 s) the step cannot resolve, and MuJoCo reports a bad acceleration in
+  // the step of the first touch, before any crash rule can disarm the drone. (With a 5000 rad/s
+  // gain it tumbles onto the ground gently enough and comes to rest.)
   testing::write_text(dir + "/s.toml",
-                      scene("attitude_bandwidth = 5000.0\ntimestep = 1.0\ncheck_gains = false\n",
-                            "[[obstacle]]\ncenter = [100, 500, 0]\nradius = 45\n"));
+                      scene("attitude_bandwidth = 50.0\ntimestep = 1.0\ncheck_gains = false\n"));
   testing::write_text(dir + "/p.json", kPaths);
   fs::create_directories(dir + "/o");
   testing::write_text(dir + "/o/flight.csv", "stale file of an earlier run\n");

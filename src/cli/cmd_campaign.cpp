@@ -225,12 +225,17 @@ Campaign campaign_from_blob(const std::string& blob) {
 struct Progress {
   Clock::time_point start = Clock::now(), next = Clock::now();
   int total = 0, done = 0, failed = 0;
-  double done_weight = 0, left_weight = 0, job_seconds = 0, bookkeeping_seconds = 0;
+  double job_seconds = 0, bookkeeping_seconds = 0;
+  TimeLeft time_left;
+  void add_done(const CampaignJob& j, double seconds) {
+    time_left.finished(j.planner, j.weight, seconds);
+    job_seconds += seconds;
+  }
   void report(bool force) {
     if (!force && Clock::now() < next) return;
     next = Clock::now() + std::chrono::seconds(2);
     const double elapsed = seconds_since(start);
-    const double left = done_weight > 0 ? std::max(0.0, elapsed / done_weight * left_weight) : 0;
+    const double left = time_left.seconds(elapsed);
     std::fprintf(stderr, "  campaign: %d of %d jobs, %d failed, %.0f s elapsed, ~%.0f s left\n",
                  done, total, failed, elapsed, left);
   }
@@ -349,16 +354,14 @@ int run_campaign(int argc, char** argv) {
   Progress progress;
   progress.total = static_cast<int>(c.jobs.size());
   progress.done = store->done_count();
-  for (int i : pending) progress.left_weight += c.jobs[i].weight;
+  for (int i : pending) progress.time_left.pending(c.jobs[i].planner, c.jobs[i].weight);
   std::size_t next = 0;
   auto record = [&](const JobOutcome& o) {
     if (o.cancelled) return;
     store->append(c.jobs[o.index], o);
     ++progress.done;
     progress.failed += o.failed;
-    progress.done_weight += c.jobs[o.index].weight;
-    progress.left_weight -= c.jobs[o.index].weight;
-    progress.job_seconds += o.seconds;
+    progress.add_done(c.jobs[o.index], o.seconds);
   };
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, on_campaign_interrupt);

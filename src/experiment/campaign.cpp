@@ -313,15 +313,19 @@ std::vector<CampaignJob> make_jobs(const CampaignSpec& spec, const std::vector<C
                          "with scene " + scenes[s].id + ": " + e.what());
       }
       // The cost of a job grows with the evaluations of every drone, each against the paths
-      // before it, and with the flights.
-      const auto [pop, iters] = population_and_iterations(spec.planners[p].algorithm, scene.planner);
+      // before it, and with the flights. Factors measured on the headline campaign's first jobs
+      // (docs/campaigns.md): a segment-cost evaluation costs about 20 waypoint-cost ones, and a
+      // drone's flight about 2e5 of them.
+      const std::string& algorithm = spec.planners[p].algorithm;
+      const auto [pop, iters] = population_and_iterations(algorithm, scene.planner);
       const double n = static_cast<double>(scene.drones.size());
       double evals = static_cast<double>(pop) * iters;
-      if (spec.planners[p].algorithm == "ompl-rrtstar") evals = 50.0 * scene.planner.ompl_iterations;
+      if (algorithm == "ompl-rrtstar") evals = 50.0 * scene.planner.ompl_iterations;
+      else if (algorithm == "recommended" || scene.planner.cost == CostModel::kSegment) evals *= 20;
       const double flights = spec.action == CampaignAction::kValidate ? spec.trials
                              : spec.action == CampaignAction::kFly    ? 1 : 0;
       const double weight = n * evals * (1 + 0.05 * n) * (1 + 0.02 * scene.obstacles.size()) +
-                            flights * n * 2e4;
+                            flights * n * 2e5;
       for (std::uint64_t seed = spec.seed_first;; ++seed) {
         CampaignJob j = probe;
         j.index = static_cast<int>(jobs.size());
@@ -336,6 +340,30 @@ std::vector<CampaignJob> make_jobs(const CampaignSpec& spec, const std::vector<C
     }
   }
   return jobs;
+}
+
+TimeLeft::Class& TimeLeft::of(int planner) {
+  if (planner < 0) throw std::invalid_argument("TimeLeft: negative planner index");
+  if (planners_.size() <= static_cast<std::size_t>(planner)) planners_.resize(planner + 1);
+  return planners_[planner];
+}
+
+void TimeLeft::pending(int planner, double weight) { of(planner).left_weight += weight; }
+
+void TimeLeft::finished(int planner, double weight, double seconds) {
+  Class& c = of(planner);
+  c.done_weight += weight, c.done_seconds += seconds, c.left_weight -= weight;
+}
+
+double TimeLeft::seconds(double elapsed) const {
+  double weight = 0, seconds = 0;
+  for (const Class& c : planners_) weight += c.done_weight, seconds += c.done_seconds;
+  if (weight <= 0 || seconds <= 0) return 0;
+  double left = 0;  // Job seconds still to run.
+  for (const Class& c : planners_)
+    left += std::max(0.0, c.left_weight) *
+            (c.done_weight > 0 ? c.done_seconds / c.done_weight : seconds / weight);
+  return left * elapsed / seconds;
 }
 
 const std::string& results_header() {
@@ -530,6 +558,9 @@ struct JobRow {
   std::string reason, key;
   int flights = 0, formation_pass = 0;
   int drone_rows = 0, certified = 0, drone_flights = 0, drone_pass = 0;
+  // Drones by plan certificate and flight: [certified][flown safe in every flight].
+  int cert_flight[2][2] = {{0, 0}, {0, 0}};
+  std::map<std::string, int> failure_codes;  // Drones that failed in flight, by verdict code.
   double plan_seconds = 0;
   double length_ratio_sum = 0;
 };
@@ -544,7 +575,7 @@ std::vector<JobRow> read_jobs(const std::vector<std::string>& rows) {
                     c_drone = col("drone"), c_cert = col("certified"), c_flights = col("flights"),
                     c_fpass = col("formation_pass"), c_dpass = col("drone_pass"),
                     c_ratio = col("length_ratio"), c_plan_s = col("plan_seconds"),
-                    c_scene = col("scene"), c_seed = col("seed");
+                    c_scene = col("scene"), c_seed = col("seed"), c_failures = col("failures");
   std::map<std::string, JobRow> jobs;
   std::vector<std::string> order;
   for (const std::string& line : rows) {
@@ -569,8 +600,15 @@ std::vector<JobRow> read_jobs(const std::vector<std::string>& rows) {
     if (f[c_drone].empty()) continue;
     ++j.drone_rows;
     j.certified += f[c_cert] == "1";
-    j.drone_flights += std::atoi(f[c_flights].c_str());
-    j.drone_pass += std::atoi(f[c_dpass].c_str());
+    const int flights = std::atoi(f[c_flights].c_str()), passed = std::atoi(f[c_dpass].c_str());
+    j.drone_flights += flights;
+    j.drone_pass += passed;
+    if (flights > 0) {
+      ++j.cert_flight[f[c_cert] == "1"][passed == flights];
+      std::stringstream codes(f[c_failures]);
+      for (std::string code; std::getline(codes, code, ';');)
+        if (!code.empty()) ++j.failure_codes[code];
+    }
     j.length_ratio_sum += std::atof(f[c_ratio].c_str());
   }
   std::vector<JobRow> out;
@@ -590,10 +628,18 @@ std::string percent_ci(long long k, long long n) {
 struct Group {
   long long jobs = 0, failed = 0, flights = 0, formation_pass = 0;
   long long drone_rows = 0, certified = 0, certified_formations = 0;
+  long long drone_flights = 0, drones_flown_safe = 0;
+  long long cert_flight[2][2] = {{0, 0}, {0, 0}};
+  std::map<std::string, long long> failure_codes;
   std::vector<double> plan_seconds;
   double ratio_sum = 0;
   void add(const JobRow& j) {
     ++jobs;
+    for (int c = 0; c < 2; ++c)
+      for (int f = 0; f < 2; ++f) cert_flight[c][f] += j.cert_flight[c][f];
+    drone_flights += j.cert_flight[0][0] + j.cert_flight[0][1] + j.cert_flight[1][0] + j.cert_flight[1][1];
+    drones_flown_safe += j.cert_flight[0][1] + j.cert_flight[1][1];
+    for (const auto& [code, n] : j.failure_codes) failure_codes[code] += n;
     if (j.failed) ++failed;
     flights += j.flights;
     formation_pass += j.formation_pass;
@@ -608,13 +654,65 @@ struct Group {
 std::string group_row(const std::string& a, const std::string& b, const Group& g, bool flown) {
   std::string r = "| " + a + " | " + b + " | " + std::to_string(g.jobs) + " | " +
                   std::to_string(g.failed) + " | ";
-  if (flown) r += percent_ci(g.formation_pass, g.flights) + " | ";
+  if (flown)
+    r += percent_ci(g.formation_pass, g.flights) + " | " +
+         (g.drone_flights ? fmt("%.1f %%", 100.0 * g.drones_flown_safe / g.drone_flights) : "-") + " | ";
   r += percent_ci(g.certified_formations, g.jobs) + " | " +
        (g.drone_rows ? fmt("%.1f %%", 100.0 * g.certified / g.drone_rows) : "-") + " | ";
   if (g.plan_seconds.empty()) r += "- | - | ";
   else r += f3(median(g.plan_seconds)) + " | " + f3(quantile(g.plan_seconds, 0.9)) + " | ";
   r += (g.drone_rows ? fmt("%.3f", g.ratio_sum / g.drone_rows) : "-") + " |\n";
   return r;
+}
+
+// Per planner: how the plan certificate foretold the flight, drone by drone, and why drones
+// failed in flight (a drone counts once under each verdict code it received).
+std::string flight_tables(const std::vector<std::string>& planners, std::map<std::string, Group>& by_planner) {
+  std::ostringstream o;
+  o << "\n## Plan certificate against flight (drones)\n\n"
+       "A certified drone that fails in flight is the tracker's or the physics' doing (or a "
+       "conflict in time the certificate does not see); an uncertified one that flies safe was "
+       "lucky, or the certificate's margins are wider than the flight needed.\n\n"
+       "| planner | drones flown | certified, flown safe | certified, failed in flight | "
+       "not certified, flown safe | not certified, failed in flight |\n|---|---|---|---|---|---|\n";
+  auto share = [](long long k, long long n) {
+    return std::to_string(k) + (n ? fmt(" (%.1f %%)", 100.0 * k / n) : "");
+  };
+  std::set<std::string> codes;
+  for (const std::string& p : planners) {
+    if (!by_planner.count(p)) continue;
+    const Group& g = by_planner[p];
+    o << "| " << p << " | " << g.drone_flights << " | " << share(g.cert_flight[1][1], g.drone_flights)
+      << " | " << share(g.cert_flight[1][0], g.drone_flights) << " | "
+      << share(g.cert_flight[0][1], g.drone_flights) << " | "
+      << share(g.cert_flight[0][0], g.drone_flights) << " |\n";
+    for (const auto& [code, n] : g.failure_codes) codes.insert(code);
+  }
+  if (codes.empty()) return o.str();
+  // The verdict's codes (docs/flight.md), contacts first; any other code after them.
+  std::vector<std::string> order;
+  for (const char* c : {"obstacle_contact", "ground_contact", "drone_contact", "clearance",
+                        "ground_clearance", "separation", "corridor", "tilt", "space", "not_arrived"})
+    if (codes.erase(c)) order.push_back(c);
+  order.insert(order.end(), codes.begin(), codes.end());
+  o << "\n## Why drones failed in flight\n\nDrones that failed in a flight, by the verdict's "
+       "codes (docs/flight.md); one drone usually has several (a contact, then a tilt and no "
+       "arrival).\n\n| planner | drones failed |";
+  for (const std::string& c : order) o << " " << c << " |";
+  o << "\n|---|---|";
+  for (std::size_t i = 0; i < order.size(); ++i) o << "---|";
+  o << "\n";
+  for (const std::string& p : planners) {
+    if (!by_planner.count(p)) continue;
+    const Group& g = by_planner[p];
+    o << "| " << p << " | " << g.cert_flight[0][0] + g.cert_flight[1][0] << " |";
+    for (const std::string& c : order) {
+      const auto it = g.failure_codes.find(c);
+      o << " " << (it == g.failure_codes.end() ? 0 : it->second) << " |";
+    }
+    o << "\n";
+  }
+  return o.str();
 }
 
 }  // namespace
@@ -647,13 +745,15 @@ std::string campaign_summary(const CampaignSpec& spec, const std::vector<std::st
         : "")
     << ", planning seeds " << spec.seed_first << " to " << spec.seed_last << ".\n\n";
   const std::string head =
-      std::string(flown ? "| jobs | failed jobs | formation flown safe, 95 % CI | " : "| jobs | failed jobs | ") +
+      std::string(flown ? "| jobs | failed jobs | formation flown safe, 95 % CI | drones flown safe | "
+                        : "| jobs | failed jobs | ") +
       "formation certified, 95 % CI | drones certified | plan time p50 (s) | p90 (s) | length ratio |\n";
-  const std::string rule = flown ? "|---|---|---|---|---|---|---|---|---|---|\n"
+  const std::string rule = flown ? "|---|---|---|---|---|---|---|---|---|---|---|\n"
                                  : "|---|---|---|---|---|---|---|---|---|\n";
   o << "Formation flown safe: every drone of the formation passes the flight verdict "
        "(docs/flight.md); a job's flights are one (fly) or its trials (validate). Certified: "
-       "every path meets the plan certificate. Plan time is per job (the whole formation). "
+       "every path meets the plan certificate. Drones flown safe: drones that pass in every "
+       "flight of their job. Plan time is per job (the whole formation). "
        "Length ratio: planned length over the straight start-goal distance, mean over drones. "
        "Failed jobs (exception, divergence, timeout) count as neither.\n\n";
   o << "## By planner\n\n| planner | families | " << head.substr(2) << rule;
@@ -668,6 +768,7 @@ std::string campaign_summary(const CampaignSpec& spec, const std::vector<std::st
     for (const std::string& p : planners)
       if (by_size.count({p, std::to_string(n)}))
         o << group_row(p, std::to_string(n), by_size[{p, std::to_string(n)}], flown);
+  if (flown) o << flight_tables(planners, by_planner);
   int failed = 0;
   for (const JobRow& j : jobs) failed += j.failed;
   if (failed > 0) {
@@ -694,6 +795,12 @@ FigureOutcome write_campaign_figures(const CampaignSpec& spec, const std::vector
     g[{j.family, j.planner, j.drones}].add(j);
   }
   if (jobs.empty()) return {false, {}, "no job finished without failing"};
+  // One panel per family, then every family together (when there are several).
+  const std::string all = "all families";
+  if (families.size() > 1) {
+    for (const JobRow& j : jobs) g[{all, j.planner, j.drones}].add(j);
+    families.push_back(all);
+  }
   // One data block per (family, planner): drones, success %, its CI, median plan time.
   std::set<int> sizes;
   for (const JobRow& j : jobs) sizes.insert(j.drones);
@@ -721,12 +828,14 @@ FigureOutcome write_campaign_figures(const CampaignSpec& spec, const std::vector
       data << "\n\n";
     }
   std::ofstream(std::filesystem::path(dir) / "campaign.dat") << data.str();
-  const int cols = static_cast<int>(std::min<std::size_t>(families.size(), 3));
-  const int rws = static_cast<int>((families.size() + cols - 1) / cols);
+  // The panels, then one slot for the legend shared by all of them.
+  const std::size_t slots = families.size() + 1;
+  const int cols = static_cast<int>(std::min<std::size_t>(slots, 3));
+  const int rws = static_cast<int>((slots + cols - 1) / cols);
   std::ostringstream gp;
   gp << "# Generated by swarmsim campaign; run `gnuplot campaign.gp` in this folder.\n"
      << "set terminal pngcairo size " << 480 * cols << "," << 380 * rws + 40 << " font 'sans,10'\n"
-     << "set key top right font ',8'\nset grid\nset xtics (" << xtics << ")\n"
+     << "unset key\nset grid\nset xtics (" << xtics << ")\n"
      << "set xrange [" << *sizes.begin() - 0.5 - 0.05 * (*sizes.rbegin() - *sizes.begin()) << ":"
      << *sizes.rbegin() + 0.5 + 0.05 * (*sizes.rbegin() - *sizes.begin()) << "]\n";
   auto panels = [&](const std::string& name, const std::string& ylabel, const std::string& setup,
@@ -742,7 +851,14 @@ FigureOutcome write_campaign_figures(const CampaignSpec& spec, const std::vector
       }
       gp << "\n";
     }
-    gp << "unset multiplot\nset output\n";
+    // The legend: the planners' styles, drawn with no data in a frameless panel.
+    gp << "set key center center font ',11' spacing 1.4\nunset border\nunset tics\nunset grid\n"
+          "unset title\nunset xlabel\nunset ylabel\nset yrange [0:1]\nunset logscale y\nplot ";
+    for (std::size_t pi = 0; pi < planners.size(); ++pi)
+      gp << (pi ? ", " : "") << "NaN with linespoints lw 2 pt 7 lc " << pi + 1 << " title '"
+         << planners[pi] << "'";
+    gp << "\nunset multiplot\nset output\nunset key\nset border\nset tics\nset grid\n"
+       << "set xtics (" << xtics << ")\nset xlabel 'drones'\n";
   };
   panels("success_vs_drones", "formation flown safe (certified when plan only), % with 95 % CI",
          "set yrange [0:105]\nunset logscale y\nset ylabel '%'\n", "1:2:3:4",

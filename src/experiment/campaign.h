@@ -100,6 +100,25 @@ struct JobOutcome {
   double seconds = 0;      // Wall time of the job (s).
 };
 
+// The wall time a campaign has left, for its progress line: the weights of the jobs still to
+// run (make_jobs), priced per planner by the seconds its finished jobs took per unit of weight
+// (a planner with none finished yet at the mean price of all finished jobs), then divided by
+// the parallelism seen so far (finished job seconds per elapsed second). Weights are a model;
+// the prices correct it for each planner as soon as one of its jobs ends.
+class TimeLeft {
+ public:
+  void pending(int planner, double weight);
+  void finished(int planner, double weight, double seconds);
+  double seconds(double elapsed) const;  // 0 until a job has finished.
+
+ private:
+  struct Class {
+    double done_weight = 0, done_seconds = 0, left_weight = 0;
+  };
+  Class& of(int planner);
+  std::vector<Class> planners_;
+};
+
 // Runs one job: plan, then fly or validate. Never throws; a failure is in the outcome.
 JobOutcome run_job(const CampaignSpec& spec, const std::vector<CampaignScene>& scenes,
                    const CampaignJob& job, const std::atomic<bool>* cancel);

@@ -428,9 +428,7 @@ class Flight {
       int obstacle = -1;
       const double clearance = obstacle_clearance(p, drone_radius_, scene_.obstacles, &obstacle);
       const double ground = p.z - scene_.lower.z - drone_radius_;
-      const double* q = d_->qpos + airframes_[i].qpos + 3;  // (w, x, y, z)
-      const double cos_tilt =
-          1 - 2 * (q[1] * q[1] + q[2] * q[2]) / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      const double cos_tilt = this->cos_tilt(i);
       auto degrees = [](double c) { return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI; };
       const double separation = nearest_.distance()[i];
       const int other = nearest_.drone()[i];
@@ -588,11 +586,20 @@ class Flight {
   // its rotors pushing once made MuJoCo diverge, stopping every other drone's flight with it,
   // and wrecks cost contact solving to the time limit. The frozen drone still counts for the
   // other drones' separation rule, and its logs go on at the place it came to rest.
+  // A drone that has touched the ground or an obstacle and is then upside down (tilted beyond
+  // 90 degrees) has crashed too, whether or not it is still touching: a wreck bouncing along an
+  // obstacle, upside down between touches, never touched for 1 s on end and once made MuJoCo
+  // diverge after 28 s of it (docs/flight.md).
   static constexpr double kCrashSeconds = 1;
   static constexpr int kCrashSteps = 20;
   void update_crashes() {
     for (int i = 0; i < n_; ++i) {
       if (frozen_[i]) continue;
+      const DroneSummary& s = result_.summary.drones[i];
+      if ((s.first_obstacle_contact >= 0 || s.first_ground_contact >= 0) && cos_tilt(i) < 0) {
+        freeze(i);
+        continue;
+      }
       bool touching = false;
       for (const auto& pair : touching_) {
         GeomRole a = roles_[pair.first], b = roles_[pair.second];
@@ -609,6 +616,11 @@ class Flight {
       if (d_->time - contact_since_[i] >= kCrashSeconds - 1e-9 && contact_steps_[i] >= kCrashSteps)
         freeze(i);
     }
+  }
+  // Cosine of drone i's tilt, the angle of its body z axis from the vertical.
+  double cos_tilt(int i) const {
+    const double* q = d_->qpos + airframes_[i].qpos + 3;  // (w, x, y, z)
+    return 1 - 2 * (q[1] * q[1] + q[2] * q[2]) / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   }
   void freeze(int i) {
     frozen_[i] = true;

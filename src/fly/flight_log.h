@@ -78,7 +78,8 @@ struct DroneSummary {
   double corridor_exit_distance = 0;  // Cross-track error then (m).
   double flip_time = -1;            // First time tilted beyond the tilt limit (s).
   double crash_time = -1;           // When it was frozen as crashed (in contact with the ground
-                                    // or an obstacle for 1 s on end), -1 if never (s).
+                                    // or an obstacle for 1 s on end, or upside down after such a
+                                    // contact), -1 if never (s).
   double space_exit_time = -1;      // First time outside the flying space (s).
   Vec3 space_exit_position;
   // The plan's certificate (plan/feasibility.h) of the path flown.
