@@ -3,6 +3,8 @@
 // dies mid-way, the flight goes on, the user is told in one line and no partial file is left.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 
 #include <cmath>
 #include <cstdio>
@@ -347,6 +349,26 @@ TEST(CompareCli, TwoPlannersTwoFlightsOneVideo) {
   EXPECT_EQ(probe, "h264,320,240");
   EXPECT_EQ(shell("ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 " +
                   dir + "/p.png"), "png,320,240");
+}
+
+TEST(CompareCli, BothFlightsFlyTheSameAirWithTheGivenTurbulenceAndSeed) {
+  const std::string dir = testing::temp_dir("compare_cli_air");
+  testing::write_text(dir + "/s.toml", kFlightScene);
+  const auto r = testing::run_swarmsim("compare " + dir + "/s.toml --algos pso,abc --out " + dir +
+                                       "/o --turbulence moderate --disturbance-seed 0x2a");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* algo : {"pso", "abc"}) {
+    const auto j = nlohmann::json::parse(testing::read_text(dir + "/o/" + algo + "/summary.json"));
+    EXPECT_EQ(j["disturbance"]["on"], true) << algo;
+    EXPECT_EQ(j["disturbance"]["seed"], "0x2a") << algo;
+    EXPECT_NE(j["disturbance"]["what"].get<std::string>().find("moderate"), std::string::npos)
+        << algo << ": " << j["disturbance"]["what"];
+  }
+  const auto bad = testing::run_swarmsim("compare " + dir + "/s.toml --out " + dir +
+                                         "/bad --turbulence gale");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--turbulence"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir + "/bad"));
 }
 
 TEST(CompareCli, BadWidthIsBadInputAndWritesNothing) {

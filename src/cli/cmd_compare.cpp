@@ -1,6 +1,6 @@
 // swarmsim compare SCENE [--algos A,B] [--seed S] [--out DIR] [--video FILE.mp4]
 //                        [--poster FILE.png] [--timelapse S] [--width W] [--height H] [--fps F]
-//                        [--max-time S] [--no-drag]
+//                        [--max-time S] [--no-drag] [--disturbance-seed S] [--turbulence LEVEL]
 // Plans the scene with two planners (default the paper's iSCA and the recommended planner), flies
 // both plans (at once, on two threads) and writes each flight's outputs into DIR/A and DIR/B as
 // fly does; then renders both flights side by side into one video and one poster, each pane
@@ -113,6 +113,8 @@ int run_compare(int argc, char** argv) {
       {"--max-time", true,
        "simulated time limit in s (default: 1.25 x the slowest reference plus 60 s)"},
       {"--no-drag", false, "turn air drag off (overrides flight.drag)"},
+      disturbance_seed_option(),
+      turbulence_option(),
       {"--help", false, "this text"}};
   for (auto& s : scene_option_specs()) specs.push_back(s);
   const Args args(argc, argv, 2, specs);
@@ -125,6 +127,7 @@ int run_compare(int argc, char** argv) {
   // 1 - Everything is checked before anything is written.
   Scene scene = load_scene_with_overrides(args);
   if (args.has("--no-drag")) scene.flight.drag = false;
+  apply_turbulence_option(args, scene);
   check_airframe_can_fly(scene);
   const std::string algos = args.get("--algos", "isca,recommended");
   const size_t comma = algos.find(',');
@@ -139,6 +142,7 @@ int run_compare(int argc, char** argv) {
   for (int k = 0; k < 2; ++k) algorithms[k] = make_algorithm(runs[k].algo, scene.planner);
   FlightOptions options;
   options.max_time = args.get_double("--max-time", 0, 0, 1e7);
+  options.disturbance_seed = disturbance_seed_of(args, scene);  // The same air for both.
   const std::string out = args.get("--out", "renders/compare-" + file_safe(scene.name));
   RecordOptions record;
   record.video = args.get("--video", "");

@@ -40,10 +40,8 @@ int run_fly(int argc, char** argv) {
       {"--width", true, "frame width in pixels (default 1280)"},
       {"--height", true, "frame height in pixels (default 720)"},
       {"--fps", true, "video frames per second (default 30)"},
-      {"--disturbance-seed", true,
-       "seed of the scene's random disturbances (default disturbance.seed); validate's "
-       "trials.csv gives each trial's"},
-      {"--turbulence", true, "none|light|moderate|severe: override disturbance.turbulence"},
+      disturbance_seed_option(),
+      turbulence_option(),
       {"--help", false, "this text"}};
   for (auto& s : scene_option_specs()) specs.push_back(s);
   const Args args(argc, argv, 2, specs);
@@ -55,10 +53,10 @@ int run_fly(int argc, char** argv) {
   // 1 - Everything is checked before anything is written.
   Scene scene = load_scene_with_overrides(args);
   if (args.has("--no-drag")) scene.flight.drag = false;
-  if (args.has("--turbulence")) apply_turbulence_level(args.get("--turbulence", ""), scene.disturbance);
+  apply_turbulence_option(args, scene);
   check_airframe_can_fly(scene);
   FlightOptions options;
-  options.disturbance_seed = args.get_seed("--disturbance-seed", scene.disturbance.seed);
+  options.disturbance_seed = disturbance_seed_of(args, scene);
   options.max_time = args.get_double("--max-time", 0, 0, 1e7);
   const std::string out = args.get("--out", "renders/fly-" + file_safe(scene.name));
   std::vector<Path> paths;

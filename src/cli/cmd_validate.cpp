@@ -44,7 +44,7 @@ int run_validate(int argc, char** argv) {
       {"--seed", true, "base disturbance seed S; trial n flies with a seed derived from S and n "
                        "(default: the scene's disturbance.seed)"},
       {"--threads", true, "worker threads (default: every core); results do not depend on it"},
-      {"--turbulence", true, "none|light|moderate|severe: override disturbance.turbulence"},
+      turbulence_option(),
       {"--out", true, "output directory (default renders/validate-SCENE)"},
       {"--help", false, "this text (also -h)"}};
   const Args args(argc, argv, 2, specs);
@@ -58,7 +58,7 @@ int run_validate(int argc, char** argv) {
     throw InputError("command line", "SCENE", "exactly one scene file is expected, got " +
                                                   std::to_string(args.positional().size()));
   Scene scene = load_scene(args.positional()[0]);
-  if (args.has("--turbulence")) apply_turbulence_level(args.get("--turbulence", ""), scene.disturbance);
+  apply_turbulence_option(args, scene);
   check_airframe_can_fly(scene);
   ValidationOptions options;
   options.trials = static_cast<int>(args.get_int("--trials", 100, 1, 1000000));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "cli/commands.h"
 #include "common/error.h"
 
 namespace swarmsim {
@@ -33,6 +34,24 @@ Vec3 parse_shift(const std::string& text) {
 
 std::uint64_t seed_of(const Args& args, const Scene& scene) {
   return args.get_seed("--seed", scene.planner.seed);
+}
+
+OptionSpec turbulence_option() {
+  return {"--turbulence", true, "none|light|moderate|severe: override disturbance.turbulence"};
+}
+
+OptionSpec disturbance_seed_option() {
+  return {"--disturbance-seed", true,
+          "seed of the scene's random disturbances (default disturbance.seed); validate's "
+          "trials.csv gives each trial's"};
+}
+
+void apply_turbulence_option(const Args& args, Scene& scene) {
+  if (args.has("--turbulence")) apply_turbulence_level(args.get("--turbulence", ""), scene.disturbance);
+}
+
+std::uint64_t disturbance_seed_of(const Args& args, const Scene& scene) {
+  return args.get_seed("--disturbance-seed", scene.disturbance.seed);
 }
 
 }  // namespace swarmsim

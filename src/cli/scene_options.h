@@ -24,4 +24,13 @@ Vec3 parse_shift(const std::string& text);
 // The run's seed: --seed, else the scene's planner.seed.
 std::uint64_t seed_of(const Args& args, const Scene& scene);
 
+// The flight commands' disturbance options: --turbulence (a named level over the scene's
+// disturbance.turbulence) and --disturbance-seed (the seed of one flight's disturbances).
+OptionSpec turbulence_option();
+OptionSpec disturbance_seed_option();
+// Applies --turbulence to the scene, when given (InputError for an unknown level).
+void apply_turbulence_option(const Args& args, Scene& scene);
+// --disturbance-seed, else the scene's disturbance.seed.
+std::uint64_t disturbance_seed_of(const Args& args, const Scene& scene);
+
 }  // namespace swarmsim
