@@ -96,6 +96,55 @@ TEST(CampaignProgress, TimeLeftPricesEachPlannerByItsFinishedJobs) {
   EXPECT_NEAR(t.seconds(6.5), (10 + 8 + 10 * 13.0 / 14) / 2, 1e-12);
 }
 
+// summary.md's tables from hand-made rows: three fly jobs of two drones each.
+TEST(CampaignSummary, CountsFormationsDronesCertificatesAndFailureCodesByHand) {
+  const std::vector<std::string> cols = split_csv_line(results_header());
+  auto row = [&](int job, const std::string& family, const std::string& planner, int drone,
+                 bool certified, int formation_pass, bool drone_pass, const std::string& failures) {
+    std::vector<std::string> f(cols.size());
+    auto set = [&](const char* name, const std::string& v) {
+      f.at(std::find(cols.begin(), cols.end(), name) - cols.begin()) = v;
+    };
+    set("job", std::to_string(job)), set("scene", family + "-s1"), set("family", family);
+    set("drones", "2"), set("planner", planner), set("seed", "0x1"), set("status", "ok");
+    set("drone", std::to_string(drone)), set("certified", certified ? "1" : "0");
+    set("flights", "1"), set("formation_pass", std::to_string(formation_pass));
+    set("drone_pass", drone_pass ? "1" : "0"), set("failures", failures);
+    set("length_ratio", "1"), set("plan_seconds", "1");
+    std::string line;
+    for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
+    return line;
+  };
+  const std::vector<std::string> rows = {
+      // a, lanes: certified and safe + certified and failed (formation fails).
+      row(1, "lanes", "a", 1, true, 0, true, ""),
+      row(1, "lanes", "a", 2, true, 0, false, "obstacle_contact;tilt"),
+      // a, lanes: two uncertified drones that fly safe (formation passes).
+      row(2, "lanes", "a", 1, false, 1, true, ""), row(2, "lanes", "a", 2, false, 1, true, ""),
+      // b, dense: uncertified and failed + certified and safe.
+      row(3, "dense", "b", 1, false, 0, false, "ground_contact"),
+      row(3, "dense", "b", 2, true, 0, true, "")};
+  CampaignSpec spec;
+  spec.name = "hand";
+  spec.planners = {{"a", "pso", ""}, {"b", "isca", ""}};
+  const std::string md = campaign_summary(spec, rows);
+  auto has = [&](const std::string& line) {
+    EXPECT_NE(md.find(line), std::string::npos) << line << "\n" << md;
+  };
+  // a: 1 of 2 formations, 3 of 4 drones flown safe, 2 of 4 drones certified (1 formation).
+  has("| a | all | 2 | 0 | 50.0 % [");
+  has("(1/2) | 75.0 % | 50.0 % [");
+  has("| lanes 2 | dense 2 |");
+  has("| a | 1/2 (50 %) | - |");
+  has("| b | - | 0/1 (0 %) |");
+  has("| a | 4 | 1 (25.0 %) | 1 (25.0 %) | 2 (50.0 %) | 0 (0.0 %) |");
+  has("| b | 2 | 1 (50.0 %) | 0 (0.0 %) | 0 (0.0 %) | 1 (50.0 %) |");
+  // The codes present, contacts first: obstacle_contact, ground_contact, then tilt.
+  has("| planner | drones failed | obstacle_contact | ground_contact | tilt |");
+  has("| a | 1 | 1 | 0 | 1 |");
+  has("| b | 1 | 0 | 1 | 0 |");
+}
+
 TEST(CampaignFile, BadFilesNameTheFieldAndTheRule) {
   auto error_of = [](const std::string& text) -> std::string {
     try {

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "common/error.h"
 #include "common/numbering.h"
@@ -721,6 +722,7 @@ std::string campaign_summary(const CampaignSpec& spec, const std::vector<std::st
   const std::vector<JobRow> jobs = read_jobs(rows);
   const bool flown = spec.action != CampaignAction::kPlan;
   std::map<std::pair<std::string, std::string>, Group> by_family, by_size;
+  std::map<std::tuple<std::string, std::string, int>, Group> by_cell;  // planner, family, drones
   std::map<std::string, Group> by_planner;
   std::vector<std::string> planners, families;
   for (const PlannerSpec& p : spec.planners) planners.push_back(p.label);
@@ -728,6 +730,7 @@ std::string campaign_summary(const CampaignSpec& spec, const std::vector<std::st
   for (const JobRow& j : jobs) {
     by_family[{j.planner, j.family}].add(j);
     by_size[{j.planner, std::to_string(j.drones)}].add(j);
+    by_cell[{j.planner, j.family, j.drones}].add(j);
     by_planner[j.planner].add(j);
     if (std::find(families.begin(), families.end(), j.family) == families.end())
       families.push_back(j.family);
@@ -768,6 +771,36 @@ std::string campaign_summary(const CampaignSpec& spec, const std::vector<std::st
     for (const std::string& p : planners)
       if (by_size.count({p, std::to_string(n)}))
         o << group_row(p, std::to_string(n), by_size[{p, std::to_string(n)}], flown);
+  // Every (family, swarm size) at a glance: the success the figure shows, as numbers.
+  std::vector<std::pair<std::string, int>> cells;
+  for (const std::string& f : families)
+    for (int n : all_sizes)
+      for (const std::string& p : planners)
+        if (by_cell.count({p, f, n})) {
+          cells.push_back({f, n});
+          break;
+        }
+  o << "\n## " << (flown ? "Formation flown safe" : "Formation certified")
+    << " by family and swarm size\n\nSuccesses of jobs (and %), failed jobs left out.\n\n| planner |";
+  for (const auto& [f, n] : cells) o << " " << f << " " << n << " |";
+  o << "\n|---|";
+  for (std::size_t i = 0; i < cells.size(); ++i) o << "---|";
+  o << "\n";
+  for (const std::string& p : planners) {
+    o << "| " << p << " |";
+    for (const auto& [f, n] : cells) {
+      const auto it = by_cell.find({p, f, n});
+      if (it == by_cell.end()) {
+        o << " - |";
+        continue;
+      }
+      const Group& g = it->second;
+      const long long k = flown ? g.formation_pass : g.certified_formations;
+      const long long m = flown ? g.flights : g.jobs - g.failed;
+      o << " " << k << "/" << m << (m ? fmt(" (%.0f %%)", 100.0 * k / m) : "") << " |";
+    }
+    o << "\n";
+  }
   if (flown) o << flight_tables(planners, by_planner);
   int failed = 0;
   for (const JobRow& j : jobs) failed += j.failed;
