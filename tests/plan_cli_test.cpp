@@ -212,6 +212,13 @@ goal = [3800, 2000, 300]
   EXPECT_EQ(file_safe("a \"q\" & b/c -- d-"), "a__q____b_c_--_d-");
   EXPECT_EQ(file_safe("../up"), "_._up");
   EXPECT_EQ(file_safe(""), "scene");
+  // Printable UTF-8 stays whole (Zurich with u-umlaut, two CJK characters, a 4-byte emoji);
+  // a C1 control, a no-break space, a lone continuation byte, a truncated sequence and an
+  // overlong encoding each become one '_'.
+  EXPECT_EQ(file_safe("Z\xC3\xBCrich \xE5\x8C\x97\xE4\xBA\xAC \xF0\x9F\x9A\x81"),
+            "Z\xC3\xBCrich_\xE5\x8C\x97\xE4\xBA\xAC_\xF0\x9F\x9A\x81");
+  EXPECT_EQ(file_safe("a\xC2\x85" "b\xC2\xA0" "c\x80" "d\xE5\x8C"), "a_b_c_d__");
+  EXPECT_EQ(file_safe("\xC0\xAFx"), "__x");
 }
 
 }  // namespace

@@ -382,9 +382,9 @@ goal = [3800, 2000, 300]
   EXPECT_NE(xml.find("model=\"swarmsim " + kZurich + " &lt;" + kChinese + "&gt; &amp; &quot;" +
                      kHelicopter + "&quot;\""),
             std::string::npos);
-  // Each byte of a non-ASCII code point becomes '_' in a file name.
-  EXPECT_EQ(file_safe(name), "Z__rich" + std::string(18, '_'));
-  EXPECT_TRUE(is_ascii(file_safe(name)));
+  // In a file name the printable characters beyond ASCII stay whole; the space, '<', '>', '&'
+  // and '"' become '_' each.
+  EXPECT_EQ(file_safe(name), kZurich + "__" + kChinese + "_____" + kHelicopter + "_");
 }
 
 }  // namespace

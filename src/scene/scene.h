@@ -187,8 +187,10 @@ Scene translated(const Scene& scene, Vec3 shift);
 // "severe": W20 0, 15, 30, 45 kt, MIL-HDBK-1797). Returns false (d unchanged) for another name.
 bool set_turbulence_level(const std::string& level, DisturbanceSettings& d);
 
-// The scene name made safe as part of a file or folder name: every character but letters, digits,
-// '.', '_' and '-' becomes '_', a leading '.' too ("sub/dir" -> "sub_dir"); never empty.
+// The scene name made safe as part of a file or folder name: every ASCII character but letters,
+// digits, '.', '_' and '-' becomes '_', a leading '.' too ("sub/dir" -> "sub_dir"); printable
+// UTF-8 characters stay ("Zürich"), a C1 control or no-break space becomes one '_', and a byte
+// that is not UTF-8 one '_' each. Never empty.
 std::string file_safe(const std::string& name);
 
 const char* to_string(BoundaryHandling b);

@@ -585,10 +585,34 @@ bool set_turbulence_level(const std::string& level, DisturbanceSettings& d) {
 
 std::string file_safe(const std::string& name) {
   std::string out;
-  for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '_' || c == '-';
-    out += ok ? c : '_';
+  for (std::size_t i = 0; i < name.size();) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    if (c < 0x80) {
+      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '.' || c == '_' || c == '-';
+      out += ok ? static_cast<char>(c) : '_';
+      ++i;
+      continue;
+    }
+    // A character beyond ASCII is kept whole when it is well-formed UTF-8 and printable (not a
+    // C1 control or a no-break space, U+0080-U+00A0); anything else becomes one '_'.
+    const int len = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
+    bool ok = len > 0 && i + len <= name.size();
+    unsigned cp = len == 4 ? c & 0x07 : len == 3 ? c & 0x0F : c & 0x1F;
+    for (int k = 1; ok && k < len; ++k) {
+      const unsigned char t = static_cast<unsigned char>(name[i + k]);
+      ok = (t & 0xC0) == 0x80;
+      cp = (cp << 6) | (t & 0x3F);
+    }
+    ok = ok && !(cp >= 0xD800 && cp <= 0xDFFF) && cp <= 0x10FFFF && !(len == 3 && cp < 0x800) &&
+         !(len == 4 && cp < 0x10000);
+    if (!ok) {
+      out += '_', ++i;  // Not UTF-8: byte by byte.
+      continue;
+    }
+    if (cp > 0xA0) out.append(name, i, len);
+    else out += '_';
+    i += len;
   }
   if (!out.empty() && out[0] == '.') out[0] = '_';
   return out.empty() ? "scene" : out;
