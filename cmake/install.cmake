@@ -14,7 +14,8 @@ include(CMakePackageConfigHelpers)
 install(TARGETS swarmsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/swarmsim)
 if(EXISTS ${PROJECT_SOURCE_DIR}/campaigns)
-  install(DIRECTORY campaigns DESTINATION ${CMAKE_INSTALL_DATADIR}/swarmsim)
+  install(DIRECTORY campaigns DESTINATION ${CMAKE_INSTALL_DATADIR}/swarmsim
+          PATTERN "runs" EXCLUDE)  # the campaign files, not the results of their runs
 endif()
 # README.md beside docs/, so that its links to docs/*.md resolve.
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
