@@ -194,6 +194,36 @@ void read_disturbance(TableReader& r, DisturbanceSettings& d) {
   r.reject_unknown();
 }
 
+// One UTF-8 sequence of s at i (s[i] >= 0x80): its code point and length in bytes, or what makes
+// it not UTF-8 (anything but the shortest encoding of a Unicode scalar value). The scene lexer
+// refuses such bytes; file_safe replaces them.
+enum class Utf8Error { kNone, kContinuation, kNeverOccurs, kCutShort, kOverlong, kSurrogate, kBeyond };
+struct Utf8Char {
+  char32_t code_point = 0;
+  std::size_t length = 1;
+  Utf8Error error = Utf8Error::kNone;
+};
+Utf8Char decode_utf8(const std::string& s, std::size_t i) {
+  const auto b0 = static_cast<unsigned char>(s[i]);
+  Utf8Char u;
+  if (b0 < 0xC0) return u.error = Utf8Error::kContinuation, u;
+  if (b0 >= 0xF8) return u.error = Utf8Error::kNeverOccurs, u;
+  const std::size_t length = b0 < 0xE0 ? 2 : b0 < 0xF0 ? 3 : 4;
+  char32_t c = b0 & (0x7F >> length);
+  for (std::size_t k = 1; k < length; ++k) {
+    if (i + k >= s.size() || (static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80)
+      return u.error = Utf8Error::kCutShort, u;
+    c = (c << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+  }
+  u.code_point = c;
+  const char32_t shortest = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
+  if (c < shortest) u.error = Utf8Error::kOverlong;
+  else if (c >= 0xD800 && c <= 0xDFFF) u.error = Utf8Error::kSurrogate;
+  else if (c > 0x10FFFF) u.error = Utf8Error::kBeyond;
+  else u.length = length;
+  return u;
+}
+
 // The text of a TOML file rewritten so that toml++ never reads a byte above 0x7F. toml++ 3.3
 // tests some non-ASCII code points for whitespace with a function that lacks cases for them and
 // reaches an unreachable branch (undefined behaviour; found by fuzz/scene_fuzzer.cpp, inputs in
@@ -245,25 +275,24 @@ class AsciiLexer {
   // The code point of the UTF-8 sequence at i_ (text_[i_] >= 0x80) and its length in bytes;
   // anything but the shortest encoding of a Unicode scalar value is refused.
   std::pair<char32_t, std::size_t> decode() const {
-    const auto b0 = static_cast<unsigned char>(text_[i_]);
+    const Utf8Char u = decode_utf8(text_, i_);
     char hex[8];
-    std::snprintf(hex, sizeof hex, "0x%02X", b0);
-    if (b0 < 0xC0) refuse(i_, std::string("invalid UTF-8: continuation byte ") + hex +
-                                  " without a lead byte");
-    if (b0 >= 0xF8)
-      refuse(i_, std::string("invalid UTF-8: byte ") + hex + " never occurs in UTF-8");
-    const std::size_t length = b0 < 0xE0 ? 2 : b0 < 0xF0 ? 3 : 4;
-    char32_t c = b0 & (0x7F >> length);
-    for (std::size_t k = 1; k < length; ++k) {
-      if (i_ + k >= text_.size() || (static_cast<unsigned char>(text_[i_ + k]) & 0xC0) != 0x80)
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text_[i_]));
+    const char32_t c = u.code_point;
+    switch (u.error) {
+      case Utf8Error::kNone: break;
+      case Utf8Error::kContinuation:
+        refuse(i_, std::string("invalid UTF-8: continuation byte ") + hex + " without a lead byte");
+      case Utf8Error::kNeverOccurs:
+        refuse(i_, std::string("invalid UTF-8: byte ") + hex + " never occurs in UTF-8");
+      case Utf8Error::kCutShort:
         refuse(i_, "invalid UTF-8: a sequence cut short (lead byte " + std::string(hex) + ")");
-      c = (c << 6) | (static_cast<unsigned char>(text_[i_ + k]) & 0x3F);
+      case Utf8Error::kOverlong: refuse(i_, "invalid UTF-8: overlong encoding of " + code_point_name(c));
+      case Utf8Error::kSurrogate: refuse(i_, "invalid UTF-8: surrogate " + code_point_name(c));
+      case Utf8Error::kBeyond:
+        refuse(i_, "invalid UTF-8: " + code_point_name(c) + " is beyond U+10FFFF");
     }
-    const char32_t shortest = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
-    if (c < shortest) refuse(i_, "invalid UTF-8: overlong encoding of " + code_point_name(c));
-    if (c >= 0xD800 && c <= 0xDFFF) refuse(i_, "invalid UTF-8: surrogate " + code_point_name(c));
-    if (c > 0x10FFFF) refuse(i_, "invalid UTF-8: " + code_point_name(c) + " is beyond U+10FFFF");
-    return {c, length};
+    return {c, u.length};
   }
 
   static std::string code_point_name(char32_t c) {
@@ -595,24 +624,12 @@ std::string file_safe(const std::string& name) {
       continue;
     }
     // A character beyond ASCII is kept whole when it is well-formed UTF-8 and printable (not a
-    // C1 control or a no-break space, U+0080-U+00A0); anything else becomes one '_'.
-    const int len = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
-    bool ok = len > 0 && i + len <= name.size();
-    unsigned cp = len == 4 ? c & 0x07 : len == 3 ? c & 0x0F : c & 0x1F;
-    for (int k = 1; ok && k < len; ++k) {
-      const unsigned char t = static_cast<unsigned char>(name[i + k]);
-      ok = (t & 0xC0) == 0x80;
-      cp = (cp << 6) | (t & 0x3F);
-    }
-    ok = ok && !(cp >= 0xD800 && cp <= 0xDFFF) && cp <= 0x10FFFF && !(len == 3 && cp < 0x800) &&
-         !(len == 4 && cp < 0x10000);
-    if (!ok) {
-      out += '_', ++i;  // Not UTF-8: byte by byte.
-      continue;
-    }
-    if (cp > 0xA0) out.append(name, i, len);
+    // C1 control or a no-break space, U+0080-U+00A0); anything else becomes one '_' (bytes that
+    // are not UTF-8 one each).
+    const Utf8Char u = decode_utf8(name, i);
+    if (u.error == Utf8Error::kNone && u.code_point > 0xA0) out.append(name, i, u.length);
     else out += '_';
-    i += len;
+    i += u.length;
   }
   if (!out.empty() && out[0] == '.') out[0] = '_';
   return out.empty() ? "scene" : out;
