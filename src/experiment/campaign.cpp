@@ -558,7 +558,7 @@ struct JobRow {
   bool failed = false;
   std::string reason, key;
   int flights = 0, formation_pass = 0;
-  int drone_rows = 0, certified = 0, drone_flights = 0, drone_pass = 0;
+  int drone_rows = 0, certified = 0;
   // Drones by plan certificate and flight: [certified][flown safe in every flight].
   int cert_flight[2][2] = {{0, 0}, {0, 0}};
   std::map<std::string, int> failure_codes;  // Drones that failed in flight, by verdict code.
@@ -602,8 +602,6 @@ std::vector<JobRow> read_jobs(const std::vector<std::string>& rows) {
     ++j.drone_rows;
     j.certified += f[c_cert] == "1";
     const int flights = std::atoi(f[c_flights].c_str()), passed = std::atoi(f[c_dpass].c_str());
-    j.drone_flights += flights;
-    j.drone_pass += passed;
     if (flights > 0) {
       ++j.cert_flight[f[c_cert] == "1"][passed == flights];
       std::stringstream codes(f[c_failures]);
@@ -629,8 +627,7 @@ std::string percent_ci(long long k, long long n) {
 struct Group {
   long long jobs = 0, failed = 0, flights = 0, formation_pass = 0;
   long long drone_rows = 0, certified = 0, certified_formations = 0;
-  long long drone_flights = 0, drones_flown_safe = 0;
-  long long cert_flight[2][2] = {{0, 0}, {0, 0}};
+  long long cert_flight[2][2] = {{0, 0}, {0, 0}};  // Drones: [certified][flown safe].
   std::map<std::string, long long> failure_codes;
   std::vector<double> plan_seconds;
   double ratio_sum = 0;
@@ -638,8 +635,6 @@ struct Group {
     ++jobs;
     for (int c = 0; c < 2; ++c)
       for (int f = 0; f < 2; ++f) cert_flight[c][f] += j.cert_flight[c][f];
-    drone_flights += j.cert_flight[0][0] + j.cert_flight[0][1] + j.cert_flight[1][0] + j.cert_flight[1][1];
-    drones_flown_safe += j.cert_flight[0][1] + j.cert_flight[1][1];
     for (const auto& [code, n] : j.failure_codes) failure_codes[code] += n;
     if (j.failed) ++failed;
     flights += j.flights;
@@ -650,6 +645,9 @@ struct Group {
     if (!j.failed) plan_seconds.push_back(j.plan_seconds);
     ratio_sum += j.length_ratio_sum;
   }
+  long long drones_safe() const { return cert_flight[0][1] + cert_flight[1][1]; }
+  long long drones_failed() const { return cert_flight[0][0] + cert_flight[1][0]; }
+  long long drones_flown() const { return drones_safe() + drones_failed(); }
 };
 
 std::string group_row(const std::string& a, const std::string& b, const Group& g, bool flown) {
@@ -657,7 +655,7 @@ std::string group_row(const std::string& a, const std::string& b, const Group& g
                   std::to_string(g.failed) + " | ";
   if (flown)
     r += percent_ci(g.formation_pass, g.flights) + " | " +
-         (g.drone_flights ? fmt("%.1f %%", 100.0 * g.drones_flown_safe / g.drone_flights) : "-") + " | ";
+         (g.drones_flown() ? fmt("%.1f %%", 100.0 * g.drones_safe() / g.drones_flown()) : "-") + " | ";
   r += percent_ci(g.certified_formations, g.jobs) + " | " +
        (g.drone_rows ? fmt("%.1f %%", 100.0 * g.certified / g.drone_rows) : "-") + " | ";
   if (g.plan_seconds.empty()) r += "- | - | ";
@@ -683,10 +681,10 @@ std::string flight_tables(const std::vector<std::string>& planners, std::map<std
   for (const std::string& p : planners) {
     if (!by_planner.count(p)) continue;
     const Group& g = by_planner[p];
-    o << "| " << p << " | " << g.drone_flights << " | " << share(g.cert_flight[1][1], g.drone_flights)
-      << " | " << share(g.cert_flight[1][0], g.drone_flights) << " | "
-      << share(g.cert_flight[0][1], g.drone_flights) << " | "
-      << share(g.cert_flight[0][0], g.drone_flights) << " |\n";
+    const long long n = g.drones_flown();
+    o << "| " << p << " | " << n << " | " << share(g.cert_flight[1][1], n) << " | "
+      << share(g.cert_flight[1][0], n) << " | " << share(g.cert_flight[0][1], n) << " | "
+      << share(g.cert_flight[0][0], n) << " |\n";
     for (const auto& [code, n] : g.failure_codes) codes.insert(code);
   }
   if (codes.empty()) return o.str();
@@ -706,7 +704,7 @@ std::string flight_tables(const std::vector<std::string>& planners, std::map<std
   for (const std::string& p : planners) {
     if (!by_planner.count(p)) continue;
     const Group& g = by_planner[p];
-    o << "| " << p << " | " << g.cert_flight[0][0] + g.cert_flight[1][0] << " |";
+    o << "| " << p << " | " << g.drones_failed() << " |";
     for (const std::string& c : order) {
       const auto it = g.failure_codes.find(c);
       o << " " << (it == g.failure_codes.end() ? 0 : it->second) << " |";
