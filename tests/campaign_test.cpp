@@ -310,5 +310,20 @@ TEST(CampaignCli, BadInputIsOneLineExitTwoNothingWritten) {
   check(t, "--out /proc/swarmsim-campaign", "--out");
 }
 
+// Every job handed out comes back before the campaign ends. Rank 0 once decided it was done
+// when its pool looked idle: a job finishing between "is the pool busy?" and "anything to
+// take?" was recorded but its slot never given the next job, and the run ended early with
+// exit 130 (measured: 2 of 60 runs of this tiny campaign on one thread). The race window is
+// microseconds, so the campaign is run many times, on one thread and on two.
+TEST(CampaignCli, EveryRunOfManyFinishesEveryJob) {
+  const std::string dir = temp_dir("campaign_many");
+  write_text(dir + "/c.toml", kTiny);
+  const auto r = run_shell("cd " + dir + " && bad=0; for i in $(seq 1 40); do rm -rf o; " SWARMSIM_BINARY
+                           " campaign c.toml --threads $((1 + i % 2)) --out o >/dev/null 2>&1 || "
+                           "bad=$((bad+1)); [ \"$(grep -c '^#done' o/jobs.log)\" = 24 ] || bad=$((bad+1)); "
+                           "done; echo \"bad $bad\"");
+  EXPECT_NE(r.output.find("bad 0"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace swarmsim

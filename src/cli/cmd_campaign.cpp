@@ -369,20 +369,25 @@ int run_campaign(int argc, char** argv) {
     return g_interrupted.load() || next >= pending.size() ? -1 : pending[next++];
   };
 
-  // 3 - Rank 0's own threads and, under MPI, the other ranks' slots.
+  // 3 - Rank 0's own threads and, under MPI, the other ranks' slots. The loop ends when no job
+  //     is out (every job handed out has come back) and every slot has been told there is no
+  //     more work: counting jobs out and back, not asking the pool whether it looks idle, which
+  //     races with a job finishing between the two questions.
   {
     ThreadPool pool(threads, [&](int i) { return run_job(c.spec, c.scenes, c.jobs[i], &g_interrupted); });
-    for (int t = 0; t < threads; ++t) {
+    int out_local = 0;
+    auto dispatch_local = [&] {
       const int j = next_job();
-      if (j >= 0) pool.push(j);
-    }
-    int open_slots = 0, ranks_to_hear = mpi.active ? mpi.size - 1 : 0;
+      if (j >= 0) pool.push(j), ++out_local;
+    };
+    for (int t = 0; t < threads; ++t) dispatch_local();
+    int out_remote = 0, open_slots = 0, ranks_to_hear = mpi.active ? mpi.size - 1 : 0;
     for (;;) {
       const auto t = Clock::now();
       for (const JobOutcome& o : pool.take()) {
+        --out_local;
         record(o);
-        const int j = next_job();
-        if (j >= 0) pool.push(j);
+        dispatch_local();
       }
       bool message = false;
 #ifdef SWARMSIM_HAVE_MPI
@@ -399,25 +404,21 @@ int run_campaign(int argc, char** argv) {
             open_slots += slots;
           } else {
             record(outcome_from_json(recv_string(st.MPI_SOURCE, kResult)));
+            --out_remote;
             slots = 1;
           }
           for (int s = 0; s < slots; ++s) {
             const int j = next_job();
             MPI_Send(&j, 1, MPI_INT, st.MPI_SOURCE, kJob, MPI_COMM_WORLD);
             if (j < 0) --open_slots;
+            else ++out_remote;
           }
         }
       }
 #endif
       progress.bookkeeping_seconds += seconds_since(t);
       progress.report(false);
-      if (pool.busy() == 0 && open_slots == 0 && ranks_to_hear == 0 && !message) {
-        // Every slot has been told there is no more work and has handed its last job back.
-        const auto left = pool.take();
-        if (left.empty()) break;
-        for (const JobOutcome& o : left) record(o);
-        continue;
-      }
+      if (out_local == 0 && out_remote == 0 && open_slots == 0 && ranks_to_hear == 0) break;
       if (!message) pool.wait(std::chrono::milliseconds(2));
     }
   }
