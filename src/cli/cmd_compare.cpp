@@ -110,12 +110,9 @@ int run_compare(int argc, char** argv) {
       {"--width", true, "frame width in pixels, both panes (default 1280, a multiple of 4)"},
       {"--height", true, "frame height in pixels (default 720)"},
       {"--fps", true, "video frames per second (default 30)"},
-      {"--max-time", true,
-       "simulated time limit in s (default: 1.25 x the slowest reference plus 60 s)"},
-      {"--no-drag", false, "turn air drag off (overrides flight.drag)"},
-      disturbance_seed_option(),
-      turbulence_option(),
       {"--help", false, "this text"}};
+  const std::vector<OptionSpec> flight = flight_option_specs();
+  specs.insert(specs.end() - 1, flight.begin(), flight.end());  // Before --help.
   for (auto& s : scene_option_specs()) specs.push_back(s);
   const Args args(argc, argv, 2, specs);
   if (args.has("--help")) {
@@ -125,10 +122,7 @@ int run_compare(int argc, char** argv) {
   namespace fs = std::filesystem;
 
   // 1 - Everything is checked before anything is written.
-  Scene scene = load_scene_with_overrides(args);
-  if (args.has("--no-drag")) scene.flight.drag = false;
-  apply_turbulence_option(args, scene);
-  check_airframe_can_fly(scene);
+  const Scene scene = load_scene_to_fly(args);
   const std::string algos = args.get("--algos", "isca,recommended");
   const size_t comma = algos.find(',');
   if (comma == std::string::npos || algos.find(',', comma + 1) != std::string::npos)
@@ -140,9 +134,7 @@ int run_compare(int argc, char** argv) {
     throw InputError("command line", "--algos", "must name two different planners, got '" + algos + "'");
   std::unique_ptr<Algorithm> algorithms[2];
   for (int k = 0; k < 2; ++k) algorithms[k] = make_algorithm(runs[k].algo, scene.planner);
-  FlightOptions options;
-  options.max_time = args.get_double("--max-time", 0, 0, 1e7);
-  options.disturbance_seed = disturbance_seed_of(args, scene);  // The same air for both.
+  FlightOptions options = flight_options_of(args, scene);  // The same air for both.
   const std::string out = args.get("--out", "renders/compare-" + file_safe(scene.name));
   RecordOptions record;
   record.video = args.get("--video", "");

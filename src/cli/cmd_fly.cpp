@@ -30,9 +30,6 @@ int run_fly(int argc, char** argv) {
       {"--algo", true, "planner when no --paths is given (default isca; recommended: docs/peers.md)"},
       {"--out", true, "output directory (default renders/fly-SCENE)"},
       {"--strict", false, "exit 3 when the verdict is fail"},
-      {"--no-drag", false, "turn air drag off (overrides flight.drag)"},
-      {"--max-time", true,
-       "simulated time limit in s (default: 1.25 x the slowest reference plus 60 s)"},
       {"--video", true, "record the flight as an H.264 MP4 (docs/video.md)"},
       {"--poster", true, "write one PNG of the whole scene with all paths and trails"},
       {"--camera", true, "video camera: overview (default) or chase:N (drone N, 1-based)"},
@@ -40,9 +37,9 @@ int run_fly(int argc, char** argv) {
       {"--width", true, "frame width in pixels (default 1280)"},
       {"--height", true, "frame height in pixels (default 720)"},
       {"--fps", true, "video frames per second (default 30)"},
-      disturbance_seed_option(),
-      turbulence_option(),
       {"--help", false, "this text"}};
+  const std::vector<OptionSpec> flight = flight_option_specs();
+  specs.insert(specs.end() - 1, flight.begin(), flight.end());  // Before --help.
   for (auto& s : scene_option_specs()) specs.push_back(s);
   const Args args(argc, argv, 2, specs);
   if (args.has("--help")) {
@@ -51,13 +48,8 @@ int run_fly(int argc, char** argv) {
   }
   namespace fs = std::filesystem;
   // 1 - Everything is checked before anything is written.
-  Scene scene = load_scene_with_overrides(args);
-  if (args.has("--no-drag")) scene.flight.drag = false;
-  apply_turbulence_option(args, scene);
-  check_airframe_can_fly(scene);
-  FlightOptions options;
-  options.disturbance_seed = disturbance_seed_of(args, scene);
-  options.max_time = args.get_double("--max-time", 0, 0, 1e7);
+  const Scene scene = load_scene_to_fly(args);
+  FlightOptions options = flight_options_of(args, scene);
   const std::string out = args.get("--out", "renders/fly-" + file_safe(scene.name));
   std::vector<Path> paths;
   const bool planned_here = !args.has("--paths");

@@ -54,4 +54,27 @@ std::uint64_t disturbance_seed_of(const Args& args, const Scene& scene) {
   return args.get_seed("--disturbance-seed", scene.disturbance.seed);
 }
 
+std::vector<OptionSpec> flight_option_specs() {
+  return {{"--no-drag", false, "turn air drag off (overrides flight.drag)"},
+          {"--max-time", true,
+           "simulated time limit in s (default: 1.25 x the slowest reference plus 60 s)"},
+          disturbance_seed_option(),
+          turbulence_option()};
+}
+
+Scene load_scene_to_fly(const Args& args) {
+  Scene scene = load_scene_with_overrides(args);
+  if (args.has("--no-drag")) scene.flight.drag = false;
+  apply_turbulence_option(args, scene);
+  check_airframe_can_fly(scene);
+  return scene;
+}
+
+FlightOptions flight_options_of(const Args& args, const Scene& scene) {
+  FlightOptions options;
+  options.max_time = args.get_double("--max-time", 0, 0, 1e7);
+  options.disturbance_seed = disturbance_seed_of(args, scene);
+  return options;
+}
+
 }  // namespace swarmsim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/args.h"
+#include "fly/flight.h"
 #include "scene/scene.h"
 
 namespace swarmsim {
@@ -32,5 +33,14 @@ OptionSpec disturbance_seed_option();
 void apply_turbulence_option(const Args& args, Scene& scene);
 // --disturbance-seed, else the scene's disturbance.seed.
 std::uint64_t disturbance_seed_of(const Args& args, const Scene& scene);
+
+// The options of the commands that plan and fly a scene (fly, compare): --no-drag, --max-time,
+// --disturbance-seed and --turbulence.
+std::vector<OptionSpec> flight_option_specs();
+// The scene to fly: load_scene_with_overrides, then --no-drag and --turbulence, checked for an
+// airframe that can fly it. Throws InputError.
+Scene load_scene_to_fly(const Args& args);
+// --max-time (s, 0 = the flight's own limit) and the disturbance seed.
+FlightOptions flight_options_of(const Args& args, const Scene& scene);
 
 }  // namespace swarmsim
