@@ -185,36 +185,5 @@ TEST(FlightTest, WrongNumberOfPathsIsBadInput) {
   EXPECT_THROW(fly(s, {}, {}), InputError);
 }
 
-// A certified path of the headline campaign (converging-n30-m30-s24, PSO seed 1, drone 21) that
-// flipped in still air with no contact: after short legs and a corner, a steep descending leg
-// (6 m/s down, drag holding up part of the weight) left the tracker a collective of a few N;
-// the corner's turn asked for more torque than fits whole, the mixer's airmode was skipped, the
-// tilt grew from 27 to 105 degrees in 0.8 s and the collective went negative. With the raise
-// (docs/flight.md, "Mixer") it passes, its tilt within the tracker's 52 degrees and the flip
-// rule's 70 (measured 56.3). The waypoints are as planned, to the last bit: rounded to 1 cm,
-// this path flew safely before the fix too.
-TEST(FlightTest, SteepDescentAfterACornerDoesNotFlip) {
-  const Path p = {
-      {138.24, 876.58, 160.0},
-      {413.00717414394467, 899.5095997998043, 303.67422097033807},
-      {702.1499794560024, 923.0905688042992, 292.42609965458524},
-      {703.0050101648777, 923.1615035137729, 292.61200145425227},
-      {716.4152222435551, 926.0339279864545, 289.2630773115284},
-      {717.5845226373592, 926.1691072695962, 288.58306176670715},
-      {717.7194519388192, 926.146274295252, 288.4666963436543},
-      {778.2100752780086, 946.1767086361732, 216.6221360427549},
-      {778.9983400386557, 946.6988983498513, 215.74050795448707},
-      {810.6, 972.87, 160.0}};
-  const Scene s = testing::box_scene({0, 0, 0}, {2000, 2000, 400}, {p});
-  ASSERT_TRUE(s.flight.drag);
-  const FlightResult r = fly(s, {p}, {});
-  ASSERT_TRUE(r.error.empty()) << r.error;
-  const DroneSummary& d = r.summary.drones[0];
-  EXPECT_TRUE(r.summary.pass) << (r.summary.reasons.empty() ? "" : r.summary.reasons[0]);
-  EXPECT_LT(d.max_tilt_deg, 70);
-  EXPECT_LE(d.max_cross_track, s.flight.corridor);
-  EXPECT_TRUE(d.reached_goal);
-}
-
 }  // namespace
 }  // namespace swarmsim

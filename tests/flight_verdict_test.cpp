@@ -103,12 +103,10 @@ TEST(FlightVerdictTest, GatedCollisionDetectionChangesNoNumber) {
   EXPECT_EQ(a.summary.drones[0].max_tilt_deg, b.summary.drones[0].max_tilt_deg);
 }
 
-// A path with a leg on the ground, flown at 1 m/s: the drone hops along it (about 0.35 s on
-// the ground, 0.6 s rocked up on its rotors, over and over), never upside down, and the crash
-// rule that freezes it is the 1 s of contact without a break of 1 s (at 20 steps or more), not
-// the flip. Counting only unbroken contact, the hopping drone was never frozen: it bounced
-// along the whole leg (1933 contact episodes).
-TEST(FlightVerdictTest, DroneHoppingOnTheGroundIsFrozenAfterOneSecondOfContact) {
+// A path with a leg on the ground, flown at 1 m/s: the drone bounces along it, then slides on
+// it never upside down, and the crash rule that freezes it is the 1 s of contact on end (at 20
+// steps or more), not the flip.
+TEST(FlightVerdictTest, DroneSlidingOnTheGroundIsFrozenAfterOneSecondOfContact) {
   const Path p = {{50, 100, 30}, {60, 100, 0}, {300, 100, 0}, {350, 100, 30}};
   Scene s = box_scene({0, 0, 0}, {400, 200, 200}, {p}, {});
   s.flight.cruise_speed = 1;

@@ -329,39 +329,5 @@ TEST(MixerTest, SaturationKeepsAttitudeAndLowersTheCollective) {
   EXPECT_GE(low.minCoeff(), -1e-12);
 }
 
-// The bounded airmode (max_raise > 0) when the torque does not fit whole at any collective, or
-// the collective asked is negative (the body axis turned more than 90 degrees from the force
-// wanted): the raise starts from the 0 N the rotors can give and goes towards the collective
-// where the most torque fits, by at most max_raise. Before, it was skipped in both cases and
-// a drone at low collective on a steep descent kept no torque to right itself: it tilted from
-// 27 to 105 degrees in 0.8 s and flipped (docs/flight.md, "Mixer").
-TEST(MixerTest, AirmodeRaisesALowOrNegativeCollectiveForTorqueThatCannotFitWhole) {
-  const Airframe a = template_airframe();
-  const double raise = 3.9;  // 0.3 of the weight, 0.3 * 1.325 * 9.81 N (rounded).
-  MixReport rep;
-  // Roll 5 N m is beyond the 4.68 N m the rotors can give at all (at 26 N). Asked for -5 N, the
-  // collective is raised from 0 to 3.9 N, all of it on the rotors at +y (1 and 2): roll
-  // 0.18 * 3.9 = 0.702 N m, s = 0.702 / 5 = 0.1404, and no pitch or yaw.
-  const Eigen::Vector4d u = mix_rotors(a, -5, Eigen::Vector3d(5, 0, 0), &rep, raise);
-  const Eigen::Vector4d w = rotor_wrench(a, u);
-  EXPECT_NEAR(rep.collective_raised, 3.9, 1e-9);
-  EXPECT_NEAR(w[0], 3.9, 1e-6);
-  EXPECT_NEAR(w[1], 0.18 * 3.9, 1e-6);
-  EXPECT_NEAR(rep.attitude_scale, 0.18 * 3.9 / 5, 1e-6);
-  EXPECT_NEAR(w[2], 0, 1e-9);
-  EXPECT_NEAR(u[0] + u[3], 0, 1e-9);
-  // Without the raise the same request leaves every rotor at 0 N: no torque at all.
-  const Eigen::Vector4d none = mix_rotors(a, -5, Eigen::Vector3d(5, 0, 0), &rep);
-  EXPECT_NEAR(none.norm(), 0, 1e-9);
-  EXPECT_EQ(rep.attitude_scale, 0);
-  // Near the top the raise stops where the most torque fits: asked for 24 N with roll 5 N m,
-  // the collective goes to 26 N (not 24 + 3.9), where the rotors give their 4.68 N m.
-  const Eigen::Vector4d top = mix_rotors(a, 24, Eigen::Vector3d(5, 0, 0), &rep, raise);
-  const Eigen::Vector4d wt = rotor_wrench(a, top);
-  EXPECT_NEAR(rep.collective_raised, 2, 1e-6);
-  EXPECT_NEAR(wt[0], 26, 1e-6);
-  EXPECT_NEAR(wt[1], 4.68, 1e-6);
-}
-
 }  // namespace
 }  // namespace swarmsim

@@ -267,7 +267,6 @@ class Flight {
     tracker_states_.resize(n_);
     pace_.assign(n_, 1.0);
     contact_since_.assign(n_, -1.0);
-    last_contact_.assign(n_, -1.0);
     contact_steps_.assign(n_, 0);
     frozen_.assign(n_, false);
     frozen_qpos_.resize(n_);
@@ -581,10 +580,7 @@ class Flight {
   }
 
   // A drone has crashed when it has touched the ground or an obstacle without a break for
-  // kCrashSeconds, and in at least kCrashSteps steps (to tell a crash from a touch); a break
-  // is kCrashGap or more out of contact, so a drone hopping along the ground (a ground leg:
-  // 0.35 s on the ground, 0.6 s rocked up on the rotors, over and over) is in contact without
-  // a break. It has failed
+  // kCrashSeconds, and at least kCrashSteps steps (to tell a crash from a touch). It has failed
   // the verdict already (a contact), and from then on it is frozen where it is: disarmed, its
   // hull taken out of the collisions, its state held. A wreck wedged against an obstacle with
   // its rotors pushing once made MuJoCo diverge, stopping every other drone's flight with it,
@@ -596,7 +592,6 @@ class Flight {
   // diverge after 28 s of it (docs/flight.md).
   static constexpr double kCrashSeconds = 1;
   static constexpr int kCrashSteps = 20;
-  static constexpr double kCrashGap = 1;
   void update_crashes() {
     for (int i = 0; i < n_; ++i) {
       if (frozen_[i]) continue;
@@ -613,12 +608,10 @@ class Flight {
                     (b.kind == GeomRole::kGround || b.kind == GeomRole::kObstacle);
       }
       if (!touching) {
-        if (contact_since_[i] >= 0 && d_->time - last_contact_[i] >= kCrashGap - 1e-9)
-          contact_since_[i] = -1, contact_steps_[i] = 0;
+        contact_since_[i] = -1, contact_steps_[i] = 0;
         continue;
       }
       if (contact_since_[i] < 0) contact_since_[i] = d_->time;
-      last_contact_[i] = d_->time;
       ++contact_steps_[i];
       if (d_->time - contact_since_[i] >= kCrashSeconds - 1e-9 && contact_steps_[i] >= kCrashSteps)
         freeze(i);
@@ -811,7 +804,6 @@ class Flight {
   std::vector<double> pace_;  // Reference time per simulated time, in [0, 1].
   std::vector<int> hull_geom_;         // Each drone's hull geom id.
   std::vector<double> contact_since_;  // Start of a drone's unbroken ground or obstacle contact (s), or -1.
-  std::vector<double> last_contact_;   // Its last step in contact (s).
   std::vector<int> contact_steps_;     // Its length in steps.
   std::vector<bool> frozen_;           // Crashed and frozen (update_crashes).
   std::vector<std::array<double, 7>> frozen_qpos_;

@@ -239,30 +239,12 @@ Eigen::Vector4d mix_rotors(const Airframe& a, double f, const Eigen::Vector3d& t
   // s, true at s = 0), then the collective min(f, f_hi(s)).
   double f_lo, f_hi, s = 1;
   if (max_raise > 0) {
-    // Bounded "airmode": a collective too low for the roll and pitch torque is raised, by at
-    // most max_raise, towards the lowest one that gives the whole torque or, when no collective
-    // does, towards the one that gives the largest part of it (where the range of s = s_max
-    // closes to one point). The raise starts from the collective the rotors can give (never
-    // below 4 thrust_min), so an attitude error large enough to make f small or negative still
-    // leaves torque to correct it (docs/flight.md, "Mixer").
-    double s_max = 1;
+    // Bounded "airmode": a collective too low for the whole roll and pitch torque is raised
+    // towards the lowest one that gives it, by at most max_raise.
     range(1, f_lo, f_hi);
-    if (f_lo > f_hi) {
-      double ok = 0, bad = 1;
-      for (int k = 0; k < 50; ++k) {
-        const double mid = 0.5 * (ok + bad);
-        range(mid, f_lo, f_hi);
-        (f_lo <= f_hi ? ok : bad) = mid;
-      }
-      s_max = ok;
-      range(s_max, f_lo, f_hi);
-    }
-    const double target = f_lo;
-    range(0, f_lo, f_hi);
-    const double from = std::max(f, f_lo);
-    if (from < target) {
-      const double raised = std::min(target, from + max_raise);
-      rep.collective_raised = raised - from;
+    if (f < f_lo && f_lo <= f_hi) {
+      const double raised = std::min(f_lo, f + max_raise);
+      rep.collective_raised = raised - f;
       f = raised;
     }
   }
