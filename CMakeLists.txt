@@ -37,6 +37,8 @@ include(GNUInstallDirs)
 add_subdirectory(src)
 # cmake --install: the command, its data, docs, man page and the CMake package (README, Install).
 include(cmake/install.cmake)
+# One line per optional feature: on, or off with the package to install.
+include(cmake/features.cmake)
 
 if(SWARMSIM_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)

@@ -16,11 +16,11 @@ run() {  # run NAME COMMAND...: prints the campaign's summary line
   t0=$(date +%s.%N)
   "$@" campaign "$campaign" --threads 1 --out "$out/$name" 2>/dev/null | grep "jobs done" | tee "$out/$name.line"
   t1=$(date +%s.%N)
-  echo "  $name: $(python3 -c "print(round($t1 - $t0, 1))") s of wall time for the whole command"
+  echo "  $name: $(/usr/bin/python3 -c "print(round($t1 - $t0, 1))") s of wall time for the whole command"
 }
 run one "$bin"
 run mpi mpirun -n "$ranks" --oversubscribe "$bin"
-python3 - "$out" "$ranks" <<'PY'
+/usr/bin/python3 - "$out" "$ranks" <<'PY'
 import csv, sys, re, glob
 out = sys.argv[1]
 def rows(name):

@@ -1,15 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages swarmsim needs, only those missing. Run as root on Debian 12.
+# Installs the Debian packages swarmsim needs (scripts/debian-packages.txt), only those missing.
+# Run as root on Debian 12; on a fresh machine run `apt-get update` once first.
 set -euo pipefail
-packages=(
-  build-essential cmake pkg-config
-  libtomlplusplus-dev nlohmann-json3-dev libeigen3-dev
-  libmujoco-dev libqhull-dev libmujoco-samples
-  libosmesa6-dev ffmpeg gnuplot-nox
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libpagmo-dev libompl-dev
-  help2man
-)
+list="$(dirname "$0")/debian-packages.txt"
+mapfile -t packages < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' "$list")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

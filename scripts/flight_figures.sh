@@ -48,7 +48,7 @@ for case in calm wind; do
 done
 
 # The planned polyline, and points every 0.25 m along it for the corridor band (5 m circles).
-python3 - "$out" <<'PY'
+/usr/bin/python3 - "$out" <<'PY'
 import json, math, sys
 out = sys.argv[1]
 w = json.load(open(out + "/paths.json"))["drones"][0]["waypoints"]

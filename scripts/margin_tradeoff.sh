@@ -37,7 +37,7 @@ for m in "${margins[@]}"; do
 done
 
 # One row per margin: margin ratio certified, then per level p lo hi contact clearance_p5 clearance_min.
-python3 - "$out" "$trials" "${margins[*]}" "${levels[*]}" <<'PY'
+/usr/bin/python3 - "$out" "$trials" "${margins[*]}" "${levels[*]}" <<'PY'
 import json, math, sys
 out, trials, margins, levels = sys.argv[1], sys.argv[2], sys.argv[3].split(), sys.argv[4].split()
 rows = []

@@ -13,7 +13,7 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 "$bin" plan scenes/paper.toml --algo recommended --out "$out/plan" > /dev/null
 report() {  # report DIR
-  python3 - "$1/validation.json" <<'PY'
+  /usr/bin/python3 - "$1/validation.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 f = j["formation"]

@@ -66,7 +66,6 @@ if(SWARMSIM_WITH_OMPL)
   target_link_libraries(swarmsim_peers PRIVATE ${SWARMSIM_OMPL_LIBRARY})
   target_compile_definitions(swarmsim_peers PUBLIC SWARMSIM_HAVE_OMPL)
 endif()
-message(STATUS "swarmsim: pagmo peers ${SWARMSIM_WITH_PAGMO}, OMPL peer ${SWARMSIM_WITH_OMPL}")
 
 # planners: the registry (make_algorithm, the name lists), above plan and peers; everything that
 # picks a planner by name links this.
@@ -94,12 +93,6 @@ add_library(swarmsim_record
 target_link_libraries(swarmsim_record PUBLIC swarmsim_core mujoco::mujoco PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(swarmsim_record PRIVATE -Wall -Wextra)
 find_library(SWARMSIM_OSMESA_LIBRARY NAMES OSMesa)
-if(SWARMSIM_OSMESA_LIBRARY)
-  message(STATUS "swarmsim: OSMesa found (${SWARMSIM_OSMESA_LIBRARY}): fly --video and --poster work")
-else()
-  message(WARNING "swarmsim: libOSMesa not found: building without video "
-                  "(fly --video will say: apt-get install libosmesa6)")
-endif()
 
 # experiment: the paper's Monte-Carlo comparison on top of plan (swarmsim bench).
 add_library(swarmsim_experiment
@@ -164,5 +157,4 @@ if(SWARMSIM_WITH_MPI)
   target_link_libraries(swarmsim PRIVATE MPI::MPI_CXX)
   set_source_files_properties(cli/cmd_campaign.cpp PROPERTIES COMPILE_DEFINITIONS SWARMSIM_HAVE_MPI)
 endif()
-message(STATUS "swarmsim: MPI campaigns ${SWARMSIM_WITH_MPI}")
 target_compile_options(swarmsim PRIVATE -Wall -Wextra)

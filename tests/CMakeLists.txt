@@ -43,4 +43,9 @@ swarmsim_test(validate_cli_test validate_cli_test.cpp)
 swarmsim_test(numbering_test numbering_test.cpp LIBS swarmsim_record swarmsim_fly)
 swarmsim_test(scene_generate_test scene_generate_test.cpp)
 swarmsim_test(campaign_test campaign_test.cpp LIBS swarmsim_experiment)
-target_compile_definitions(campaign_test PRIVATE SWARMSIM_TEST_MPI=$<BOOL:${SWARMSIM_WITH_MPI}>)
+target_compile_definitions(campaign_test PRIVATE SWARMSIM_TEST_MPI=$<BOOL:${SWARMSIM_WITH_MPI}>
+                                                 SWARMSIM_TEST_MPIRUN=$<BOOL:${SWARMSIM_MPIRUN}>)
+
+# The dependency guard fails when a package is missing from scripts/debian-packages.txt.
+add_test(NAME DepsGuard.FailsWhenAPackageIsMissing
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/deps_guard_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
