@@ -41,6 +41,8 @@ Args::Args(int argc, char** argv, int first, const std::vector<OptionSpec>& spec
     } else if (!spec->takes_value && inline_value) {
       throw InputError(kCli, a, "takes no value");
     }
+    if (values_.count(a))
+      throw InputError(kCli, a, "given twice (each option once)");
     values_[a] = value;
   }
 }

@@ -19,7 +19,8 @@ struct OptionSpec {
 
 class Args {
  public:
-  // Reads argv[first..argc). Throws InputError on unknown options or missing values.
+  // Reads argv[first..argc). Throws InputError on unknown options, missing values and an
+  // option given twice.
   Args(int argc, char** argv, int first, const std::vector<OptionSpec>& specs);
 
   const std::vector<std::string>& positional() const { return positional_; }

@@ -133,7 +133,7 @@ int run_compare(int argc, char** argv) {
   if (runs[0].algo == runs[1].algo)
     throw InputError("command line", "--algos", "must name two different planners, got '" + algos + "'");
   std::unique_ptr<Algorithm> algorithms[2];
-  for (int k = 0; k < 2; ++k) algorithms[k] = make_algorithm(runs[k].algo, scene.planner);
+  for (int k = 0; k < 2; ++k) algorithms[k] = make_algorithm(runs[k].algo, scene.planner, "--algos");
   FlightOptions options = flight_options_of(args, scene);  // The same air for both.
   const std::string out = args.get("--out", "renders/compare-" + file_safe(scene.name));
   RecordOptions record;
@@ -144,15 +144,16 @@ int run_compare(int argc, char** argv) {
   record.height = static_cast<int>(args.get_int("--height", record.height, 16, 4096));
   record.fps = static_cast<int>(args.get_int("--fps", record.fps, 1, 240));
   validate_record_options(record);
+  if (record.any()) check_frame_interval(record, scene.flight.timestep);
   if (record.width % 4 != 0)
     throw InputError("command line", "--width",
                      "must be a multiple of 4 (two panes of even width), got " +
                          std::to_string(record.width));
+  prepare_record_outputs(record);  // Refuses a poster or video over a device before any folder.
   for (Run& r : runs) {
     r.out = (fs::path(out) / r.algo).string();
     ensure_output_dir(r.out);
   }
-  prepare_record_outputs(record);
 
   // 2 - Plan and fly each, on its own thread; the recording tapes the states.
   const std::uint64_t seed = seed_of(args, scene);

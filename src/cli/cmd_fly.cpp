@@ -71,8 +71,9 @@ int run_fly(int argc, char** argv) {
   record.height = static_cast<int>(args.get_int("--height", record.height, 16, 4096));
   record.fps = static_cast<int>(args.get_int("--fps", record.fps, 1, 240));
   validate_record_options(record);
+  if (record.any()) check_frame_interval(record, scene.flight.timestep);
+  prepare_record_outputs(record);  // Refuses a poster or video over a device before any folder.
   ensure_output_dir(out);  // After every check: a refused --camera leaves no folder behind.
-  prepare_record_outputs(record);
 
   // 2 - Without --paths: plan with the default algorithm and the scene's (or --seed's) seed.
   if (planned_here) {

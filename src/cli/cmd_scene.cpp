@@ -64,8 +64,8 @@ int run_generate(int argc, char** argv) {
   if (args.has("--space")) options.space = parse_space(args.get("--space", ""));
   const std::string out = args.get("--out", "");
   namespace fs = std::filesystem;
-  if (out.empty() || fs::is_directory(out))
-    throw InputError(kCli, "--out", "must name a file, got '" + out + "'");
+  if (out.empty()) throw InputError(kCli, "--out", "must name a file, got ''");
+  check_output_file(out, "--out");
   const std::string text = generate_scene_toml(options);
 
   // 2 - The file, written whole or not at all (its folder made if missing).

@@ -63,9 +63,12 @@ int run_validate(int argc, char** argv) {
   ValidationOptions options;
   options.trials = static_cast<int>(args.get_int("--trials", 100, 1, 1000000));
   options.seed = args.get_seed("--seed", scene.disturbance.seed);
-  options.threads = static_cast<int>(args.get_int("--threads", 0, 0, 1024));
+  options.threads = static_cast<int>(args.get_int("--threads", 0, 1, 1024));  // Unset: 0, every core.
   const std::string out = args.get("--out", "renders/validate-" + file_safe(scene.name));
   const bool planned_here = !args.has("--paths");
+  if (!planned_here && args.has("--algo"))
+    throw InputError("command line", "--algo",
+                     "plans the paths validated, so it cannot go with --paths (give one of them)");
   const std::string algo_name = args.get("--algo", "recommended");
   const auto algorithm = make_algorithm(algo_name, scene.planner);
   std::vector<Path> paths;

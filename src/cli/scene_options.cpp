@@ -73,6 +73,9 @@ Scene load_scene_to_fly(const Args& args) {
 FlightOptions flight_options_of(const Args& args, const Scene& scene) {
   FlightOptions options;
   options.max_time = args.get_double("--max-time", 0, 0, 1e7);
+  if (args.has("--max-time") && !(options.max_time > 0))
+    throw InputError("command line", "--max-time",
+                     "must be more than 0 s (leave it out for the default from the paths)");
   options.disturbance_seed = disturbance_seed_of(args, scene);
   return options;
 }

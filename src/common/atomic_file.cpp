@@ -10,7 +10,21 @@
 
 namespace swarmsim {
 
+void check_output_file(const std::string& path, const std::string& field) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st) || fs::is_regular_file(st)) return;
+  const std::string what = fs::is_directory(st) ? "a directory" : "not a regular file (a device, pipe or socket)";
+  const std::string rule = "'" + path + "' exists and is " + what +
+                           "; outputs are written whole and renamed over their file, which would "
+                           "replace it: name a regular file";
+  if (field.empty()) throw InputError(path, "", rule);
+  throw InputError("command line", field, rule);
+}
+
 void write_file_atomic(const std::string& path, const std::string& content) {
+  check_output_file(path);
   const std::string tmp = path + ".partial." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

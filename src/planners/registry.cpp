@@ -97,13 +97,14 @@ const std::vector<std::string>& extra_algorithm_names() {
   return names;
 }
 
-std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const PlannerSettings& s) {
+std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const PlannerSettings& s,
+                                          const std::string& field) {
   for (const Entry& e : table())
     if (name == e.name) return e.make(s);
   std::string all;
   for (const auto& n : names_of({Group::kPaper, Group::kExtra, Group::kPeer}))
     all += (all.empty() ? "" : ", ") + n;
-  throw InputError("command line", "--algo",
+  throw InputError("command line", field,
                    "unknown algorithm '" + name + "' (one of " + all + ")");
 }
 

@@ -28,7 +28,9 @@ std::pair<int, int> population_and_iterations(const std::string& name, const Pla
 
 // Builds the named algorithm with the scene's planner settings. Throws InputError (field
 // "--algo") for an unknown name.
-std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const PlannerSettings& settings);
+// An unknown name is an InputError naming the command-line `field` it came from.
+std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const PlannerSettings& settings,
+                                          const std::string& field = "--algo");
 
 // The optimiser inside the recommended planner (docs/peers.md says why): pagmo-cmaes, or pso in a
 // build without pagmo.

@@ -1,6 +1,7 @@
 #include "record/record_options.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include <filesystem>
@@ -59,9 +60,20 @@ void validate_record_options(const RecordOptions& o) {
     throw InputError("command line", "--poster", "must name a .png file, got '" + o.poster + "'");
 }
 
+void check_frame_interval(const RecordOptions& o, double timestep) {
+  if (o.frame_interval() >= timestep * (1 - 1e-9)) return;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%g simulated s per video second at %d fps is a frame every %g s of flight, shorter "
+                "than the %g s physics step (frames would repeat): at least %g at %d fps",
+                o.timelapse, o.fps, o.frame_interval(), timestep, timestep * o.fps, o.fps);
+  throw InputError("command line", "--timelapse", text);
+}
+
 void prepare_record_outputs(const RecordOptions& o) {
   for (const auto& [file, flag] : {std::pair{o.video, "--video"}, std::pair{o.poster, "--poster"}}) {
     if (file.empty()) continue;
+    check_output_file(file, flag);
     const std::string dir = std::filesystem::path(file).parent_path().string();
     ensure_output_dir(dir.empty() ? "." : dir, flag);
   }

@@ -29,7 +29,14 @@ CameraChoice parse_camera(const std::string& text, int drones);
 // video ending in .mp4, poster in .png). Throws InputError naming the flag.
 void validate_record_options(const RecordOptions& options);
 
-// Creates the directories the video and poster go into. Throws InputError naming the flag.
+// Refuses a frame interval (timelapse / fps) shorter than the physics step `timestep` (s): its
+// frames would repeat states, and their number grows without bound (a time-lapse of 1e-6 s per
+// video second at 1 fps asks for 1e6 frames a simulated second). Throws InputError naming
+// --timelapse with the smallest time-lapse the frame rate allows.
+void check_frame_interval(const RecordOptions& options, double timestep);
+
+// Refuses a video or poster path that exists and is not a regular file, and creates the
+// directories they go into. Throws InputError naming the flag.
 void prepare_record_outputs(const RecordOptions& options);
 
 }  // namespace swarmsim

@@ -1,0 +1,103 @@
+// Hostile command lines: each refused in one line naming the option and the rule, exit 2,
+// nothing written, nothing replaced.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+namespace swarmsim {
+namespace {
+
+using testing::read_text;
+using testing::run_swarmsim;
+using testing::source_path;
+using testing::temp_dir;
+using testing::write_text;
+namespace fs = std::filesystem;
+
+// Expects exit 2 and one line of output holding `expect`.
+void expect_refused(const std::string& args, const std::string& expect) {
+  const auto r = run_swarmsim(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(expect), std::string::npos) << args << "\n" << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << "\n" << r.output;
+}
+
+// A named pipe stands for a device node such as /dev/null (which a regression would replace for
+// the whole machine): an output that exists and is not a regular file.
+std::string make_fifo(const std::string& dir, const std::string& name) {
+  const std::string path = dir + "/" + name;
+  EXPECT_EQ(::mkfifo(path.c_str(), 0644), 0);
+  return path;
+}
+
+TEST(CliInput, OutputOverADeviceOrPipeIsRefusedAndLeftAlone) {
+  const std::string dir = temp_dir("cli_fifo");
+  const std::string fifo = make_fifo(dir, "scene.toml");
+  expect_refused("scene generate --family lanes --drones 3 --out " + fifo,
+                 "field '--out': '" + fifo + "' exists and is not a regular file");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  // A directory is no file either.
+  expect_refused("scene generate --family lanes --drones 3 --out " + dir, "exists and is a directory");
+  // Posters and videos: refused before anything is planned or flown.
+  const std::string png = make_fifo(dir, "p.png");
+  expect_refused("fly " + source_path("scenes/paper.toml") + " --algo random --out " + dir +
+                     "/fly --poster " + png,
+                 "field '--poster': '" + png + "' exists and is not a regular file");
+  EXPECT_TRUE(fs::is_fifo(png));
+  EXPECT_FALSE(fs::exists(dir + "/fly"));
+}
+
+TEST(CliInput, AFrameRateThatAsksForEndlessFramesIsRefused) {
+  const std::string dir = temp_dir("cli_frames");
+  // 1e-6 simulated s per video second at 1 fps: a frame every 1e-6 s of a 5 ms physics step.
+  expect_refused("compare " + source_path("scenes/paper.toml") + " --out " + dir +
+                     "/c --video " + dir + "/v.mp4 --timelapse 0.000001 --width 16 --height 16 --fps 1",
+                 "shorter than the 0.005 s physics step (frames would repeat): at least 0.005 at 1 fps");
+  EXPECT_FALSE(fs::exists(dir + "/c"));
+  // One frame a physics step is the limit, and is accepted by the check (the flight runs).
+  expect_refused("fly " + source_path("scenes/paper.toml") + " --video " + dir +
+                     "/v.mp4 --timelapse 0.14 --fps 30 --out " + dir + "/f",
+                 "at least 0.15 at 30 fps");
+}
+
+TEST(CliInput, AnOptionGivenTwiceIsRefused) {
+  const std::string dir = temp_dir("cli_twice");
+  expect_refused("scene generate --family lanes --drones 3 --drones 4 --out " + dir + "/s.toml",
+                 "field '--drones': given twice");
+  EXPECT_FALSE(fs::exists(dir + "/s.toml"));
+  expect_refused("plan " + source_path("scenes/paper.toml") + " --seed 1 --seed=2 --out " + dir,
+                 "field '--seed': given twice");
+}
+
+TEST(CliInput, ValidateRefusesNoThreadsAndAPlannerBesideAPathsFile) {
+  const std::string dir = temp_dir("cli_validate");
+  const std::string scene = source_path("scenes/paper.toml");
+  expect_refused("validate " + scene + " --threads 0 --out " + dir + "/v", "field '--threads': must be in [1, 1024], got 0");
+  write_text(dir + "/paths.json", "{}");
+  expect_refused("validate " + scene + " --paths " + dir + "/paths.json --algo pso --out " + dir + "/v",
+                 "field '--algo': plans the paths validated, so it cannot go with --paths");
+  EXPECT_FALSE(fs::exists(dir + "/v"));
+}
+
+TEST(CliInput, NoTimeLimitIsRefusedAndLeavingItOutIsTheDefault) {
+  const std::string dir = temp_dir("cli_max_time");
+  expect_refused("fly " + source_path("scenes/paper.toml") + " --max-time 0 --out " + dir + "/f",
+                 "field '--max-time': must be more than 0 s (leave it out for the default from the paths)");
+  EXPECT_FALSE(fs::exists(dir + "/f"));
+}
+
+TEST(CliInput, AnUnknownPlannerInCompareNamesAlgos) {
+  const std::string dir = temp_dir("cli_algos");
+  expect_refused("compare " + source_path("scenes/paper.toml") + " --algos isca,nope --out " + dir + "/c",
+                 "field '--algos': unknown algorithm 'nope'");
+  EXPECT_FALSE(fs::exists(dir + "/c"));
+}
+
+}  // namespace
+}  // namespace swarmsim
