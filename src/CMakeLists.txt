@@ -16,6 +16,7 @@ add_library(swarmsim_core
   plan/bee_colony.cpp
   plan/cost.cpp
   plan/feasibility.cpp
+  plan/free_space.cpp
   plan/particle_swarm.cpp
   plan/paths_io.cpp
   plan/random_search.cpp
@@ -23,6 +24,7 @@ add_library(swarmsim_core
   plan/shortcut.cpp
   plan/sine_cosine.cpp
   plan/swarm_planner.cpp
+  plan/tangent_graph.cpp
 )
 # Headers are included as "plan/cost.h" from this folder; installed, from include/swarmsim.
 target_include_directories(swarmsim_core PUBLIC

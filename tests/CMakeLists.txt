@@ -50,3 +50,4 @@ target_compile_definitions(campaign_test PRIVATE SWARMSIM_TEST_MPI=$<BOOL:${SWAR
 add_test(NAME DepsGuard.FailsWhenAPackageIsMissing
          COMMAND ${PROJECT_SOURCE_DIR}/tests/deps_guard_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 swarmsim_test(cli_input_test cli_input_test.cpp)
+swarmsim_test(tangent_graph_test tangent_graph_test.cpp LIBS swarmsim_experiment)

@@ -44,6 +44,12 @@ SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64
   Rng rng(seed);
   std::vector<Path> prior;
   const auto t0 = Clock::now();
+  if (const auto* formation = dynamic_cast<const FormationPlanner*>(&algorithm)) {
+    plan.drones = formation->plan_formation(scene, rng, progress);
+    plan.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    plan.feasibility = check_feasibility(scene, plan.paths());
+    return plan;
+  }
   for (int d = 0; d < static_cast<int>(scene.drones.size()); ++d) {
     const auto td = Clock::now();
     DronePlan dp = algorithm.plan_drone(scene, d, prior, rng);

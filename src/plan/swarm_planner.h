@@ -55,7 +55,18 @@ struct SwarmPlan {
 // Called after each drone is planned (drone index, its plan).
 using PlanProgress = std::function<void(int, const DronePlan&)>;
 
-// Plans every drone in order with one random engine seeded by `seed`.
+// A planner of the whole swarm at once, which may revise the order of the drones or the paths
+// planned earlier (plan/tangent_graph.h), instead of Algorithm 3's drone after drone:
+// plan_swarm calls plan_formation for it. It returns one plan per drone, in the scene's order,
+// and calls `progress` for each.
+class FormationPlanner : public Algorithm {
+ public:
+  virtual std::vector<DronePlan> plan_formation(const Scene& scene, Rng& rng,
+                                                const PlanProgress& progress) const = 0;
+};
+
+// Plans every drone in order with one random engine seeded by `seed` (a FormationPlanner plans
+// the swarm its own way).
 SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64_t seed,
                      const PlanProgress& progress = {});
 

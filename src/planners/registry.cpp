@@ -8,6 +8,7 @@
 #include "plan/random_search.h"
 #include "plan/recommended.h"
 #include "plan/sine_cosine.h"
+#include "plan/tangent_graph.h"
 #ifdef SWARMSIM_HAVE_PAGMO
 #include "peers/pagmo_algorithms.h"
 #endif
@@ -57,6 +58,7 @@ const std::vector<Entry>& table() {
       {"random", Group::kExtra, build<RandomSearch>},
       {"isca-origin-free", Group::kExtra, build<SineCosine, SC::kISCAOriginFree>},
       {"recommended", Group::kExtra, build_recommended},
+      {"tangent", Group::kExtra, build<TangentGraph>},
 #ifdef SWARMSIM_HAVE_PAGMO
       {"pagmo-pso", Group::kPeer, build<PagmoAlgorithm, PagmoAlgorithm::Kind::kPSO>},
       {"pagmo-abc", Group::kPeer, build<PagmoAlgorithm, PagmoAlgorithm::Kind::kABC>},
