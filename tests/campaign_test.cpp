@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "experiment/campaign.h"
 #include "experiment/statistics.h"
+#include "campaign_outputs.h"
 #include "test_util.h"
 
 namespace swarmsim {
@@ -18,6 +19,7 @@ using testing::run_shell;
 using testing::run_swarmsim;
 using testing::source_path;
 using testing::temp_dir;
+using testing::without_timings;
 using testing::write_text;
 namespace fs = std::filesystem;
 
@@ -40,20 +42,6 @@ iterations = 10
 action = "plan"
 seeds = [1, 3]
 )";
-
-// results.csv without its timing columns (plan_seconds, fly_seconds: the last two).
-std::string without_timings(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    auto f = split_csv_line(line);
-    EXPECT_GE(f.size(), 3u);
-    f.resize(f.size() - 2);
-    for (const auto& x : f) out += x + "|";
-    out += "\n";
-  }
-  return out;
-}
 
 TEST(CampaignFile, JobsAreScenesTimesPlannersTimesSeeds) {
   const CampaignSpec spec = parse_campaign(kTiny, "tiny.toml");
