@@ -103,8 +103,16 @@ endif()
 
 # experiment: the paper's Monte-Carlo comparison on top of plan (swarmsim bench).
 add_library(swarmsim_experiment
-  experiment/campaign.cpp
+  experiment/campaign_figures.cpp
+  experiment/campaign_jobs.cpp
+  experiment/campaign_readback.cpp
+  experiment/campaign_results.cpp
+  experiment/campaign_run.cpp
+  experiment/campaign_spec.cpp
   experiment/campaign_store.cpp
+  experiment/campaign_summary.cpp
+  experiment/campaign_tally.cpp
+  experiment/campaign_time_left.cpp
   experiment/csv_output.cpp
   experiment/figures.cpp
   experiment/protocol.cpp

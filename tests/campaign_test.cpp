@@ -2,6 +2,7 @@
 // ranks, kill-and-resume, and bad input (one line, exit 2, nothing written).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -131,6 +132,57 @@ TEST(CampaignSummary, CountsFormationsDronesCertificatesAndFailureCodesByHand) {
   has("| planner | drones failed | obstacle_contact | ground_contact | tilt |");
   has("| a | 1 | 1 | 0 | 1 |");
   has("| b | 1 | 0 | 1 | 0 |");
+}
+
+// The column table gives the header documented in docs/formats.md, and every row, planned or
+// not, has all of its fields. A job that failed before its plan was complete once had 39 fields
+// (padding of 24 commas on top of the 12 of the job and the 2 of the timings), so the summary,
+// which skips a row of the wrong width, counted neither the job nor its failure.
+TEST(CampaignResults, EveryRowHasTheHeadersColumnsAndAFailedPlanIsCounted) {
+  EXPECT_EQ(results_header(),
+            "job,scene,family,scene_seed,drones,obstacles,planner,algorithm,seed,action,status,reason,"
+            "drone,certified,uncertified_because,fv,f_pl,f_oc,f_mc,evaluations,planned_length,"
+            "straight_length,length_ratio,plan_clearance,plan_separation,flights,formation_pass,"
+            "drone_pass,failures,reached_goal,arrival_time,min_clearance,min_separation,"
+            "max_cross_track,max_tilt_deg,plan_seconds,fly_seconds");
+  ASSERT_EQ(result_columns().size(), 37u);
+  ResultRow r;
+  r.job = 2, r.scene = "lanes-n3-m2-s1", r.family = "lanes", r.scene_seed = 1, r.drones = 3;
+  r.obstacles = 2, r.planner = "pso", r.algorithm = "pso", r.seed = 2, r.action = "plan";
+  r.failed = true, r.reason = "timeout: over 1e-06 s of wall time";
+  const std::string unplanned = write_result_row(r);
+  EXPECT_EQ(unplanned, "2,lanes-n3-m2-s1,lanes,0x1,3,2,pso,pso,0x2,plan,failed,timeout: over 1e-06 "
+                       "s of wall time,,,,,,,,,,,,,,,,,,,,,,,,0.000,0.000");
+  EXPECT_EQ(split_csv_line(unplanned).size(), 37u);
+  CampaignSpec spec;
+  spec.name = "failed";
+  spec.action = CampaignAction::kPlan;
+  spec.planners = {{"pso", "pso", ""}};
+  const std::string md = campaign_summary(spec, {unplanned});
+  EXPECT_NE(md.find("1 jobs, action plan"), std::string::npos) << md;
+  EXPECT_NE(md.find("| pso | all | 1 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- lanes-n3-m2-s1/pso/0x2: timeout: over 1e-06 s of wall time"), std::string::npos) << md;
+
+  // A flown drone's row, read back and written again, is the same text; its numbers read back.
+  r.failed = false, r.reason = "", r.planned = true, r.drone = 3, r.certified = false;
+  r.uncertified_because = "segment 2 within 5.50 m of obstacle 1, 3.2 m", r.fv = 1.0001;
+  r.evaluations = 3020, r.planned_length = 591.648, r.straight_length = 570.135;
+  r.length_ratio = 591.648 / 570.135, r.plan_clearance = INFINITY, r.flights = 1;
+  r.formation_pass = 0, r.drone_pass = 0, r.failures = "obstacle_contact;tilt", r.reached_goal = 0;
+  r.arrival_time = -1, r.max_tilt_deg = 94.5, r.plan_seconds = 0.5214, r.fly_seconds = 0.24;
+  const std::string flown = write_result_row(r);
+  EXPECT_NE(flown.find(",3,0,\"segment 2 within 5.50 m of obstacle 1, 3.2 m\",1.0001,"), std::string::npos) << flown;
+  EXPECT_NE(flown.find(",3020,591.648,570.135,1.03773,inf,"), std::string::npos) << flown;
+  EXPECT_NE(flown.find(",1,0,0,obstacle_contact;tilt,0,-1,"), std::string::npos) << flown;
+  const auto back = read_result_row(flown);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(write_result_row(*back), flown);
+  EXPECT_EQ(back->drone, 3);
+  EXPECT_EQ(back->uncertified_because, r.uncertified_because);
+  EXPECT_TRUE(std::isinf(back->plan_clearance));
+  EXPECT_DOUBLE_EQ(back->max_tilt_deg, 94.5);
+  EXPECT_EQ(back->seed, 2u);
+  EXPECT_FALSE(read_result_row(flown + ",extra").has_value());
 }
 
 TEST(CampaignFile, BadFilesNameTheFieldAndTheRule) {

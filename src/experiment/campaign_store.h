@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment/campaign.h"
+#include "experiment/campaign_jobs.h"
+#include "experiment/campaign_run.h"
+#include "experiment/campaign_spec.h"
 
 namespace swarmsim {
 

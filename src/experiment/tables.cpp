@@ -88,21 +88,35 @@ bool is_paper_scene(const Scene& scene) {
   return true;
 }
 
-std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
-                            const std::vector<AlgorithmSummary>& s, const BenchInfo& info) {
-  const PlannerSettings& p = scene.planner;
-  const int drones = static_cast<int>(scene.drones.size());
-  const AlgorithmSummary* sca = find(s, "sca");
-  const AlgorithmSummary* isca = find(s, "isca");
-  // The paper's values are shown beside ours only on its scene; elsewhere they compare nothing.
-  const bool paper = is_paper_scene(scene);
-  std::string o;
+namespace {
 
-  // 1 - What was run.
+// What every table reads: the run, the scene's planner settings, SCA and iSCA (the paper's
+// references, when run) and whether the paper's values are shown (on its scene only).
+struct TableInput {
+  const Scene& scene;
+  const ProtocolConfig& config;
+  const std::vector<AlgorithmSummary>& s;
+  const BenchInfo& info;
+  const PlannerSettings& p;
+  int drones;
+  const AlgorithmSummary* sca;
+  const AlgorithmSummary* isca;
+  bool paper;
+};
+
+// 1 - What was run.
+std::string what_was_run(const TableInput& in) {
+  const Scene& scene = in.scene;
+  const ProtocolConfig& config = in.config;
+  const std::vector<AlgorithmSummary>& s = in.s;
+  const PlannerSettings& p = in.p;
+  const int drones = in.drones;
+  const bool paper = in.paper;
+  std::string o;
   long long evaluations = 0;
   for (const auto& a : s) evaluations += static_cast<long long>(a.mean_evaluations * a.runs);
   o += "# Monte-Carlo comparison: scene " + scene.name + "\n\n";
-  o += "Command: `" + info.command + "`\n\n";
+  o += "Command: `" + in.info.command + "`\n\n";
   o += fmt("%d runs per algorithm, base seed %s (run r uses derive_seed(seed, r), the same for "
            "every algorithm), %d drone(s), N = %d, T = %d, D = %d, alpha = %g, sd = %g m, cost %s, "
            "boundary %s, the paper's failure criterion FV >= %g.\n\n",
@@ -110,7 +124,7 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
            p.waypoints, p.alpha, p.safety_distance, to_string(p.cost), to_string(p.boundary),
            p.failure_threshold);
   o += fmt("Whole protocol: %lld cost evaluations, wall time %.2f s on %d threads.\n\n",
-           evaluations, info.seconds, info.threads);
+           evaluations, in.info.seconds, in.info.threads);
   if (paper) {
     o += "Paper values are those that survive in its text and Tables 6, 8, 11 "
          "(src/experiment/paper_values.h, docs/paper-reading.md); n/a where the paper's table is "
@@ -125,8 +139,18 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
              p.failure_threshold);
   }
   o += certified_table(s);
+  return o;
+}
 
-  // 2 - Tables 5, 9: AFV (the paper's columns on its scene only).
+// 2 - Tables 5, 9: AFV (the paper's columns on its scene only).
+std::string afv_table(const TableInput& in) {
+  const std::vector<AlgorithmSummary>& s = in.s;
+  const PlannerSettings& p = in.p;
+  const int drones = in.drones;
+  const AlgorithmSummary* sca = in.sca;
+  const AlgorithmSummary* isca = in.isca;
+  const bool paper = in.paper;
+  std::string o;
   o += "## AFV per drone and of the formation (Tables 5, 9)\n\n";
   o += fmt("FV: cost %s of the path each algorithm returns, for every algorithm (the recommended "
            "planner optimises the segment-aware cost and is scored in this one too); AFV: its "
@@ -149,8 +173,15 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
     if (paper) o += " " + pct(pv.isca_afv_vs) + " |";
     o += "\n";
   }
+  return o;
+}
 
-  // 3 - Tables 6, 11: AMI.
+// 3 - Tables 6, 11: AMI.
+std::string ami_table(const TableInput& in) {
+  const std::vector<AlgorithmSummary>& s = in.s;
+  const int drones = in.drones;
+  const bool paper = in.paper;
+  std::string o;
   o += "\n## Average minimum iterations (Tables 6, 11)\n\n";
   o += "AMI of a drone: the first t >= 20 with |AFV(t-20) - AFV(t)| < 0.001, where AFV(t) is the "
        "mean over the runs of the FV of the path the algorithm would return after iteration t "
@@ -174,8 +205,18 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
     }
     o += "\n";
   }
+  return o;
+}
 
-  // 4 - Tables 7, 10: failures by the paper's criterion.
+// 4 - Tables 7, 10: failures by the paper's criterion.
+std::string failure_table(const TableInput& in) {
+  const std::vector<AlgorithmSummary>& s = in.s;
+  const PlannerSettings& p = in.p;
+  const int drones = in.drones;
+  const AlgorithmSummary* sca = in.sca;
+  const AlgorithmSummary* isca = in.isca;
+  const bool paper = in.paper;
+  std::string o;
   o += "\n## Failure number and rate by the paper's criterion, FV >= " +
        fmt("%g", p.failure_threshold) + " (Tables 7, 10)\n\n";
   o += "FN per drone: runs in which that drone's FV reached the paper's threshold; AFN: failures "
@@ -200,8 +241,17 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
     if (paper) o += " " + pct(pv.isca_failure_vs) + " |";
     o += "\n";
   }
+  return o;
+}
 
-  // 5 - Tables 8, 12: running time.
+// 5 - Tables 8, 12: running time.
+std::string time_table(const TableInput& in) {
+  const std::vector<AlgorithmSummary>& s = in.s;
+  const int drones = in.drones;
+  const AlgorithmSummary* sca = in.sca;
+  const AlgorithmSummary* isca = in.isca;
+  const bool paper = in.paper;
+  std::string o;
   o += "\n## Formation running time (Tables 8, 12)\n\n";
   o += fmt("Mean over the runs of one formation's wall time (%d drone%s planned in order, one "
            "thread; runs in parallel share the machine). Improvement vs SCA = 100 (t_SCA - t) / "
@@ -223,8 +273,14 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
            pct(pv.isca_seconds_vs) + " |";
     o += "\n";
   }
+  return o;
+}
 
-  // 6 - Beyond the paper: distribution and tests.
+// 6 - Beyond the paper: distribution and tests.
+std::string distribution_table(const TableInput& in) {
+  const std::vector<AlgorithmSummary>& s = in.s;
+  const AlgorithmSummary* isca = in.isca;
+  std::string o;
   o += "\n## Formation FV distribution and rank-sum test vs iSCA (not in the paper)\n\n";
   o += "Median and interquartile range (type-7 quantiles) of the formation FV over the runs. "
        "Wilcoxon rank-sum (Mann-Whitney U) of each algorithm's formation FV against iSCA's: "
@@ -258,8 +314,14 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
     o += fmt(" %.1f | %+.3f | %.3f | %.3g | %.3g | %s |\n", t.u, t.z, t.a12, t.p, adjusted[k],
              adjusted[k] < 0.05 ? "yes" : "no");
   }
+  return o;
+}
 
-  // 7 - Beyond the paper: segment crossings.
+// 7 - Beyond the paper: segment crossings.
+std::string crossings_table(const TableInput& in) {
+  const std::vector<AlgorithmSummary>& s = in.s;
+  const int drones = in.drones;
+  std::string o;
   o += "\n## Segments through obstacles (not in the paper)\n\n";
   o += "The cost of eqs 8-9 sees only the waypoints. A segment between consecutive waypoints "
        "crosses an obstacle when its distance to the sphere's centre is below R. Paths: run x "
@@ -274,8 +336,17 @@ std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
     o += fmt(" %d of %d | %.2f | %d |\n", a.paths_crossing, paths, 100.0 * a.paths_crossing / paths,
              a.paths_crossing_passed);
   }
-
   return o;
+}
+
+}  // namespace
+
+std::string tables_markdown(const Scene& scene, const ProtocolConfig& config,
+                            const std::vector<AlgorithmSummary>& s, const BenchInfo& info) {
+  const TableInput in{scene, config, s, info, scene.planner, static_cast<int>(scene.drones.size()),
+                      find(s, "sca"), find(s, "isca"), is_paper_scene(scene)};
+  return what_was_run(in) + afv_table(in) + ami_table(in) + failure_table(in) + time_table(in) +
+         distribution_table(in) + crossings_table(in);
 }
 
 }  // namespace swarmsim

@@ -1,0 +1,33 @@
+// The progress line's time left: each planner's remaining jobs priced by its finished ones.
+#include "experiment/campaign_time_left.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace swarmsim {
+
+TimeLeft::Class& TimeLeft::of(int planner) {
+  if (planner < 0) throw std::invalid_argument("TimeLeft: negative planner index");
+  if (planners_.size() <= static_cast<std::size_t>(planner)) planners_.resize(planner + 1);
+  return planners_[planner];
+}
+
+void TimeLeft::pending(int planner, double weight) { of(planner).left_weight += weight; }
+
+void TimeLeft::finished(int planner, double weight, double seconds) {
+  Class& c = of(planner);
+  c.done_weight += weight, c.done_seconds += seconds, c.left_weight -= weight;
+}
+
+double TimeLeft::seconds(double elapsed) const {
+  double weight = 0, seconds = 0;
+  for (const Class& c : planners_) weight += c.done_weight, seconds += c.done_seconds;
+  if (weight <= 0 || seconds <= 0) return 0;
+  double left = 0;  // Job seconds still to run.
+  for (const Class& c : planners_)
+    left += std::max(0.0, c.left_weight) *
+            (c.done_weight > 0 ? c.done_seconds / c.done_weight : seconds / weight);
+  return left * elapsed / seconds;
+}
+
+}  // namespace swarmsim
