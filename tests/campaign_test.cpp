@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "experiment/campaign.h"
+#include "experiment/campaign_manifest.h"
 #include "experiment/statistics.h"
 #include "campaign_outputs.h"
 #include "test_util.h"
@@ -183,6 +184,82 @@ TEST(CampaignResults, EveryRowHasTheHeadersColumnsAndAFailedPlanIsCounted) {
   EXPECT_DOUBLE_EQ(back->max_tilt_deg, 94.5);
   EXPECT_EQ(back->seed, 2u);
   EXPECT_FALSE(read_result_row(flown + ",extra").has_value());
+}
+
+// A failed job is counted in `jobs` and `failed jobs` and in no other column; planning times
+// are given per swarm size, never pooled over sizes. Planner a: job 1 (2 drones, both certified,
+// flown safe, 0.5 s), job 2 (2 drones certified, then its flight failed), job 3 (4 drones, 2
+// certified, drone 4 failed in flight, 2.0 s). Of the two jobs that did not fail: formations
+// flown safe 1 of 2, drones flown safe 5 of 6, formations certified 1 of 2, drones certified 4
+// of 6. Counting the failed job, as the summary once did, gave 1 of 3 and 6 of 8.
+TEST(CampaignSummary, FailedJobsAreInNoDenominatorAndPlanTimesArePerSize) {
+  const std::vector<std::string> cols = split_csv_line(results_header());
+  auto row = [&](int job, int drones, bool failed, int drone, bool certified, int flights,
+                 int formation_pass, bool drone_pass, const std::string& plan_seconds) {
+    std::vector<std::string> f(cols.size());
+    auto set = [&](const char* name, const std::string& v) {
+      f.at(std::find(cols.begin(), cols.end(), name) - cols.begin()) = v;
+    };
+    set("job", std::to_string(job)), set("scene", "lanes-s" + std::to_string(job)), set("family", "lanes");
+    set("drones", std::to_string(drones)), set("planner", "a"), set("seed", "0x1");
+    set("status", failed ? "failed" : "ok"), set("reason", failed ? "flight stopped: bad qacc" : "");
+    set("drone", std::to_string(drone)), set("certified", certified ? "1" : "0");
+    set("flights", std::to_string(flights));
+    if (flights > 0) {
+      set("formation_pass", std::to_string(formation_pass)), set("drone_pass", drone_pass ? "1" : "0");
+      set("failures", drone_pass ? "" : "tilt");
+    }
+    set("length_ratio", "1"), set("plan_seconds", plan_seconds);
+    std::string line;
+    for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
+    return line;
+  };
+  const std::vector<std::string> rows = {
+      row(1, 2, false, 1, true, 1, 1, true, "0.5"), row(1, 2, false, 2, true, 1, 1, true, "0.5"),
+      row(2, 2, true, 1, true, 0, 0, false, "0.7"), row(2, 2, true, 2, true, 0, 0, false, "0.7"),
+      row(3, 4, false, 1, true, 1, 0, true, "2"), row(3, 4, false, 2, true, 1, 0, true, "2"),
+      row(3, 4, false, 3, false, 1, 0, true, "2"), row(3, 4, false, 4, false, 1, 0, false, "2")};
+  CampaignSpec spec;
+  spec.name = "failed";
+  spec.planners = {{"a", "pso", ""}};
+  const std::string md = campaign_summary(spec, rows);
+  EXPECT_NE(md.find("| a | all | 3 | 1 | 50.0 % [9.5, 90.5] (1/2) | 83.3 % | 50.0 % [9.5, 90.5] (1/2) | "
+                    "66.7 % | n=2: 0.500 / 0.500; n=4: 2.000 / 2.000 | 1.000 |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| a | 2 | 2 | 1 | 100.0 % [20.7, 100.0] (1/1) | 100.0 % | 100.0 % [20.7, 100.0] (1/1) | "
+                    "100.0 % | n=2: 0.500 / 0.500 | 1.000 |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| a | 6 | 4 (66.7 %) | 0 (0.0 %) | 1 (16.7 %) | 1 (16.7 %) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- lanes-s2/a/0x1: flight stopped: bad qacc"), std::string::npos) << md;
+}
+
+// FNV-1a 64 as published (draft-eastlake-fnv test vectors): offset basis 14695981039346656037.
+TEST(CampaignManifest, HashesAreStandardFnv1a64) {
+  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
+  // The short basis (1469598103934665603) that manifests before this one used.
+  EXPECT_EQ(fnv1a64_short_basis(""), 1469598103934665603ULL);
+  EXPECT_EQ(fnv1a64_short_basis("a"), (1469598103934665603ULL ^ 'a') * 1099511628211ULL);
+}
+
+// A directory written with the short basis (the smoke campaign's manifest as the build before
+// this fix wrote it, kept in tests/golden) is the same campaign; another job list is not.
+TEST(CampaignManifest, ManifestsOfTheShortBasisStillMatch) {
+  const std::string text = read_text(source_path("campaigns/smoke.toml"));
+  const CampaignSpec spec = parse_campaign(text, "campaigns/smoke.toml");
+  const auto scenes = materialize_scenes(spec);
+  auto jobs = make_jobs(spec, scenes);
+  const std::string old = read_text(source_path("tests/golden/campaign-smoke/manifest-short-basis.json"));
+  ASSERT_NE(old.find("\"jobs_hash\": \"e961cd43f70cb383\""), std::string::npos);
+  EXPECT_EQ(manifest_matches(old, spec, scenes, jobs), ManifestMatch::kSame);
+  EXPECT_EQ(manifest_matches(campaign_manifest(spec, scenes, jobs, "0.1.0"), spec, scenes, jobs),
+            ManifestMatch::kSame);
+  EXPECT_EQ(campaign_manifest(spec, scenes, jobs, "0.1.0"),
+            read_text(source_path("tests/golden/campaign-smoke/manifest.json")));
+  EXPECT_EQ(manifest_matches("not json", spec, scenes, jobs), ManifestMatch::kUnreadable);
+  jobs.pop_back();
+  EXPECT_EQ(manifest_matches(old, spec, scenes, jobs), ManifestMatch::kOther);
 }
 
 TEST(CampaignFile, BadFilesNameTheFieldAndTheRule) {

@@ -11,10 +11,9 @@
 #include <fstream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "experiment/campaign_manifest.h"
 
 namespace swarmsim {
 namespace {
@@ -26,18 +25,6 @@ std::string read_all(const std::filesystem::path& p) {
   return ss.str();
 }
 
-std::string hex64(std::uint64_t h) {
-  char b[24];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
-
 }  // namespace
 
 CampaignStore::CampaignStore(std::string dir, const CampaignSpec& spec,
@@ -45,24 +32,7 @@ CampaignStore::CampaignStore(std::string dir, const CampaignSpec& spec,
                              const std::vector<CampaignJob>& jobs, const std::string& version)
     : dir_(std::move(dir)), spec_(spec), jobs_(jobs) {
   namespace fs = std::filesystem;
-  // The identity: the campaign file, the scenes' texts, the job keys. The version is recorded,
-  // not compared: a newer build may finish an older campaign (say so in docs).
-  nlohmann::ordered_json m;
-  m["program"] = "swarmsim";
-  m["version"] = version;
-  m["campaign"] = spec.name;
-  m["campaign_file"] = spec.source;
-  m["campaign_hash"] = hex64(fnv1a(spec.text));
-  m["jobs"] = jobs.size();
-  std::string keys;
-  for (const CampaignJob& j : jobs) keys += j.key + "\n";
-  m["jobs_hash"] = hex64(fnv1a(keys));
-  nlohmann::ordered_json sc = nlohmann::ordered_json::array();
-  for (const CampaignScene& s : scenes)
-    sc.push_back({{"id", s.id}, {"family", s.family}, {"origin", s.origin}, {"hash", hex64(fnv1a(s.text))}});
-  m["scenes"] = sc;
-  manifest_ = m.dump(1) + "\n";
-
+  manifest_ = campaign_manifest(spec, scenes, jobs, version);
   std::error_code ec;
   if (!fs::exists(dir_, ec)) return;
   if (!fs::is_directory(dir_, ec))
@@ -79,16 +49,17 @@ CampaignStore::CampaignStore(std::string dir, const CampaignSpec& spec,
     throw InputError("command line", "--out", dir_ + " holds another campaign: its campaign.toml "
                      "differs from " + spec.source + " (use another --out, or remove " + dir_ +
                      " to start again)");
-  try {
-    const auto old = nlohmann::json::parse(read_all(fs::path(dir_) / "manifest.json"));
-    const auto now = nlohmann::json::parse(manifest_);
-    if (old.at("jobs_hash") != now.at("jobs_hash") || old.at("scenes") != now.at("scenes"))
+  // The manifest's hashes are compared by the standard FNV-1a basis or by the short one that
+  // manifests written before it hold.
+  switch (manifest_matches(read_all(fs::path(dir_) / "manifest.json"), spec, scenes, jobs)) {
+    case ManifestMatch::kSame: break;
+    case ManifestMatch::kOther:
       throw InputError("command line", "--out", dir_ + " holds the same campaign file but other "
                        "scenes or jobs (a scene file changed since it started): use another "
                        "--out, or remove " + dir_ + " to start again");
-  } catch (const nlohmann::json::exception&) {
-    throw InputError("command line", "--out", dir_ + "/manifest.json is missing or unreadable: "
-                     "remove " + dir_ + " to start again");
+    case ManifestMatch::kUnreadable:
+      throw InputError("command line", "--out", dir_ + "/manifest.json is missing or unreadable: "
+                       "remove " + dir_ + " to start again");
   }
 
   // The finished jobs: complete blocks of jobs.log.

@@ -48,6 +48,17 @@ std::string percent_ci(long long k, long long n) {
   return b;
 }
 
+// Planning time p50 / p90 of the jobs that did not fail, for each swarm size apart: jobs of
+// different sizes take times of different scales, and a median pooled over them describes none.
+std::string plan_times(const JobTally& g) {
+  if (g.plan_seconds_by_size.empty()) return "-";
+  std::string o;
+  for (const auto& [n, seconds] : g.plan_seconds_by_size)
+    o += (o.empty() ? "" : "; ") + std::string("n=") + std::to_string(n) + ": " + f3(median(seconds)) +
+         " / " + f3(quantile(seconds, 0.9));
+  return o;
+}
+
 // One row of the tables by planner, by family and by size.
 std::string tally_row(const std::string& a, const std::string& b, const JobTally& g, bool flown) {
   std::string r = "| " + a + " | " + b + " | " + std::to_string(g.jobs) + " | " +
@@ -55,10 +66,9 @@ std::string tally_row(const std::string& a, const std::string& b, const JobTally
   if (flown)
     r += percent_ci(g.formation_pass, g.flights) + " | " +
          (g.drones_flown() ? number_text("%.1f %%", 100.0 * g.drones_safe() / g.drones_flown()) : "-") + " | ";
-  r += percent_ci(g.certified_formations, g.jobs) + " | " +
+  r += percent_ci(g.certified_formations, g.jobs_not_failed()) + " | " +
        (g.drone_rows ? number_text("%.1f %%", 100.0 * g.certified / g.drone_rows) : "-") + " | ";
-  if (g.plan_seconds.empty()) r += "- | - | ";
-  else r += f3(median(g.plan_seconds)) + " | " + f3(quantile(g.plan_seconds, 0.9)) + " | ";
+  r += plan_times(g) + " | ";
   r += (g.drone_rows ? number_text("%.3f", g.ratio_sum / g.drone_rows) : "-") + " |\n";
   return r;
 }
@@ -80,7 +90,9 @@ std::string preamble(const CampaignSpec& spec, std::size_t jobs) {
        "every path meets the plan certificate. Drones flown safe: drones that pass in every "
        "flight of their job. Plan time is per job (the whole formation). "
        "Length ratio: planned length over the straight start-goal distance, mean over drones. "
-       "Failed jobs (exception, divergence, timeout) count as neither.\n\n";
+       "Failed jobs (exception, divergence, timeout) are counted in jobs and failed jobs only: "
+       "every other column is of the jobs that did not fail. Plan time p50 / p90 is given for "
+       "each swarm size n apart.\n\n";
   return o.str();
 }
 
@@ -89,9 +101,11 @@ std::string group_tables(Tallies& t, bool flown) {
   const std::string head =
       std::string(flown ? "jobs | failed jobs | formation flown safe, 95 % CI | drones flown safe | "
                         : "jobs | failed jobs | ") +
-      "formation certified, 95 % CI | drones certified | plan time p50 (s) | p90 (s) | length ratio |\n";
-  const std::string rule = flown ? "|---|---|---|---|---|---|---|---|---|---|---|\n"
-                                 : "|---|---|---|---|---|---|---|---|---|\n";
+      "formation certified, 95 % CI | drones certified | plan time p50 / p90 (s) | length ratio |\n";
+  std::string rule = "|---|---|";  // planner, family (or drones), then the head's columns.
+  for (char c : head)
+    if (c == '|') rule += "---|";
+  rule += "\n";
   std::ostringstream o;
   o << "## By planner\n\n| planner | families | " << head << rule;
   for (const std::string& p : t.planners)
