@@ -105,6 +105,7 @@ endif()
 add_library(swarmsim_experiment
   experiment/campaign_figures.cpp
   experiment/campaign_jobs.cpp
+  experiment/campaign_log.cpp
   experiment/campaign_manifest.cpp
   experiment/campaign_readback.cpp
   experiment/campaign_results.cpp

@@ -288,6 +288,62 @@ TEST(CampaignFile, BadFilesNameTheFieldAndTheRule) {
   EXPECT_NE(error_of(with("drones = [1, 2]", "drones = [1, 200]")).find("scenes[1]"), std::string::npos);
 }
 
+// Campaign files refused before anything is built: one that would exhaust memory (once
+// std::bad_alloc, exit 1), a key that would be ignored, scenes that repeat, sizes the generator
+// cannot make (each range said as the generator's own, src/scene/generate.h).
+TEST(CampaignFile, RefusedBeforeAnyJobIsBuilt) {
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      const CampaignSpec spec = parse_campaign(text, "c.toml");
+      make_jobs(spec, materialize_scenes(spec));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto with = [](std::string s, const std::string& from, const std::string& to) {
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  const std::string t = kTiny;
+  // 2 sizes x 50000 scene seeds = 100000 scenes (the limit), x 2 planners x 100000 planning seeds.
+  EXPECT_EQ(error_of(with(with(t, "seeds = [3, 4]", "seeds = [1, 50000]"), "seeds = [1, 3]", "seeds = [1, 100000]")),
+            "c.toml: field 'jobs': the campaign has 20000000000 jobs (100000 scenes x 2 planners x "
+            "100000 planning seeds): at most 1000000 a campaign; split it into several");
+  EXPECT_EQ(error_of(with(t, "seeds = [3, 4]", "seeds = [1, 60000]")),
+            "c.toml: field 'scenes': the [[scenes]] entries make 120000 scenes: at most 100000 a campaign");
+  // 2 sizes x 2 scene seeds x 2 planners x 3 planning seeds = 24 jobs, well inside.
+  EXPECT_EQ(error_of(t), "");
+  const std::string seed = error_of(with(t, "population = 10", "population = 10\nseed = 5"));
+  EXPECT_NE(seed.find("field 'planner[2].seed'"), std::string::npos) << seed;
+  EXPECT_NE(seed.find("would be ignored"), std::string::npos) << seed;
+  EXPECT_NE(error_of(with(t, "drones = [1, 2]", "drones = [0]")).find("field 'scenes[1].drones': must be in [1, 100], got 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(t, "drones = [1, 2]", "drones = [1000]")).find("must be in [1, 100], got 1000"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(t, "obstacles = 2", "obstacles = 500")).find("field 'scenes[1].obstacles': must be in [0, 400], got 500"),
+            std::string::npos);
+  const std::string twice = error_of(with(t, "drones = [1, 2]", "drones = [2, 2]"));
+  EXPECT_NE(twice.find("field 'scenes[1].drones': scene swarmsim scene generate --family lanes --drones 2"),
+            std::string::npos) << twice;
+  EXPECT_NE(twice.find("is the same scene as"), std::string::npos) << twice;
+  // The same file twice, under two names.
+  const std::string dir = temp_dir("campaign_same_file");
+  write_text(dir + "/s.toml", read_text(source_path("scenes/paper.toml")));
+  const std::string files = "[[scenes]]\nfiles = [\"s.toml\", \"./s.toml\"]\n[[planner]]\nname = \"pso\"\n"
+                            "[jobs]\nseeds = [1, 1]\n";
+  write_text(dir + "/c.toml", files);
+  std::string same;
+  try {
+    const CampaignSpec spec = parse_campaign(files, dir + "/c.toml");
+    materialize_scenes(spec);
+  } catch (const std::exception& e) {
+    same = e.what();
+  }
+  EXPECT_NE(same.find("field 'scenes[1].files': scene ./s.toml is the same scene as s.toml (scenes[1].files)"),
+            std::string::npos) << same;
+}
+
 // campaigns/smoke.toml (what CI runs): one process on one thread is the reference; two threads,
 // two MPI ranks, and a run killed with SIGKILL then started again give the same rows.
 TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
@@ -421,10 +477,83 @@ TEST(CampaignCli, BadInputIsOneLineExitTwoNothingWritten) {
   check(with("name = \"pso\"", "name = \"nope\""), out, "unknown algorithm 'nope'");
   check(with("seeds = [1, 3]", "seeds = [2, 1]"), out, "empty seed range");
   check(with("family = \"lanes\"", "family = \"suburb\""), out, "unknown family 'suburb'");
+  std::string huge = kTiny;  // 2e10 jobs (CampaignFile.RefusedBeforeAnyJobIsBuilt).
+  huge.replace(huge.find("seeds = [3, 4]"), 14, "seeds = [1, 50000]");
+  huge.replace(huge.find("seeds = [1, 3]"), 14, "seeds = [1, 100000]");
+  check(huge, out, "at most 1000000 a campaign");
   EXPECT_FALSE(fs::exists(dir + "/out"));
   write_text(dir + "/file", "x");
   check(t, "--out " + dir + "/file/sub", "--out");
   check(t, "--out /proc/swarmsim-campaign", "--out");
+}
+
+// jobs.log holding a line that belongs to no complete block (a repeated #done) between
+// finished jobs: every finished job is kept and the notice says so; the log is written again
+// without that line. A block whose #done names another job is dropped alone, and only that job
+// runs again. (The reader once stopped at the first such line, said it dropped "an unfinished
+// last record" and ran every job after it again.)
+TEST(CampaignCli, AStrayLineInTheLogDropsNoFinishedJob) {
+  const std::string dir = temp_dir("campaign_stray");
+  write_text(dir + "/c.toml", kTiny);
+  const std::string run = "campaign " + dir + "/c.toml --threads 1 --out " + dir + "/o";
+  ASSERT_EQ(run_swarmsim(run).exit_code, 0);
+  const std::string log = read_text(dir + "/o/jobs.log");
+  const std::string results = read_text(dir + "/o/results.csv");
+  // The third block's #done, repeated.
+  std::size_t pos = 0;
+  for (int k = 0; k < 3; ++k) pos = log.find("#done ", pos + 1);
+  const std::size_t eol = log.find('\n', pos) + 1;
+  const std::string done_line = log.substr(pos, eol - pos);
+  write_text(dir + "/o/jobs.log", log.substr(0, eol) + done_line + log.substr(eol));
+  const auto r = run_swarmsim(run);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("24 finished job(s) kept; dropped 1 line(s) that belong to no complete "
+                          "job record (the first, line "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 to run, 24 done before"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(dir + "/o/jobs.log"), log);
+  EXPECT_EQ(read_text(dir + "/o/results.csv"), results);  // No job ran again: timings too.
+
+  // The third block's #done naming the fourth block's job: that block alone is dropped.
+  const std::string n = done_line.substr(6, done_line.size() - 7);
+  const std::size_t next = log.find("#done ", eol);
+  const std::string other = log.substr(next + 6, log.find('\n', next) - next - 6);
+  write_text(dir + "/o/jobs.log", log.substr(0, pos) + "#done " + other + "\n" + log.substr(eol));
+  const auto r2 = run_swarmsim(run);
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_NE(r2.output.find("23 finished job(s) kept"), std::string::npos) << r2.output;
+  EXPECT_NE(r2.output.find("1 to run, 23 done before"), std::string::npos) << r2.output;
+  EXPECT_EQ(without_timings(read_text(dir + "/o/results.csv")), without_timings(results));
+  EXPECT_NE(read_text(dir + "/o/jobs.log").find("#done " + n + "\n"), std::string::npos);
+}
+
+// A full disk mid-run (here a file size limit, which fails the same write with EFBIG): exit 6,
+// one line saying how many finished jobs are kept and how to go on; the same command then
+// resumes and gives the rows of an uninterrupted run.
+TEST(CampaignCli, AFullDiskStopsWithExitSixAndTheSameCommandResumes) {
+  const std::string dir = temp_dir("campaign_full");
+  write_text(dir + "/c.toml", kTiny);
+  ASSERT_EQ(run_swarmsim("campaign " + dir + "/c.toml --threads 1 --out " + dir + "/ref").exit_code, 0);
+  const std::string run = SWARMSIM_BINARY " campaign " + dir + "/c.toml --threads 1 --out " + dir + "/o";
+  const auto r = run_shell("bash -c 'trap \"\" XFSZ; ulimit -f 4; exec " + run + "' 2>&1");
+  EXPECT_EQ(r.exit_code, 6) << r.output;
+  const std::size_t at = r.output.find("swarmsim: error: cannot append job ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string line = r.output.substr(at, r.output.find('\n', at) - at);
+  EXPECT_NE(line.find("run the same command again to resume"), std::string::npos) << line;
+  // The jobs it says are kept are the complete blocks of the log.
+  const std::size_t the = line.find("; the ") + 6;
+  const int kept = std::atoi(line.c_str() + the);
+  const std::string log = read_text(dir + "/o/jobs.log");
+  int blocks = 0;
+  for (std::size_t p = log.find("#done "); p != std::string::npos; p = log.find("#done ", p + 1)) ++blocks;
+  EXPECT_GT(kept, 0);
+  EXPECT_LT(kept, 24);
+  EXPECT_EQ(kept, blocks) << line;
+  const auto again = run_swarmsim(run.substr(std::string(SWARMSIM_BINARY).size() + 1));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find(std::to_string(24 - kept) + " to run, " + std::to_string(kept) + " done before"),
+            std::string::npos) << again.output;
+  EXPECT_EQ(without_timings(read_text(dir + "/o/results.csv")), without_timings(read_text(dir + "/ref/results.csv")));
 }
 
 // Every job handed out comes back before the campaign ends. Rank 0 once decided it was done

@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
   } catch (const swarmsim::InputError& e) {
     std::fprintf(stderr, "swarmsim: error: %s\n", e.what());
     return 2;
+  } catch (const swarmsim::OutputError& e) {
+    std::fprintf(stderr, "swarmsim: error: %s\n", e.what());
+    return 6;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarmsim: internal error: %s\n", e.what());
     return 1;

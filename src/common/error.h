@@ -36,4 +36,12 @@ class InputError : public std::runtime_error {
   int line_;
 };
 
+// Thrown when an output cannot be written part-way through a run (a full disk, an unwritable
+// directory), after everything finished before it is safely kept: what() says what was kept and
+// how to go on. The CLI prints it on one line and exits with code 6.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace swarmsim

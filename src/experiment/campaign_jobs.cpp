@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "common/error.h"
 #include "common/numbering.h"
@@ -65,20 +66,31 @@ CampaignScene generated_scene(const CampaignSpec& spec, const std::string& field
 
 std::vector<CampaignScene> materialize_scenes(const CampaignSpec& spec) {
   std::vector<CampaignScene> out;
+  std::vector<std::string> fields;  // The [[scenes]] entry of each scene, for errors.
   std::set<std::string> ids;
-  // An id met before gets -2, -3, ... appended.
-  auto add = [&](CampaignScene c) {
+  std::unordered_multimap<std::size_t, std::size_t> by_text;  // Hash of a text -> its scenes.
+  // A scene whose text is one met before would repeat that scene's jobs: refused. An id met
+  // before (two files with one scene name) gets -2, -3, ... appended.
+  auto add = [&](CampaignScene c, const std::string& field) {
+    const std::size_t h = std::hash<std::string>{}(c.text);
+    for (auto [it, end] = by_text.equal_range(h); it != end; ++it)
+      if (out[it->second].text == c.text)
+        throw InputError(spec.source, field, "scene " + c.origin + " is the same scene as " +
+                         out[it->second].origin + " (" + fields[it->second] + "): list each scene "
+                         "once, or its jobs run twice");
+    by_text.emplace(h, out.size());
     const std::string id = c.id;
     for (int k = 2; !ids.insert(c.id).second; ++k) c.id = id + "-" + std::to_string(k);
     out.push_back(std::move(c));
+    fields.push_back(field);
   };
   for (std::size_t i = 0; i < spec.scenes.size(); ++i) {
     const SceneSourceSpec& s = spec.scenes[i];
     const std::string field = "scenes[" + std::to_string(i + 1) + "]";
-    for (const std::string& f : s.files) add(scene_from_file(spec, field, f));
+    for (const std::string& f : s.files) add(scene_from_file(spec, field, f), field + ".files");
     for (std::size_t k = 0; k < s.drones.size(); ++k)
       for (std::uint64_t seed = s.seed_first;; ++seed) {
-        add(generated_scene(spec, field, s, k, seed));
+        add(generated_scene(spec, field, s, k, seed), field + ".drones");
         if (seed == s.seed_last) break;
       }
   }

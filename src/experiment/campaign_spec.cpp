@@ -2,6 +2,7 @@
 #include "experiment/campaign_spec.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -90,8 +91,9 @@ void read_family(TableReader& r, SceneSourceSpec& s) {
   if (std::find(families.begin(), families.end(), s.family) == families.end())
     r.fail("family", "unknown family '" + s.family + "' (one of " + join(families, ", ") + ")",
            r.find("family"));
-  s.drones = read_int_list(r, "drones", 1, 1000);
-  s.obstacles = read_int_list(r, "obstacles", 0, 100000);
+  // The generator's own limits (scene generate --drones, --obstacles).
+  s.drones = read_int_list(r, "drones", 1, kMaxGeneratedDrones);
+  s.obstacles = read_int_list(r, "obstacles", 0, kMaxGeneratedObstacles);
   if (s.obstacles.size() != 1 && s.obstacles.size() != s.drones.size())
     r.fail("obstacles", "must be one count, or one per entry of drones (" +
                             std::to_string(s.drones.size()) + ")", r.find("obstacles"));
@@ -129,6 +131,10 @@ PlannerSpec read_planner(const toml::table& t, const std::string& path, const st
     r.fail("label", "must be non-empty, without commas, quotes, slashes or line breaks", label_node);
   if (!labels.insert(p.label).second)
     r.fail("label", "planner '" + p.label + "' is listed twice: give each a distinct label", label_node);
+  // A campaign's planning seeds are [jobs] seeds: a planner's own seed would be ignored.
+  if (const toml::node* seed = r.find("seed"))
+    r.fail("seed", "a campaign plans with the seeds of [jobs] seeds = [first, last]; remove this "
+           "key (it would be ignored)", seed);
   try {
     (void)make_algorithm(p.algorithm, PlannerSettings{});
   } catch (const InputError& e) {
@@ -189,6 +195,30 @@ void read_jobs_table(const toml::table& jobs, const std::string& source, Campaig
   r.reject_unknown();
 }
 
+// 4 - The campaign's size: scenes and jobs, refused over the limits before any is built.
+void check_size(const CampaignSpec& spec) {
+  // Counted in long double: a product of the ranges can overflow 64 bits.
+  long double scenes = 0;
+  for (const SceneSourceSpec& s : spec.scenes)
+    scenes += s.files.size() +
+              static_cast<long double>(s.drones.size()) * (s.seed_last - s.seed_first + 1);
+  const long double seeds = static_cast<long double>(spec.seed_last - spec.seed_first + 1);
+  const long double jobs = scenes * spec.planners.size() * seeds;
+  auto count = [](long double v) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.0Lf", v);
+    return std::string(b);
+  };
+  if (scenes > kMaxCampaignScenes)
+    throw InputError(spec.source, "scenes", "the [[scenes]] entries make " + count(scenes) +
+                     " scenes: at most " + std::to_string(kMaxCampaignScenes) + " a campaign");
+  if (jobs > kMaxCampaignJobs)
+    throw InputError(spec.source, "jobs", "the campaign has " + count(jobs) + " jobs (" +
+                     count(scenes) + " scenes x " + std::to_string(spec.planners.size()) +
+                     " planners x " + count(seeds) + " planning seeds): at most " +
+                     std::to_string(kMaxCampaignJobs) + " a campaign; split it into several");
+}
+
 }  // namespace
 
 CampaignSpec parse_campaign(const std::string& text, const std::string& source) {
@@ -204,6 +234,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& source) 
   read_planners(top, source, spec);
   if (const toml::table* jobs = top.subtable("jobs", true)) read_jobs_table(*jobs, source, spec);
   top.reject_unknown();
+  check_size(spec);
   return spec;
 }
 

@@ -4,7 +4,7 @@
 //   [[scenes]]   scene sources: `files = [...]` (relative to the campaign file), or a generated
 //                family (`family`, `drones = [..]`, `obstacles`, `seeds = [first, last]`, `space`)
 //   [[planner]]  planners: `name` (an algorithm of the registry), `label` (default the name) and
-//                any [planner] key of a scene file, applied over each scene's own settings
+//                any [planner] key of a scene file but `seed`, applied over each scene's settings
 //   [jobs]       `action` (plan | fly | validate, default fly), planning `seeds = [first, last]`,
 //                `timeout` (s of wall time per job), `trials` and `turbulence` (validate;
 //                turbulence also fly)
@@ -21,6 +21,11 @@ namespace swarmsim {
 
 enum class CampaignAction { kPlan, kFly, kValidate };
 const char* to_string(CampaignAction a);
+
+// A campaign's size is bounded so that a slip of a digit in a seed range is refused with a
+// line, not met by exhausting memory: every job's rows are held until the outputs are written.
+constexpr std::uint64_t kMaxCampaignJobs = 1000000;
+constexpr std::uint64_t kMaxCampaignScenes = 100000;
 
 // One [[scenes]] entry.
 struct SceneSourceSpec {
