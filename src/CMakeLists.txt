@@ -117,6 +117,7 @@ add_library(swarmsim_experiment
   experiment/campaign_time_left.cpp
   experiment/csv_output.cpp
   experiment/figures.cpp
+  experiment/gnuplot.cpp
   experiment/protocol.cpp
   experiment/segment_check.cpp
   experiment/statistics.cpp

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "experiment/campaign_spec.h"
-#include "experiment/figures.h"
+#include "experiment/gnuplot.h"
 
 namespace swarmsim {
 

@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iterator>
 
@@ -39,13 +38,6 @@ std::string display_name(const std::string& n) {
 std::string quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
-// Single-quoted shell word.
-std::string shell_quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
 
@@ -447,36 +439,6 @@ FigureOutcome write_figures(const Scene& scene, const ProtocolConfig& config,
 
   return run_gnuplot(dir, "figures.gp", {"fv_run1", "afv", "paths_2d", "paths_3d", "ami",
                                          "failures", "running_time"});
-}
-
-FigureOutcome run_gnuplot(const std::string& dir, const std::string& script_name,
-                          const std::vector<std::string>& names) {
-  // Run gnuplot in the folder; rename the PNGs only when it succeeded.
-  FigureOutcome out;
-  const fs::path d(dir);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    out.message = "gnuplot not found (Debian package gnuplot-nox); the script is " +
-                  (d / script_name).string();
-    return out;
-  }
-  const std::string cmd = "cd " + shell_quoted(fs::absolute(d).string()) + " && gnuplot " +
-                          shell_quoted(script_name) + " > gnuplot.log 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    for (const auto& n : names) fs::remove(d / (n + ".png.part"));
-    out.message = "gnuplot failed, see " + (d / "gnuplot.log").string();
-    return out;
-  }
-  for (const auto& n : names) {
-    const fs::path part = d / (n + ".png.part"), png = d / (n + ".png");
-    if (!fs::exists(part)) {
-      out.message = "gnuplot did not write " + png.string() + ", see " + (d / "gnuplot.log").string();
-      return out;
-    }
-    fs::rename(part, png);
-    out.files.push_back(png.string());
-  }
-  out.drawn = true;
-  return out;
 }
 
 }  // namespace swarmsim

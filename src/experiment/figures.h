@@ -10,25 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "experiment/gnuplot.h"
 #include "experiment/protocol.h"
 #include "experiment/summary.h"
 
 namespace swarmsim {
 
-struct FigureOutcome {
-  bool drawn = false;               // True when gnuplot ran and every PNG was written.
-  std::vector<std::string> files;   // The PNGs written (paths).
-  std::string message;              // Why not, when drawn is false.
-};
-
 // Writes DIR/*.dat and DIR/figures.gp, then runs gnuplot in DIR (created if needed).
 FigureOutcome write_figures(const Scene& scene, const ProtocolConfig& config,
                             const std::vector<AlgorithmSummary>& summaries,
                             const ProtocolResult& result, const std::string& dir);
-
-// Runs gnuplot on DIR/script_name in DIR; the script writes NAME.png.part for each of `names`,
-// renamed to NAME.png only when gnuplot succeeded (else none is left).
-FigureOutcome run_gnuplot(const std::string& dir, const std::string& script_name,
-                          const std::vector<std::string>& names);
 
 }  // namespace swarmsim
