@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "experiment/campaign.h"
+#include "experiment/campaign_log.h"
 #include "experiment/campaign_manifest.h"
 #include "experiment/statistics.h"
 #include "campaign_outputs.h"
@@ -342,6 +343,39 @@ TEST(CampaignFile, RefusedBeforeAnyJobIsBuilt) {
   }
   EXPECT_NE(same.find("field 'scenes[1].files': scene ./s.toml is the same scene as s.toml (scenes[1].files)"),
             std::string::npos) << same;
+}
+
+// jobs.log read by hand-made logs: every complete block kept, whatever else dropped and counted.
+TEST(CampaignLog, KeepsEveryCompleteBlockAndCountsWhatItDrops) {
+  std::vector<CampaignJob> jobs(3);
+  jobs[0].key = "s/p/0x1", jobs[1].key = "s/p/0x2", jobs[2].key = "s/p/0x3";
+  const std::string b1 = "#job 1 s/p/0x1\n1,a\n1,b\n#done 1\n", b2 = "#job 2 s/p/0x2\n2,a\n#done 2\n";
+  // A repeated #done between two blocks, then job 3 torn mid-row.
+  const JobLog stray = read_job_log(b1 + "#done 1\n" + b2 + "#job 3 s/p/0x3\n3,a", jobs);
+  ASSERT_EQ(stray.rows.size(), 2u);
+  EXPECT_EQ(stray.rows.at(0), (std::vector<std::string>{"1,a", "1,b"}));
+  EXPECT_EQ(stray.rows.at(1), (std::vector<std::string>{"2,a"}));
+  EXPECT_EQ(stray.kept, b1 + b2);
+  EXPECT_EQ(stray.dropped_lines, 3u);  // "#done 1", "#job 3 ...", "3,a".
+  EXPECT_EQ(stray.first_dropped_line, 5u);
+  EXPECT_EQ(stray.first_dropped_text, "#done 1");
+  EXPECT_FALSE(stray.torn_tail_only);
+  EXPECT_EQ(job_log_notice(stray, "o/jobs.log"),
+            "swarmsim campaign: o/jobs.log: 2 finished job(s) kept; dropped 3 line(s) that belong to "
+            "no complete job record (the first, line 5: '#done 1'); a job whose record was dropped runs again");
+  // Only a torn last block: the log is cut after the last complete one.
+  const JobLog torn = read_job_log(b1 + b2 + "#job 3 s/p/0x3\n3,a\n", jobs);
+  EXPECT_EQ(torn.rows.size(), 2u);
+  EXPECT_TRUE(torn.torn_tail_only);
+  EXPECT_EQ(torn.kept.size(), (b1 + b2).size());
+  EXPECT_EQ(torn.dropped_lines, 2u);
+  // A block of another job list, a #done naming another job, a job twice: each dropped alone.
+  const JobLog other = read_job_log("#job 1 t/p/0x1\n1,a\n#done 1\n" + b2 + "#job 3 s/p/0x3\n3,a\n#done 2\n" +
+                                        b2 + b1, jobs);
+  EXPECT_EQ(other.rows.size(), 2u);
+  EXPECT_EQ(other.kept, b2 + b1);
+  EXPECT_EQ(other.dropped_lines, 3u + 3u + 3u);
+  EXPECT_EQ(job_log_notice(read_job_log(b1 + b2, jobs), "o/jobs.log"), "");
 }
 
 // campaigns/smoke.toml (what CI runs): one process on one thread is the reference; two threads,
