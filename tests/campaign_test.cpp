@@ -234,6 +234,33 @@ TEST(CampaignSummary, FailedJobsAreInNoDenominatorAndPlanTimesArePerSize) {
   EXPECT_NE(md.find("- lanes-s2/a/0x1: flight stopped: bad qacc"), std::string::npos) << md;
 }
 
+// The figures are written last: a directory they cannot be written to is said in the outcome,
+// not thrown, so that results.csv and summary.md written before stand.
+TEST(CampaignFigures, AnUnwritableDirectoryIsSaidNotThrown) {
+  const std::vector<std::string> cols = split_csv_line(results_header());
+  std::vector<std::string> f(cols.size());
+  auto set = [&](const char* name, const std::string& v) {
+    f.at(std::find(cols.begin(), cols.end(), name) - cols.begin()) = v;
+  };
+  set("job", "1"), set("scene", "lanes-s1"), set("family", "lanes"), set("drones", "2");
+  set("planner", "a"), set("seed", "0x1"), set("status", "ok"), set("drone", "1");
+  set("certified", "1"), set("flights", "1"), set("formation_pass", "1"), set("drone_pass", "1");
+  set("plan_seconds", "0.5");
+  std::string row;
+  for (std::size_t i = 0; i < f.size(); ++i) row += (i ? "," : "") + f[i];
+  CampaignSpec spec;
+  spec.planners = {{"a", "pso", ""}};
+  const FigureOutcome out = write_campaign_figures(spec, {row}, "/proc/swarmsim-no-such-dir");
+  EXPECT_FALSE(out.drawn);
+  EXPECT_EQ(out.message, "cannot write /proc/swarmsim-no-such-dir/campaign.dat");
+  // No finished job: nothing to draw, said so.
+  set("status", "failed");
+  row.clear();
+  for (std::size_t i = 0; i < f.size(); ++i) row += (i ? "," : "") + f[i];
+  EXPECT_EQ(write_campaign_figures(spec, {row}, "/proc/swarmsim-no-such-dir").message,
+            "no job finished without failing");
+}
+
 // FNV-1a 64 as published (draft-eastlake-fnv test vectors): offset basis 14695981039346656037.
 TEST(CampaignManifest, HashesAreStandardFnv1a64) {
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);

@@ -129,8 +129,15 @@ FigureOutcome write_campaign_figures(const CampaignSpec& spec, const std::vector
   const FigureData d = figure_data(read_jobs(rows));
   if (d.cells.empty()) return {false, {}, "no job finished without failing"};
   const bool flown = spec.action != CampaignAction::kPlan;
-  std::ofstream(std::filesystem::path(dir) / "campaign.dat") << data_blocks(d, flown);
-  std::ofstream(std::filesystem::path(dir) / "campaign.gp") << script(d);
+  // The figures are the last output: one that cannot be written is said, not thrown, so that
+  // results.csv and summary.md, written before, stand.
+  for (const auto& [name, text] : {std::pair<const char*, std::string>{"campaign.dat", data_blocks(d, flown)},
+                                   {"campaign.gp", script(d)}}) {
+    const std::filesystem::path path = std::filesystem::path(dir) / name;
+    std::ofstream out(path);
+    out << text;
+    if (!out.flush()) return {false, {}, "cannot write " + path.string()};
+  }
   return run_gnuplot(dir, "campaign.gp", {"success_vs_drones", "plan_time_vs_drones"});
 }
 

@@ -32,7 +32,8 @@ FigureOutcome run_gnuplot(const std::string& dir, const std::string& script_name
   const std::string cmd = "cd " + shell_quoted(fs::absolute(d).string()) + " && gnuplot " +
                           shell_quoted(script_name) + " > gnuplot.log 2>&1";
   if (std::system(cmd.c_str()) != 0) {
-    for (const auto& n : names) fs::remove(d / (n + ".png.part"));
+    std::error_code ec;  // A part left behind is harmless: the message says what failed.
+    for (const auto& n : names) fs::remove(d / (n + ".png.part"), ec);
     out.message = "gnuplot failed, see " + (d / "gnuplot.log").string();
     return out;
   }
@@ -42,7 +43,12 @@ FigureOutcome run_gnuplot(const std::string& dir, const std::string& script_name
       out.message = "gnuplot did not write " + png.string() + ", see " + (d / "gnuplot.log").string();
       return out;
     }
-    fs::rename(part, png);
+    std::error_code ec;
+    fs::rename(part, png, ec);
+    if (ec) {
+      out.message = "cannot rename " + part.string() + " to " + png.string() + ": " + ec.message();
+      return out;
+    }
     out.files.push_back(png.string());
   }
   out.drawn = true;
