@@ -43,6 +43,7 @@ swarmsim_test(validate_cli_test validate_cli_test.cpp)
 swarmsim_test(numbering_test numbering_test.cpp LIBS swarmsim_record swarmsim_fly)
 swarmsim_test(scene_generate_test scene_generate_test.cpp)
 swarmsim_test(campaign_test campaign_test.cpp LIBS swarmsim_experiment)
+swarmsim_test(campaign_golden_test campaign_golden_test.cpp)
 target_compile_definitions(campaign_test PRIVATE SWARMSIM_TEST_MPI=$<BOOL:${SWARMSIM_WITH_MPI}>
                                                  SWARMSIM_TEST_MPIRUN=$<BOOL:${SWARMSIM_MPIRUN}>)
 
