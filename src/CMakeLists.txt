@@ -129,11 +129,18 @@ add_library(swarmsim_fly
   model/mjcf.cpp
   model/quadrotor_body.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/model/quadrotor_template.cpp
-  fly/disturbance.cpp
+  fly/airframe_limits.cpp
   fly/atmosphere.cpp
+  fly/disturbance.cpp
   fly/estimator.cpp
   fly/flight.cpp
+  fly/flight_contacts.cpp
+  fly/flight_control.cpp
   fly/flight_log.cpp
+  fly/flight_loop.cpp
+  fly/flight_monitor.cpp
+  fly/flight_setup.cpp
+  fly/flight_verdict.cpp
   fly/fluid_drag.cpp
   fly/metrics.cpp
   fly/reference.cpp

@@ -6,6 +6,7 @@
 #include "common/rng.h"
 #include "fly/atmosphere.h"
 #include "fly/estimator.h"
+#include "fly/format.h"
 #include "fly/turbulence.h"
 #include "model/mjcf.h"
 
@@ -125,6 +126,26 @@ const BodyState& Disturbances::sensed(int i, const BodyState& truth,
 
 double Disturbances::position_estimate_error(int i) const {
   return estimators_.empty() ? 0.0 : estimators_[i]->position_error().norm();
+}
+
+std::string describe(const DisturbanceSettings& d) {
+  std::string out;
+  auto add = [&](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+  if (norm(d.wind) > 0)
+    add(fmt("mean wind (%.3g, %.3g, ", d.wind.x, d.wind.y) + fmt("%.3g) m/s", d.wind.z));
+  if (d.turbulence_w20 > 0)
+    add((d.turbulence == "w20" ? std::string("Dryden turbulence") : d.turbulence + " Dryden turbulence") +
+        fmt(" (W20 %.3g m/s)", d.turbulence_w20));
+  if (d.gust.amplitude > 0)
+    add(fmt("1-cosine gusts of %.3g m/s over %.3g m", d.gust.amplitude, d.gust.length) +
+        (d.gust.rate > 0 ? fmt(" at %.3g per s", d.gust.rate)
+                         : " at " + std::to_string(d.gust.times.size()) + " time(s)"));
+  if (d.motor_time_constant > 0) add(fmt("motor lag %.3g s", d.motor_time_constant));
+  if (d.thrust_scatter > 0) add(fmt("thrust scatter %.3g", d.thrust_scatter));
+  if (d.mass_scatter > 0) add(fmt("mass scatter %.3g", d.mass_scatter));
+  if (d.sensor_noise.any()) add("sensor noise");
+  if (d.isa_density) add(fmt("ISA air from %.0f m", d.ground_altitude));
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace swarmsim

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -94,5 +95,9 @@ class Disturbances {
   std::vector<double> mass_factor_;
   std::vector<std::unique_ptr<StateEstimator>> estimators_;
 };
+
+// One line naming what of `d` is on ("none" when nothing): summary.json's disturbance.what and
+// the commands' disturbance line.
+std::string describe(const DisturbanceSettings& d);
 
 }  // namespace swarmsim

@@ -38,6 +38,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "fly/airframe_limits.h"  // check_airframe_can_fly, check_thrust_at_height
+#include "fly/disturbance.h"      // describe(DisturbanceSettings)
 #include "fly/flight_log.h"
 #include "model/mjcf.h"
 #include "plan/cost.h"
@@ -85,22 +87,8 @@ struct FlightResult {
   std::string error;
 };
 
-// The airframe rule (docs/flight.md): at the cruise speed in still air, level drag / mass plus
-// max_accel at most 80 % of g tan(the tracker's tilt limit). Throws InputError naming the
-// setting (fly() checks it first; the CLI before it plans).
-// With ISA air (disturbance.air_density), also that the rotors can lift the drone at the highest
-// start or goal.
-void check_airframe_can_fly(const Scene& scene);
-
-// With ISA air, InputError naming disturbance.air_density when the rotors cannot give the weight
-// and max_accel (with 20 % in hand) at height z of the scene frame; `where` names the point.
-void check_thrust_at_height(const Scene& scene, double z, const char* where);
-
 // The model fly() flies for `scene` and `paths` (FlightOptions::model).
 ModelPtr compile_flight_model(const Scene& scene, const std::vector<Path>& paths, bool actuated);
-
-// One line naming what of `d` is on ("none" when nothing).
-std::string describe(const DisturbanceSettings& d);
 
 // Flies `paths` (one per drone, start to goal) in `scene`. Throws InputError for paths that do
 // not fit the scene (count, ends); an unstable simulation is reported in FlightResult::error.

@@ -1,0 +1,91 @@
+#include "fly/airframe_limits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/error.h"
+#include "fly/atmosphere.h"
+#include "fly/format.h"
+#include "fly/tracker.h"
+#include "model/mjcf.h"
+
+namespace swarmsim {
+
+EllipsoidFluid template_drag(const FlightSettings& fs, Vec3 mean_wind) {
+  const mjModel* t = quadrotor_template_model();
+  const int g = mj_name2id(t, mjOBJ_GEOM, "drone_drag");
+  if (g < 0) throw std::runtime_error("models/quadrotor.xml has no geom 'drone_drag'");
+  const double* pos = t->geom_pos + 3 * g;
+  const double* quat = t->geom_quat + 4 * g;
+  const double* ipos = t->body_ipos + 3 * t->geom_bodyid[g];
+  if (pos[0] != 0 || pos[1] != 0 || pos[2] != 0 || quat[0] != 1 || ipos[0] != 0 || ipos[1] != 0 ||
+      ipos[2] != 0)
+    throw std::runtime_error(
+        "models/quadrotor.xml: 'drone_drag' must sit at the body origin, the centre of mass, "
+        "with the body's axes");
+  const double wind[3] = {mean_wind.x, mean_wind.y, mean_wind.z};
+  EllipsoidFluid f =
+      read_ellipsoid_fluid(t, g, fs.drag ? kAirDensity : 0, fs.drag ? kAirViscosity : 0, wind);
+  f.added_mass_moment = fs.added_mass_moment;
+  return f;
+}
+
+void check_thrust_at_height(const Scene& scene, double z, const char* where) {
+  const DisturbanceSettings& ds = scene.disturbance;
+  if (!ds.isa_density) return;
+  const double altitude = ds.ground_altitude + z - scene.lower.z;
+  if (altitude > 20000)
+    throw InputError(scene.source, "disturbance.air_density",
+                     std::string("\"isa\" covers altitudes up to 20000 m; ") + where +
+                         fmt(" is at %.0f m", altitude));
+  const mjModel* tm = quadrotor_template_model();
+  const Airframe a = read_airframe(tm, -1);
+  const double ratio = isa_atmosphere(altitude).density / kAirDensity;
+  const double gravity = -tm->opt.gravity[2];
+  const double need = a.mass * std::hypot(gravity, scene.flight.max_accel);  // (N)
+  if (4 * a.thrust_max * ratio < need / 0.8)
+    throw InputError(scene.source, "disturbance.air_density",
+                     std::string("at ") + where +
+                         fmt(" (%.0f m above sea level) the ISA density %.3f kg/m^3 leaves the "
+                             "rotors ",
+                             altitude, ratio * kAirDensity) +
+                         fmt("%.1f N, less than the %.1f N the airframe needs there (weight and "
+                             "max_accel, with 20 %% in hand)",
+                             4 * a.thrust_max * ratio, need / 0.8));
+}
+
+void check_airframe_can_fly(const Scene& scene) {
+  const FlightSettings& fs = scene.flight;
+  const mjModel* tm = quadrotor_template_model();
+  const Airframe a = read_airframe(tm, -1);
+  const TrackerGains g = tracker_gains(a, fs);
+  const double gravity = -tm->opt.gravity[2];  // (m/s^2)
+  // Level drag at cruise speed in still air.
+  const EllipsoidFluid still = template_drag(fs, {});
+  const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {fs.cruise_speed, 0, 0}, w[3] = {0, 0, 0};
+  double f[3], t[3];
+  ellipsoid_fluid_wrench(still, R, v, w, f, t);
+  const double drag_accel = std::fabs(f[0]) / a.mass;  // (m/s^2; 0 without drag)
+  const double available = 0.8 * gravity * g.tan_max_tilt;
+  // Thrust at the highest start or goal, then the acceleration budget.
+  double top = scene.lower.z;
+  for (const Drone& d : scene.drones) top = std::max({top, d.start.z, d.goal.z});
+  check_thrust_at_height(scene, top, "the highest start or goal");
+  if (fs.max_accel > available)
+    throw InputError(scene.source, "flight.max_accel",
+                     fmt("%.3g m/s^2 asks more than the airframe gives: at most %.2f m/s^2 (80 %% "
+                         "of g tan(max tilt)), less the drag at cruise",
+                         fs.max_accel, available));
+  if (drag_accel + fs.max_accel > available)
+    throw InputError(scene.source, "flight.cruise_speed",
+                     fmt("with flight.max_accel %.3g m/s^2 asks more than the airframe gives: drag "
+                         "at %.3g m/s is ",
+                         fs.max_accel, fs.cruise_speed) +
+                         fmt("%.2f m/s^2, drag + max_accel must be at most %.2f m/s^2 (80 %% of "
+                             "g tan(max tilt))",
+                             drag_accel, available));
+}
+
+}  // namespace swarmsim

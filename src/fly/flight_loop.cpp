@@ -1,0 +1,176 @@
+#include "fly/flight_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include "common/numbering.h"
+#include "fly/flight_contacts.h"
+#include "fly/flight_control.h"
+#include "fly/flight_monitor.h"
+#include "fly/format.h"
+
+namespace swarmsim {
+namespace {
+
+// MuJoCo's last warning text in this thread while a flight runs (flights run in parallel in
+// `validate`: the handler is installed once for the process and writes to the calling thread's
+// own text; d->warning, which the flight checks, is per mjData anyway).
+thread_local std::string g_warning_text;
+void keep_warning(const char* msg) { g_warning_text = msg; }
+
+void capture_warnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = keep_warning; });
+  g_warning_text.clear();
+}
+
+// The drone index a MuJoCo warning's info (a dof, qpos or actuator index) falls in, or -1.
+int drone_of_warning(const FlightInput& in, const FlightState& s, int warning, int info) {
+  int drone = -1;
+  for (int i = 0; i < in.drones; ++i) {
+    const Airframe& a = s.drones.airframes[i];
+    const int lo = warning == mjWARN_BADQPOS   ? a.qpos
+                   : warning == mjWARN_BADCTRL ? a.actuator[0]
+                                               : a.qvel;
+    const int width = warning == mjWARN_BADQPOS ? 7 : warning == mjWARN_BADCTRL ? 4 : 6;
+    if (info >= lo && info < lo + width) drone = i;
+  }
+  return drone;
+}
+
+// Reads physics.d; writes result.error. A MuJoCo warning or a non-finite drone state: the flight
+// stops here (false). t is the simulated time of the step (s): on a bad-qacc warning MuJoCo
+// resets mjData, so d->time no longer says it.
+bool check_state(const FlightInput& in, FlightState& s, double t) {
+  static const std::pair<int, const char*> kChecked[] = {
+      {mjWARN_BADQACC, "bad qacc"}, {mjWARN_BADQPOS, "bad qpos"}, {mjWARN_BADQVEL, "bad qvel"},
+      {mjWARN_BADCTRL, "bad ctrl"}};
+  const mjData* d = s.physics.d;
+  for (const auto& [w, what] : kChecked) {
+    if (d->warning[w].number == 0) continue;
+    const int drone = drone_of_warning(in, s, w, d->warning[w].lastinfo);
+    s.result.error = fmt("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
+                     "' on drone " + (drone >= 0 ? std::to_string(number_of(drone)) : "?") +
+                     (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
+    return false;
+  }
+  for (int i = 0; i < in.drones; ++i)
+    for (int k = 0; k < 7; ++k)
+      if (!std::isfinite(d->qpos[s.drones.airframes[i].qpos + k])) {
+        s.result.error = fmt("flight stopped at t = %.3f s: non-finite state of drone ", t) +
+                         std::to_string(number_of(i));
+        return false;
+      }
+  return true;
+}
+
+// Reads physics.d, drones, monitor.positions, contacts.frozen; writes result.summary.ended.
+// Done when every drone's reference has stopped and the drone rests within tolerance, or has
+// crashed (then nothing can change any more).
+bool settled(const FlightInput& in, FlightState& s) {
+  bool all_home = true;
+  for (int i = 0; i < in.drones; ++i) {
+    const bool home = s.drones.references[i].state().done &&
+                      distance(s.monitor.positions[i], in.scene.drones[i].goal) <=
+                          in.settings.goal_tolerance &&
+                      norm(drone_velocity(s.physics.d, s.drones.airframes[i])) < 0.5;
+    all_home &= home;
+    if (!home && !s.contacts.frozen[i]) return false;
+  }
+  s.result.summary.ended = all_home ? "settled" : "every drone not at its goal has crashed";
+  return true;
+}
+
+// Where the loop is: the step count, the next frame's time (s), whether the last step was logged.
+struct Stepping {
+  bool frames = false;  // Frames are asked for (options.frame_interval and on_frame).
+  double next_frame = 0;
+  long long step = 0;
+  bool logged_last = true;
+};
+
+// Reads monitor.contact_possible, options.gate_collisions; writes physics.model's contact flag.
+// Collision detection only where a contact can happen: with every hull's bounding sphere clear
+// by more than a step's travel, MuJoCo's collision stage would find nothing, and skipping it (a
+// third of a step) changes no number.
+void gate_collisions(const FlightInput& in, FlightState& s) {
+  if (s.monitor.contact_possible || !in.options.gate_collisions)
+    s.physics.model->opt.disableflags &= ~mjDSBL_CONTACT;
+  else s.physics.model->opt.disableflags |= mjDSBL_CONTACT;
+}
+
+// Reads physics.d; writes disturbance.specific_force. What each drone's accelerometer felt over
+// the step: its acceleration less gravity (the free joint's linear dofs are the centre of
+// mass's, in the world frame), contacts included.
+void sense_specific_forces(const FlightInput& in, FlightState& s) {
+  if (s.disturbance.model->sensors_ideal()) return;
+  for (int i = 0; i < in.drones; ++i) {
+    const double* acc = s.physics.d->qacc + s.drones.airframes[i].qvel;
+    s.disturbance.specific_force[i] = Eigen::Vector3d(acc[0], acc[1], acc[2] + s.physics.gravity);
+  }
+}
+
+// One step of the loop: control, step, check, advance the references, contacts, crashes,
+// measure, a frame. False when the flight ends here (an error, or every drone settled).
+bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
+  const FlightOptions& o = in.options;
+  mjData* d = s.physics.d;
+  control_drones(in, s);
+  gate_collisions(in, s);
+  mj_step(s.physics.m, d);
+  ++st.step;
+  for (int i = 0; i < in.drones; ++i)
+    if (s.contacts.frozen[i]) hold_frozen(s, i);
+  sense_specific_forces(in, s);
+  if (o.on_progress && st.step % 2000 == 0) o.on_progress(d->time, s.clock.max_time);
+  if (!check_state(in, s, st.step * s.physics.dt)) return false;
+  for (int i = 0; i < in.drones; ++i)
+    s.drones.references[i].advance(s.drones.pace[i] * s.physics.dt);
+  record_contacts(s);
+  update_crashes(in, s);
+  st.logged_last = st.step % s.clock.log_every == 0;
+  measure(in, s, true, st.logged_last);
+  if (st.frames && d->time >= st.next_frame - 1e-9) {
+    o.on_frame(s.physics.m, d, d->time);
+    st.next_frame += o.frame_interval;
+  }
+  return !settled(in, s);
+}
+
+}  // namespace
+
+void run_flight_loop(const FlightInput& in, FlightState& s) {
+  const FlightOptions& o = in.options;
+  mjData* d = s.physics.d;
+  // The state at t = 0: its measurement, its row and its frame.
+  Stepping st;
+  st.frames = o.frame_interval > 0 && static_cast<bool>(o.on_frame);
+  capture_warnings();
+  mj_forward(s.physics.m, d);
+  measure(in, s, true, true);
+  if (st.frames) o.on_frame(s.physics.m, d, d->time);
+  st.next_frame = o.frame_interval;
+  // The steps, to the time limit unless the flight ends or is cancelled first.
+  const auto wall_start = std::chrono::steady_clock::now();
+  while (st.step < s.clock.max_steps) {
+    if (o.cancel && o.cancel->load(std::memory_order_relaxed)) {
+      s.result.error = fmt("flight cancelled at t = %.3f s", d->time);
+      break;
+    }
+    if (!step_once(in, s, st)) break;
+  }
+  const auto wall_end = std::chrono::steady_clock::now();
+  // The final state is a row; why the flight ended; the last frame.
+  if (!st.logged_last && s.result.error.empty()) measure(in, s, false, true);
+  s.clock.stopped = !s.result.error.empty();
+  if (s.clock.stopped) s.result.summary.ended = "stopped (error)";
+  else if (s.result.summary.ended.empty()) s.result.summary.ended = "time limit";
+  if (st.frames && !s.clock.stopped) o.on_frame(s.physics.m, d, d->time);
+  s.clock.steps = st.step;
+  s.clock.wall_seconds = std::chrono::duration<double>(wall_end - wall_start).count();
+}
+
+}  // namespace swarmsim

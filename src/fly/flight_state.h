@@ -1,0 +1,147 @@
+// The state of one flight (fly(), src/fly/flight.h), in named parts. A flight is a pipeline of
+// stages run on (const FlightInput&, FlightState&), each saying in its opening line which parts
+// it reads and writes:
+//   set-up (src/fly/flight_setup.h)   input checks, physics, drones, clock, disturbance, summary
+//   the loop (src/fly/flight_loop.h)  control (src/fly/flight_control.h), mj_step, the state
+//                                     check, the monitor (src/fly/flight_monitor.h), contacts and
+//                                     crashes (src/fly/flight_contacts.h)
+//   the verdict (src/fly/flight_verdict.h)
+// Drones are indices from 0 here; every text numbers them from 1 (src/common/numbering.h).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <mujoco/mujoco.h>
+
+#include "common/vec3.h"
+#include "fly/disturbance.h"
+#include "fly/flight.h"
+#include "fly/fluid_drag.h"
+#include "fly/metrics.h"
+#include "fly/reference.h"
+#include "fly/tracker.h"
+#include "model/mjcf.h"
+
+namespace swarmsim {
+
+// What the flight is given, read only from start to end.
+struct FlightInput {
+  const Scene& scene;
+  const FlightSettings& settings;  // scene.flight
+  const std::vector<Path>& paths;  // One polyline a drone, start to goal (m).
+  const FlightOptions& options;
+  int drones = 0;                  // Number of drones, scene.drones.size().
+};
+
+// The MuJoCo model flown and its data (model/data split: the stages take m and d from here).
+struct FlightPhysics {
+  // The flight's own model: collision detection is switched on and off per step (the monitor's
+  // guard), scattered masses are written into it, and crashed hulls are taken out of it.
+  ModelPtr model;
+  DataPtr data;
+  mjModel* m = nullptr;  // model.get()
+  mjData* d = nullptr;   // data.get()
+  double dt = 0;         // Physics step, also the control interval (s).
+  double gravity = 0;    // Magnitude of gravity (m/s^2).
+};
+
+// Every drone's airframe, tracker and reference, by drone index.
+struct FlightDrones {
+  std::vector<Airframe> airframes;
+  std::vector<TrackerGains> gains;
+  std::vector<Reference> references;
+  std::vector<TrackerState> tracker_states;
+  std::vector<double> pace;   // Reference time per simulated time, in [0, 1] (the governor).
+  double radius = 0;          // Bounding radius of a hull (m): clearances are measured from it.
+};
+
+// How long the flight may run and how often it writes a row, and how it ran.
+struct FlightClock {
+  double max_time = 0;        // Time limit (s).
+  long long max_steps = 0;    // The same in steps.
+  long long log_every = 1;    // Steps between flight.csv rows.
+  long long steps = 0;        // Steps taken.
+  double wall_seconds = 0;    // Wall time of the stepping loop (s).
+  bool stopped = false;       // Stopped early by an error (result.error).
+};
+
+// The scene's disturbances, drawn from the flight's seed, and the drag applied to each drone.
+struct FlightDisturbance {
+  std::uint64_t seed = 0;
+  std::unique_ptr<Disturbances> model;
+  EllipsoidFluid shared_drag;   // Of every drone in steady, constant air.
+  bool per_drone_drag = false;  // Varying wind or air from altitude: each drone its own drag.
+  std::vector<EllipsoidFluid> drags;             // Each drone's, when per_drone_drag.
+  std::vector<Eigen::Vector3d> specific_force;   // Of the last step (m/s^2, world).
+};
+
+// Running statistics of one drone, beyond what DroneSummary holds.
+struct DroneTally {
+  double sum_tracking2 = 0, sum_cross2 = 0;  // Sums of squared errors (m^2).
+  long long samples = 0;
+  double closest_goal = kInfinity;  // (m)
+  double min_cos_tilt = 2;          // Cosine of the largest tilt so far.
+  Vec3 last;                        // Position of the last sample (m).
+};
+
+// The monitor's state: what it keeps between measurements.
+struct MonitorState {
+  double cos_tilt_limit = -1;      // Cosine of the verdict's tilt limit.
+  std::vector<DroneTally> tally;
+  std::vector<Vec3> positions;     // Every drone's position at the last measurement (m).
+  NearestDrones nearest;
+  bool contact_possible = true;    // Some hull may touch something in the coming step.
+};
+
+// What a geom is: a drone's hull, an obstacle, the ground, or nothing that collides.
+struct GeomRole {
+  enum Kind { kOther, kDrone, kObstacle, kGround } kind = kOther;
+  int index = -1;  // Drone or obstacle index.
+};
+
+// The contact and crash tracker's state.
+struct ContactState {
+  std::vector<GeomRole> roles;   // By geom id.
+  std::vector<int> hull_geom;    // Each drone's hull geom id.
+  std::set<std::pair<int, int>> touching, touching_now;  // (geom, geom) pairs in contact.
+  std::vector<double> contact_since;  // Start of a drone's unbroken ground or obstacle contact
+                                      // (s), or -1.
+  std::vector<int> contact_steps;     // Its length in steps.
+  std::vector<bool> frozen;           // Crashed and frozen.
+  std::vector<std::array<double, 7>> frozen_qpos;  // Where it froze (qpos of its free joint).
+};
+
+// Everything a flight changes, stage by stage; result is what fly() returns.
+struct FlightState {
+  FlightPhysics physics;
+  FlightDrones drones;
+  FlightClock clock;
+  FlightDisturbance disturbance;
+  MonitorState monitor;
+  ContactState contacts;
+  FlightResult result;
+};
+
+// Drone airframe's position and velocity in d (m, m/s; world frame).
+inline Vec3 drone_position(const mjData* d, const Airframe& a) {
+  const double* q = d->qpos + a.qpos;
+  return {q[0], q[1], q[2]};
+}
+inline Vec3 drone_velocity(const mjData* d, const Airframe& a) {
+  const double* v = d->qvel + a.qvel;
+  return {v[0], v[1], v[2]};
+}
+
+// Cosine of the drone's tilt, the angle of its body z axis from the vertical.
+inline double cos_tilt(const mjData* d, const Airframe& a) {
+  const double* q = d->qpos + a.qpos + 3;  // (w, x, y, z)
+  return 1 - 2 * (q[1] * q[1] + q[2] * q[2]) / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+}
+
+}  // namespace swarmsim
