@@ -76,8 +76,11 @@ add_library(swarmsim_planners
 target_link_libraries(swarmsim_planners PUBLIC swarmsim_core swarmsim_peers)
 target_compile_options(swarmsim_planners PRIVATE -Wall -Wextra)
 
-# record: off-screen video and posters of a flight. OSMesa is loaded at run time (dlopen), so
-# swarmsim builds and flies without it; `fly --video` then says how to install it.
+# record: off-screen video and posters of a flight, on top of model + fly: it renders the model a
+# flight flies and finds the drones in it by the model's names (drone_name and ModelPtr, from
+# model/mjcf.h), so it links swarmsim_fly, the library that compiles model/. OSMesa is loaded at
+# run time (dlopen), so swarmsim builds and flies without it; `fly --video` then says how to
+# install it.
 find_package(mujoco 2.2 REQUIRED)
 add_library(swarmsim_record
   record/camera_framing.cpp
@@ -91,7 +94,7 @@ add_library(swarmsim_record
   record/trails.cpp
   record/video_encoder.cpp
 )
-target_link_libraries(swarmsim_record PUBLIC swarmsim_core mujoco::mujoco PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(swarmsim_record PUBLIC swarmsim_fly mujoco::mujoco PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(swarmsim_record PRIVATE -Wall -Wextra)
 find_library(SWARMSIM_OSMESA_LIBRARY NAMES OSMesa)
 if(SWARMSIM_OSMESA_LIBRARY)
