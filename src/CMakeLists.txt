@@ -90,6 +90,8 @@ add_library(swarmsim_record
   record/record_options.cpp
   record/recorder.cpp
   record/renderer.cpp
+  record/renderer_decorations.cpp
+  record/renderer_text.cpp
   record/side_by_side.cpp
   record/trails.cpp
   record/video_encoder.cpp

@@ -27,6 +27,83 @@ nlohmann::ordered_json counts(const ContactCounts& c) {
           {"drone_ground", c.drone_ground}};
 }
 
+// The flight's settings, its verdict's limits and the certificate of its paths, into j.
+void settings_json(const FlightSummary& s, nlohmann::ordered_json& j) {
+  j["timestep"] = s.timestep;
+  j["control_interval"] = s.control_interval;
+  j["drag"] = s.drag;
+  j["goal_tolerance"] = s.goal_tolerance;
+  j["drone_radius"] = s.drone_radius;
+  j["force_model"] = s.force_model;
+  j["disturbance"] = {{"on", s.disturbed},
+                      {"seed", seed_text(s.disturbance_seed)},
+                      {"what", s.disturbance}};
+  j["verdict_limits"] = {{"corridor", s.limits.corridor},
+                         {"tilt_limit_deg", s.limits.tilt_limit_deg},
+                         {"space_lower", vec(s.limits.space_lower)},
+                         {"space_upper", vec(s.limits.space_upper)}};
+  const CertificateRules& c = s.certificate;
+  j["certificate"] = {{"all_certified", s.all_certified},
+                      {"rules",
+                       {{"drone_radius", c.drone_radius},
+                        {"corridor", c.corridor},
+                        {"clearance_margin", c.clearance_margin},
+                        {"obstacle_margin", c.obstacle_margin},
+                        {"ground_margin", c.ground_margin},
+                        {"separation", c.separation},
+                        {"inside_space", true}}}};
+}
+
+// Drone index i's summary.
+nlohmann::ordered_json drone_json(const DroneSummary& d, std::size_t i) {
+  nlohmann::ordered_json dj;
+  dj["drone"] = number_of(i);
+  dj["certified"] = d.certified;
+  dj["uncertified_because"] = d.certified ? nlohmann::ordered_json(nullptr)
+                                          : nlohmann::ordered_json(d.uncertified_because);
+  dj["reached_goal"] = d.reached_goal;
+  dj["arrival_time"] = d.reached_goal ? nlohmann::ordered_json(us(d.arrival_time)) : nullptr;
+  dj["closest_goal_distance"] = d.closest_goal_distance;
+  dj["final_goal_distance"] = d.final_goal_distance;
+  dj["crash_time"] = d.crash_time >= 0 ? nlohmann::ordered_json(us(d.crash_time)) : nlohmann::ordered_json(nullptr);
+  dj["flown_length"] = d.flown_length;
+  dj["planned_length"] = d.planned_length;
+  dj["tracking_error"] = {{"max", d.max_tracking}, {"rms", d.rms_tracking}};
+  dj["cross_track_error"] = {{"max", d.max_cross_track}, {"rms", d.rms_cross_track}};
+  dj["min_clearance"] = {{"value", finite_or_null(d.min_clearance)},
+                         {"time", d.min_clearance_obstacle >= 0
+                                      ? nlohmann::ordered_json(us(d.min_clearance_time))
+                                      : nullptr},
+                         {"position", d.min_clearance_obstacle >= 0
+                                          ? vec(d.min_clearance_position)
+                                          : nlohmann::ordered_json(nullptr)},
+                         {"obstacle", number_or_null(d.min_clearance_obstacle)}};
+  dj["min_separation"] = {{"value", finite_or_null(d.min_separation)},
+                          {"time", d.min_separation_drone >= 0
+                                       ? nlohmann::ordered_json(us(d.min_separation_time))
+                                       : nullptr},
+                          {"drone", number_or_null(d.min_separation_drone)}};
+  dj["contacts"] = counts(d.contacts);
+  dj["contacts"]["first_obstacle"] = number_or_null(d.first_contact_obstacle);
+  dj["contacts"]["first_drone"] = number_or_null(d.first_contact_drone);
+  auto time_or_null = [](double t) {
+    return t >= 0 ? nlohmann::ordered_json(us(t)) : nlohmann::ordered_json(nullptr);
+  };
+  dj["min_ground_clearance"] = {{"value", d.min_ground_clearance},
+                                {"time", us(d.min_ground_clearance_time)}};
+  dj["max_tilt_deg"] = {{"value", d.max_tilt_deg}, {"time", us(d.max_tilt_time)}};
+  dj["corridor_exit"] = d.corridor_exit_time >= 0
+                            ? nlohmann::ordered_json{{"time", us(d.corridor_exit_time)},
+                                                     {"cross_track", d.corridor_exit_distance}}
+                            : nlohmann::ordered_json(nullptr);
+  dj["flip_time"] = time_or_null(d.flip_time);
+  dj["space_exit"] = d.space_exit_time >= 0
+                         ? nlohmann::ordered_json{{"time", us(d.space_exit_time)},
+                                                  {"position", vec(d.space_exit_position)}}
+                         : nlohmann::ordered_json(nullptr);
+  return dj;
+}
+
 }  // namespace
 
 std::string flight_csv(const FlightLog& log) {
@@ -54,6 +131,7 @@ std::string flight_csv(const FlightLog& log) {
 
 std::string summary_json(const FlightSummary& s) {
   nlohmann::ordered_json j;
+  // The scene, the plan, the verdict and how the flight ended.
   j["scene"] = s.scene;
   // The paths flown: the file, and the algorithm and seed it names (seed as a "0x..." string).
   j["plan"] = {{"paths", s.plan.paths_file.empty() ? nlohmann::ordered_json(nullptr)
@@ -70,83 +148,14 @@ std::string summary_json(const FlightSummary& s) {
   j["sim_time"] = us(s.sim_time);
   j["wall_seconds"] = s.wall_seconds;
   j["real_time_factor"] = s.wall_seconds > 0 ? s.sim_time / s.wall_seconds : 0.0;
-  j["timestep"] = s.timestep;
-  j["control_interval"] = s.control_interval;
-  j["drag"] = s.drag;
-  j["goal_tolerance"] = s.goal_tolerance;
-  j["drone_radius"] = s.drone_radius;
-  j["force_model"] = s.force_model;
-  j["disturbance"] = {{"on", s.disturbed},
-                      {"seed", seed_text(s.disturbance_seed)},
-                      {"what", s.disturbance}};
-  j["verdict_limits"] = {{"corridor", s.limits.corridor},
-                         {"tilt_limit_deg", s.limits.tilt_limit_deg},
-                         {"space_lower", vec(s.limits.space_lower)},
-                         {"space_upper", vec(s.limits.space_upper)}};
-  const CertificateRules& c = s.certificate;
-  j["certificate"] = {{"all_certified", s.all_certified},
-                      {"rules",
-                       {{"drone_radius", c.drone_radius},
-                        {"corridor", c.corridor},
-                        {"clearance_margin", c.clearance_margin},
-                        {"obstacle_margin", c.obstacle_margin},
-                        {"ground_margin", c.ground_margin},
-                        {"separation", c.separation},
-                        {"inside_space", true}}}};
+  settings_json(s, j);
+  // The contacts, then every drone.
   j["contacts"] = counts(s.contacts);
   auto& events = j["contact_events"] = nlohmann::ordered_json::array();
   for (const ContactEvent& e : s.contact_events)
     events.push_back({{"time", us(e.time)}, {"drone", number_of(e.drone)}, {"with", e.other}});
   auto& drones = j["drones"] = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < s.drones.size(); ++i) {
-    const DroneSummary& d = s.drones[i];
-    nlohmann::ordered_json dj;
-    dj["drone"] = number_of(i);
-    dj["certified"] = d.certified;
-    dj["uncertified_because"] = d.certified ? nlohmann::ordered_json(nullptr)
-                                            : nlohmann::ordered_json(d.uncertified_because);
-    dj["reached_goal"] = d.reached_goal;
-    dj["arrival_time"] = d.reached_goal ? nlohmann::ordered_json(us(d.arrival_time)) : nullptr;
-    dj["closest_goal_distance"] = d.closest_goal_distance;
-    dj["final_goal_distance"] = d.final_goal_distance;
-    dj["crash_time"] = d.crash_time >= 0 ? nlohmann::ordered_json(us(d.crash_time)) : nlohmann::ordered_json(nullptr);
-    dj["flown_length"] = d.flown_length;
-    dj["planned_length"] = d.planned_length;
-    dj["tracking_error"] = {{"max", d.max_tracking}, {"rms", d.rms_tracking}};
-    dj["cross_track_error"] = {{"max", d.max_cross_track}, {"rms", d.rms_cross_track}};
-    dj["min_clearance"] = {{"value", finite_or_null(d.min_clearance)},
-                           {"time", d.min_clearance_obstacle >= 0
-                                        ? nlohmann::ordered_json(us(d.min_clearance_time))
-                                        : nullptr},
-                           {"position", d.min_clearance_obstacle >= 0
-                                            ? vec(d.min_clearance_position)
-                                            : nlohmann::ordered_json(nullptr)},
-                           {"obstacle", number_or_null(d.min_clearance_obstacle)}};
-    dj["min_separation"] = {{"value", finite_or_null(d.min_separation)},
-                            {"time", d.min_separation_drone >= 0
-                                         ? nlohmann::ordered_json(us(d.min_separation_time))
-                                         : nullptr},
-                            {"drone", number_or_null(d.min_separation_drone)}};
-    dj["contacts"] = counts(d.contacts);
-    dj["contacts"]["first_obstacle"] = number_or_null(d.first_contact_obstacle);
-    dj["contacts"]["first_drone"] = number_or_null(d.first_contact_drone);
-    auto time_or_null = [](double t) {
-      return t >= 0 ? nlohmann::ordered_json(us(t)) : nlohmann::ordered_json(nullptr);
-    };
-    dj["min_ground_clearance"] = {{"value", d.min_ground_clearance},
-                                  {"time", us(d.min_ground_clearance_time)}};
-    dj["max_tilt_deg"] = {{"value", d.max_tilt_deg}, {"time", us(d.max_tilt_time)}};
-    dj["corridor_exit"] = d.corridor_exit_time >= 0
-                              ? nlohmann::ordered_json{{"time", us(d.corridor_exit_time)},
-                                                       {"cross_track", d.corridor_exit_distance}}
-                              : nlohmann::ordered_json(nullptr);
-    dj["flip_time"] = time_or_null(d.flip_time);
-    dj["space_exit"] = d.space_exit_time >= 0
-                           ? nlohmann::ordered_json{{"time", us(d.space_exit_time)},
-                                                    {"position", vec(d.space_exit_position)}}
-                           : nlohmann::ordered_json(nullptr);
-    drones.push_back(dj);
-  }
+  for (std::size_t i = 0; i < s.drones.size(); ++i) drones.push_back(drone_json(s.drones[i], i));
   return j.dump(2) + "\n";
 }
 

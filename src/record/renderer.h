@@ -7,6 +7,9 @@
 // offscreen size, clip planes, headlight, translucent obstacles) and of its data, so it never
 // changes the flight. It reads the model's names: bodies "drone<n>" and geoms "obstacle<k>",
 // numbered from 1 (src/fly/flight.h).
+//
+// Files: renderer.cpp (the context, the model's copy, the cameras, render()),
+// renderer_decorations.cpp (what is drawn beyond the model), renderer_text.cpp (the overlay).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -104,6 +107,10 @@ class Renderer {
 
  private:
   Renderer() = default;
+  // The steps of create(): the model's visual settings, its parts, MuJoCo's render context.
+  void set_visual_settings();
+  void find_model_parts();
+  bool make_render_context(std::string* why);
   FreeCamera chase_camera(int drone, Vec3 position);
   void add_decorations(const Trails& trails, double metres_per_pixel);
   void draw_text(const FrameText& text);

@@ -69,6 +69,116 @@ FrameText pane_text(const Pane& pane, const RecordOptions& options, bool poster)
   return t;
 }
 
+// Whether the outputs of a comparison are written, and the lines that say why not.
+struct Outcome {
+  std::FILE* log;
+  bool ok = true;
+  void fail(const std::string& what, const std::string& why) {
+    std::fprintf(log, "swarmsim compare: %s: %s\n", what.c_str(), why.c_str());
+    ok = false;
+  }
+};
+
+// Both flights have frames, off-screen rendering works and ffmpeg is there; else `why`.
+bool can_record(const ComparedFlight& left, const ComparedFlight& right, std::string* why) {
+  if (!left.tape || !right.tape || left.tape->frames() == 0 || right.tape->frames() == 0) {
+    *why = "a flight produced no frame to draw";
+    return false;
+  }
+  if (!OffscreenContext::available(why)) return false;
+  if (!on_path("ffmpeg")) {
+    *why = "ffmpeg not found on PATH; install it with: apt-get install ffmpeg";
+    return false;
+  }
+  return true;
+}
+
+// Trail points every 0.2 % of the flying space's width, as in fly's videos (m).
+double trail_spacing(const FlyingSpace& s) {
+  return std::max(1e-3, 0.002 * std::max(s.upper.x - s.lower.x, s.upper.y - s.lower.y));
+}
+
+// Each pane's renderer (pane_width x height pixels) and state; one camera for both: each pane
+// frames the other's waypoints too. False (and `why`) when a renderer cannot be made.
+bool set_up_panes(Pane (&panes)[2], int pane_width, int height, std::string* why) {
+  for (int k = 0; k < 2; ++k) {
+    Pane& p = panes[k];
+    const FlyingSpace& s = p.flight->space;
+    p.renderer = Renderer::create(p.flight->tape->model(), s, pane_width, height, why);
+    if (!p.renderer) return false;
+    p.data.reset(mj_makeData(p.flight->tape->model()));
+    std::vector<Vec3> other;
+    for (const Path& path : panes[1 - k].flight->space.plans) other.insert(other.end(), path.begin(), path.end());
+    p.renderer->frame_also(other);
+  }
+  return true;
+}
+
+// Both panes drawn into `frame` (options.width x options.height RGB), a divider between.
+void compose(Pane (&panes)[2], const RecordOptions& options, bool poster,
+             std::vector<unsigned char>& frame) {
+  const int pane_width = options.width / 2, height = options.height;
+  const CameraChoice overview;
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<unsigned char>& rgb =
+        panes[k].renderer->render(panes[k].trails, overview, pane_text(panes[k], options, poster));
+    for (int row = 0; row < height; ++row)
+      std::memcpy(&frame[(static_cast<size_t>(row) * options.width + k * pane_width) * 3],
+                  &rgb[static_cast<size_t>(row) * pane_width * 3], static_cast<size_t>(pane_width) * 3);
+  }
+  for (int row = 0; row < height; ++row)
+    for (int col = pane_width - 1; col <= pane_width; ++col)
+      std::memcpy(&frame[(static_cast<size_t>(row) * options.width + col) * 3], kDivider, 3);
+}
+
+// The video's frames at 0, every frame interval, and at `end` (s), into the encoder. False when
+// ffmpeg stopped (said in `out`).
+bool write_frames(Pane (&panes)[2], const RecordOptions& options, double end,
+                  VideoEncoder& encoder, std::vector<unsigned char>& frame, SideBySideStats& st,
+                  Outcome& out) {
+  const double interval = options.frame_interval();
+  std::string why;
+  for (long j = 0;; ++j) {
+    double t = j * interval;
+    const bool last = t >= end - 1e-9;
+    if (last) t = end;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (Pane& p : panes) p.advance_to(t);
+    compose(panes, options, false, frame);
+    const auto t1 = std::chrono::steady_clock::now();
+    st.render_seconds += std::chrono::duration<double>(t1 - t0).count();
+    if (!encoder.add_frame(frame.data())) {
+      encoder.close(&why);
+      out.fail("no video " + options.video,
+               "ffmpeg stopped at frame " + std::to_string(encoder.frames() + 1) + ": " + why);
+      return false;
+    }
+    ++st.frames;
+    st.encode_seconds += seconds_since(t1);
+    if (last) return true;
+  }
+}
+
+// Closes the video and says what was written (or why not) on out.log.
+void close_video(VideoEncoder& encoder, const RecordOptions& options,
+                 const std::string& scene_name, SideBySideStats& st, Outcome& out) {
+  std::string why;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!encoder.close(&why)) {
+    out.fail("no video " + options.video, why);
+    return;
+  }
+  st.encode_seconds += seconds_since(t0);
+  std::fprintf(out.log,
+               "swarmsim compare: wrote video %s: %d frames, %dx%d (two panes) at %d fps "
+               "(%.1f s of video, %g s simulated per video second); drawing %.1f s (%.0f ms a "
+               "frame), ffmpeg %.1f s; scene %s\n",
+               options.video.c_str(), st.frames, options.width, options.height, options.fps,
+               static_cast<double>(st.frames) / options.fps, options.timelapse,
+               st.render_seconds, st.frames ? 1000 * st.render_seconds / st.frames : 0.0,
+               st.encode_seconds, scene_name.c_str());
+}
+
 }  // namespace
 
 void FlightTape::on_frame(const mjModel* m, const mjData* d, double sim_time) {
@@ -104,51 +214,24 @@ bool record_side_by_side(const ComparedFlight& left, const ComparedFlight& right
   SideBySideStats& st = stats ? *stats : local;
   bool want_video = !options.video.empty(), want_poster = !options.poster.empty();
   if (!want_video && !want_poster) return true;
-  bool ok = true;
+  Outcome out{log};
   const std::string outputs =
       want_video && want_poster ? "no video " + options.video + " and no poster " + options.poster
       : want_video              ? "no video " + options.video
                                 : "no poster " + options.poster;
-  auto fail = [&](const std::string& what, const std::string& why) {
-    std::fprintf(log, "swarmsim compare: %s: %s\n", what.c_str(), why.c_str());
-    ok = false;
-  };
 
   // 1 - Off-screen rendering, ffmpeg, two taped flights.
   std::string why;
-  if (!left.tape || !right.tape || left.tape->frames() == 0 || right.tape->frames() == 0) {
-    fail(outputs, "a flight produced no frame to draw");
-    return false;
-  }
-  if (!OffscreenContext::available(&why)) {
-    fail(outputs, why);
-    return false;
-  }
-  if (!on_path("ffmpeg")) {
-    fail(outputs, "ffmpeg not found on PATH; install it with: apt-get install ffmpeg");
+  if (!can_record(left, right, &why)) {
+    out.fail(outputs, why);
     return false;
   }
 
   // 2 - A renderer per pane, each half the frame's width.
-  const int pane_width = options.width / 2, height = options.height;
-  // Trail points every 0.2 % of the flying space's width, as in fly's videos.
-  auto spacing = [](const FlyingSpace& s) {
-    return std::max(1e-3, 0.002 * std::max(s.upper.x - s.lower.x, s.upper.y - s.lower.y));
-  };
-  Pane panes[2] = {Pane(&left, spacing(left.space)), Pane(&right, spacing(right.space))};
-  for (int k = 0; k < 2; ++k) {
-    Pane& p = panes[k];
-    const FlyingSpace& s = p.flight->space;
-    p.renderer = Renderer::create(p.flight->tape->model(), s, pane_width, height, &why);
-    if (!p.renderer) {
-      fail(outputs, why);
-      return false;
-    }
-    p.data.reset(mj_makeData(p.flight->tape->model()));
-    // One camera for both: each pane frames the other's waypoints too.
-    std::vector<Vec3> other;
-    for (const Path& path : panes[1 - k].flight->space.plans) other.insert(other.end(), path.begin(), path.end());
-    p.renderer->frame_also(other);
+  Pane panes[2] = {Pane(&left, trail_spacing(left.space)), Pane(&right, trail_spacing(right.space))};
+  if (!set_up_panes(panes, options.width / 2, options.height, &why)) {
+    out.fail(outputs, why);
+    return false;
   }
 
   // 3 - The encoder.
@@ -156,87 +239,36 @@ bool record_side_by_side(const ComparedFlight& left, const ComparedFlight& right
   if (want_video) {
     VideoFormat format;
     format.width = options.width;
-    format.height = height;
+    format.height = options.height;
     format.fps = options.fps;
     encoder = VideoEncoder::open(options.video, format, &why);
     if (!encoder) {
-      fail("no video " + options.video, why);
+      out.fail("no video " + options.video, why);
       want_video = false;
     }
   }
 
   // 4 - Each frame: both panes posed at its time and drawn, side by side, a divider between.
-  std::vector<unsigned char> frame(static_cast<size_t>(options.width) * height * 3);
-  auto compose = [&](bool poster) {
-    const CameraChoice overview;
-    for (int k = 0; k < 2; ++k) {
-      const std::vector<unsigned char>& rgb =
-          panes[k].renderer->render(panes[k].trails, overview, pane_text(panes[k], options, poster));
-      for (int row = 0; row < height; ++row)
-        std::memcpy(&frame[(static_cast<size_t>(row) * options.width + k * pane_width) * 3],
-                    &rgb[static_cast<size_t>(row) * pane_width * 3], static_cast<size_t>(pane_width) * 3);
-    }
-    for (int row = 0; row < height; ++row)
-      for (int col = pane_width - 1; col <= pane_width; ++col)
-        std::memcpy(&frame[(static_cast<size_t>(row) * options.width + col) * 3], kDivider, 3);
-  };
+  std::vector<unsigned char> frame(static_cast<size_t>(options.width) * options.height * 3);
   const double end = std::max(left.tape->time(left.tape->frames() - 1),
                               right.tape->time(right.tape->frames() - 1));
-  const double interval = options.frame_interval();
-  if (want_video) {
-    for (long j = 0;; ++j) {
-      // Frames at 0, every interval, and at the end (the flight's own frame times).
-      double t = j * interval;
-      const bool last = t >= end - 1e-9;
-      if (last) t = end;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (Pane& p : panes) p.advance_to(t);
-      compose(false);
-      const auto t1 = std::chrono::steady_clock::now();
-      st.render_seconds += std::chrono::duration<double>(t1 - t0).count();
-      if (!encoder->add_frame(frame.data())) {
-        encoder->close(&why);
-        fail("no video " + options.video,
-             "ffmpeg stopped at frame " + std::to_string(encoder->frames() + 1) + ": " + why);
-        want_video = false;
-        break;
-      }
-      ++st.frames;
-      st.encode_seconds += seconds_since(t1);
-      if (last) break;
-    }
-  }
+  if (want_video) want_video = write_frames(panes, options, end, *encoder, frame, st, out);
 
   // 5 - The poster: both flights at their end, with every path and trail.
   for (Pane& p : panes) p.advance_to(end);
   if (want_poster) {
-    compose(true);
-    if (write_png(options.poster, options.width, height, frame.data(), &why)) {
+    compose(panes, options, true, frame);
+    if (write_png(options.poster, options.width, options.height, frame.data(), &why)) {
       std::fprintf(log, "swarmsim compare: wrote poster %s (%dx%d, two panes)\n",
-                   options.poster.c_str(), options.width, height);
+                   options.poster.c_str(), options.width, options.height);
     } else {
-      fail("no poster " + options.poster, why);
+      out.fail("no poster " + options.poster, why);
     }
   }
 
   // 6 - The video, closed; the renderers are freed here, where their GL contexts are current.
-  if (want_video) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (encoder->close(&why)) {
-      st.encode_seconds += seconds_since(t0);
-      std::fprintf(log,
-                   "swarmsim compare: wrote video %s: %d frames, %dx%d (two panes) at %d fps "
-                   "(%.1f s of video, %g s simulated per video second); drawing %.1f s (%.0f ms a "
-                   "frame), ffmpeg %.1f s; scene %s\n",
-                   options.video.c_str(), st.frames, options.width, height, options.fps,
-                   static_cast<double>(st.frames) / options.fps, options.timelapse,
-                   st.render_seconds, st.frames ? 1000 * st.render_seconds / st.frames : 0.0,
-                   st.encode_seconds, scene_name.c_str());
-    } else {
-      fail("no video " + options.video, why);
-    }
-  }
-  return ok;
+  if (want_video) close_video(*encoder, options, scene_name, st, out);
+  return out.ok;
 }
 
 }  // namespace swarmsim
