@@ -68,6 +68,7 @@ void freeze(FlightState& s, int i) {
 
 }  // namespace
 
+// Reads physics.d, contacts.roles; writes contacts.touching, result.summary's contacts.
 void record_contacts(FlightState& s) {
   const mjData* d = s.physics.d;
   ContactState& c = s.contacts;
@@ -89,6 +90,7 @@ void record_contacts(FlightState& s) {
   std::swap(c.touching, c.touching_now);
 }
 
+// Reads physics.d, contacts.touching, result.summary; writes contacts, crash times, physics.
 void update_crashes(const FlightInput& in, FlightState& s) {
   ContactState& c = s.contacts;
   const double t = s.physics.d->time;

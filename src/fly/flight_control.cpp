@@ -63,6 +63,8 @@ void apply_wrench(mjData* d, const Airframe& a, const BodyState& body, const Eig
   for (int k = 0; k < 3; ++k) q[k] = force[k], q[3 + k] = torque_body[k];
 }
 
+// Reads physics.d, contacts.frozen, drones.references; writes drones (pace, tracker states),
+// disturbance, d->qfrc_applied (or d->ctrl).
 void control_drones(const FlightInput& in, FlightState& s) {
   mjData* d = s.physics.d;
   const double dt = s.physics.dt, gravity = s.physics.gravity;

@@ -142,6 +142,8 @@ bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
 
 }  // namespace
 
+// Reads everything the set-up wrote; writes physics.d, drones, disturbance, monitor, contacts,
+// clock, result.
 void run_flight_loop(const FlightInput& in, FlightState& s) {
   const FlightOptions& o = in.options;
   mjData* d = s.physics.d;

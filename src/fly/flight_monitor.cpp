@@ -126,6 +126,7 @@ LogRow log_row(const FlightState& s, const ReferenceState& ref, const Measuremen
 
 }  // namespace
 
+// Reads physics.d, drones, disturbance.model; writes monitor, result.summary.drones, result.log.
 void measure(const FlightInput& in, FlightState& s, bool stats, bool log) {
   const double t = s.physics.d->time;
   MonitorState& mon = s.monitor;

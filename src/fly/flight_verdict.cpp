@@ -93,6 +93,7 @@ void verdict_reasons(const FlightSettings& fs, double drone_radius, double sim_t
                           fs.goal_tolerance));
 }
 
+// Reads physics, clock, monitor, drones.radius, result.error; writes result and its summary.
 void conclude_flight(const FlightInput& in, FlightState& s) {
   FlightResult& r = s.result;
   FlightSummary& sum = r.summary;
