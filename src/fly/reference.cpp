@@ -116,8 +116,13 @@ Reference::Reference(const Path& waypoints, const ReferenceLimits& limits) : lim
   }
   for (const Piece& q : pieces_) start_.push_back(total_), total_ += q.length;
 
-  // 4 - Backward pass: the end speed of each piece lets every later piece keep its limit and
-  // stop where it must.
+  // 4 - Backward pass: the end speed of each piece.
+  set_end_speeds();
+}
+
+void Reference::set_end_speeds() {
+  // The end speed of each piece lets every later piece keep its limit and stop where it must.
+  const double a_max = limits_.max_accel;
   double v_next = 0;  // Speed allowed at the start of the following piece (m/s).
   for (std::size_t k = pieces_.size(); k-- > 0;) {
     Piece& q = pieces_[k];
@@ -143,18 +148,13 @@ void Reference::geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent,
   curvature = (-1.0 / q.radius) * radial;
 }
 
-const ReferenceState& Reference::advance(double dt) {
-  if (state_.done) {
-    state_.velocity = state_.acceleration = {};
-    return state_;
-  }
-  if (!(dt > 0)) return state_;  // Held (the flight's governor): nothing moves.
+double Reference::next_speed(double dt) const {
   const double v_old = speed_, a = limits_.max_accel;
   const double s0 = start_[piece_] + sigma_;  // Arc length from the start (m).
-  // 1 - Speed: up by at most a_max dt; at most the limit of every piece the step reaches and the
+  // Up by at most a_max dt; at most the limit of every piece the step reaches and the
   // end speed of every piece end it passes; and no faster than lets it brake at a_max to the end
   // speed of every piece end ahead: v^2 = v_end^2 + 2 a (rest - (v_old + v) dt / 2), the
-  // distance of this step included (the trapezoid below), so braking follows the curve exactly.
+  // distance of this step included (advance()'s trapezoid), so braking follows the curve exactly.
   // Which pieces the step reaches depends on v: the answer is the largest v within cap(v).
   const double v_top = v_old + a * dt;
   const double horizon = v_top * v_top / (2 * a) + 2 * v_top * dt;  // Nothing binds beyond (m).
@@ -195,7 +195,18 @@ const ReferenceState& Reference::advance(double dt) {
       v = lo;
     }
   }
-  speed_ = std::max(0.0, v);
+  return v;
+}
+
+const ReferenceState& Reference::advance(double dt) {
+  if (state_.done) {
+    state_.velocity = state_.acceleration = {};
+    return state_;
+  }
+  if (!(dt > 0)) return state_;  // Held (the flight's governor): nothing moves.
+  const double v_old = speed_, a = limits_.max_accel;
+  // 1 - Speed (next_speed).
+  speed_ = std::max(0.0, next_speed(dt));
   // 2 - Distance along the pieces (trapezoid); a stop is not passed.
   sigma_ += 0.5 * (v_old + speed_) * dt;
   while (sigma_ >= pieces_[piece_].length) {

@@ -72,6 +72,11 @@ class Reference {
     Vec3 center, n, t;      // Arc: centre, unit vector centre -> start is -n, start tangent t.
     double radius = 0;      // Arc radius (m).
   };
+  // The constructor's backward pass: each piece's v_end.
+  void set_end_speeds();
+  // The speed at the end of the coming step of dt (s) from speed_, before advance() clamps it at
+  // 0 (m/s).
+  double next_speed(double dt) const;
   // Position, unit tangent and curvature vector (1/m) at offset sigma into piece k.
   void geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent, Vec3& curvature) const;
 
