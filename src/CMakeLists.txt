@@ -77,8 +77,11 @@ add_library(swarmsim_planners
 target_link_libraries(swarmsim_planners PUBLIC swarmsim_core swarmsim_peers)
 target_compile_options(swarmsim_planners PRIVATE -Wall -Wextra)
 
-# record: off-screen video and posters of a flight. OSMesa is loaded at run time (dlopen), so
-# swarmsim builds and flies without it; `fly --video` then says how to install it.
+# record: off-screen video and posters of a flight, on top of model + fly: it renders the model a
+# flight flies and finds the drones in it by the model's names (drone_name and ModelPtr, from
+# model/mjcf.h), so it links swarmsim_fly, the library that compiles model/. OSMesa is loaded at
+# run time (dlopen), so swarmsim builds and flies without it; `fly --video` then says how to
+# install it.
 find_package(mujoco 2.2 REQUIRED)
 add_library(swarmsim_record
   record/camera_framing.cpp
@@ -88,11 +91,13 @@ add_library(swarmsim_record
   record/record_options.cpp
   record/recorder.cpp
   record/renderer.cpp
+  record/renderer_decorations.cpp
+  record/renderer_text.cpp
   record/side_by_side.cpp
   record/trails.cpp
   record/video_encoder.cpp
 )
-target_link_libraries(swarmsim_record PUBLIC swarmsim_core mujoco::mujoco PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(swarmsim_record PUBLIC swarmsim_fly mujoco::mujoco PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(swarmsim_record PRIVATE -Wall -Wextra)
 find_library(SWARMSIM_OSMESA_LIBRARY NAMES OSMesa)
 
@@ -135,11 +140,18 @@ add_library(swarmsim_fly
   model/mjcf.cpp
   model/quadrotor_body.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/model/quadrotor_template.cpp
-  fly/disturbance.cpp
+  fly/airframe_limits.cpp
   fly/atmosphere.cpp
+  fly/disturbance.cpp
   fly/estimator.cpp
   fly/flight.cpp
+  fly/flight_contacts.cpp
+  fly/flight_control.cpp
   fly/flight_log.cpp
+  fly/flight_loop.cpp
+  fly/flight_monitor.cpp
+  fly/flight_setup.cpp
+  fly/flight_verdict.cpp
   fly/fluid_drag.cpp
   fly/metrics.cpp
   fly/reference.cpp
