@@ -102,7 +102,7 @@ for p in $(grep -v '^!' <<<"$allowed"); do is_allowed[$p]=1; done
 
 # 4 - Each path's package, from dpkg's file lists in one pass: the path itself, else each link
 #     along its way to the file (alternatives such as /usr/bin/mpirun belong to no package).
-chain() {
+chain_links() {
   local p="$1"
   echo "$p"
   while [ -L "$p" ]; do
@@ -111,6 +111,18 @@ chain() {
     echo "$p"
   done
   readlink -f "$1"
+}
+# Each link, and its other name under Debian's merged /usr (dpkg lists /bin/bash, PATH finds
+# /usr/bin/bash).
+chain() {
+  local c
+  for c in $(chain_links "$1"); do
+    echo "$c"
+    case "$c" in
+      /usr/bin/*|/usr/sbin/*|/usr/lib/*|/usr/lib64/*) echo "${c#/usr}" ;;
+      /bin/*|/sbin/*|/lib/*|/lib64/*) echo "/usr$c" ;;
+    esac
+  done
 }
 candidates=$(mktemp); trap 'rm -f "$candidates"' EXIT
 for p in "${paths[@]}"; do chain "$p"; done | sort -u >"$candidates"
