@@ -34,6 +34,9 @@ if(SWARMSIM_FUZZ)
 endif()
 
 include(GNUInstallDirs)
+# The Python module (python/, docs/python.md) is found first: it links the project's static
+# libraries into a shared module, so they are compiled as position-independent code when it is on.
+include(cmake/python.cmake)
 add_subdirectory(src)
 # cmake --install: the command, its data, docs, man page and the CMake package (README, Install).
 include(cmake/install.cmake)
@@ -42,6 +45,10 @@ if(SWARMSIM_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SWARMSIM_WITH_PYTHON)
+  add_subdirectory(python)  # After the tests: it registers python_tests with ctest.
 endif()
 
 if(SWARMSIM_BUILD_BENCHMARKS)

@@ -132,6 +132,7 @@ add_library(swarmsim_fly
   fly/disturbance.cpp
   fly/atmosphere.cpp
   fly/estimator.cpp
+  fly/external_control.cpp
   fly/flight.cpp
   fly/flight_log.cpp
   fly/fluid_drag.cpp

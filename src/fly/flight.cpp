@@ -14,6 +14,7 @@
 #include "common/error.h"
 #include "fly/atmosphere.h"
 #include "fly/disturbance.h"
+#include "fly/external_control.h"
 #include "fly/fluid_drag.h"
 #include "fly/metrics.h"
 #include "fly/reference.h"
@@ -403,6 +404,66 @@ class Flight {
     }
   }
 
+  // control() with an external controller (FlightOptions::external_control): the same wind,
+  // sensors, governor and tracker for every drone first, then the controller's say on the rotor
+  // thrusts, then the motors and the wrench of what it left.
+  void control_external() {
+    ExternalControlStep& x = external_;
+    x.time = d_->time;
+    x.truth.resize(n_), x.sensed.resize(n_), x.reference.resize(n_), x.rotors.resize(n_);
+    x.frozen.assign(n_, 0);
+    std::vector<Vec3>& winds = external_winds_;
+    winds.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      x.frozen[i] = frozen_[i];
+      if (frozen_[i]) continue;
+      const Airframe& a = airframes_[i];
+      x.truth[i] = body_state(d_, a);
+      winds[i] = disturbances_->advance_wind(i, x.truth[i].position, x.truth[i].velocity, dt_);
+      x.sensed[i] = disturbances_->sensed(i, x.truth[i], specific_force_[i], gravity_);
+      const ReferenceState& ref = references_[i].state();
+      const double lag = (x.sensed[i].position - eig(ref.position)).norm();
+      const double slow = std::max(0.25 * fs_.corridor, 1.0), stop = 2 * slow;
+      const double k = std::clamp((stop - lag) / (stop - slow), 0.0, 1.0);
+      pace_[i] = k;
+      ReferenceState governed = ref;
+      governed.velocity = k * ref.velocity;
+      governed.acceleration = (k * k) * ref.acceleration;
+      x.reference[i] = governed;
+      x.rotors[i] = track(x.sensed[i], gravity_, a, gains_[i], governed, dt_, tracker_states_[i]);
+    }
+    options_.external_control(x);
+    for (int i = 0; i < n_; ++i) {
+      if (frozen_[i]) continue;
+      const Airframe& a = airframes_[i];
+      Eigen::Vector4d u = x.rotors[i];
+      for (int r = 0; r < 4; ++r)
+        u[r] = std::isfinite(u[r]) ? std::clamp(u[r], a.thrust_min, a.thrust_max) : a.thrust_min;
+      if (options_.actuated) {
+        for (int r = 0; r < 4; ++r) d_->ctrl[a.actuator[r]] = u[r];
+        continue;
+      }
+      const Disturbances::Air air = disturbances_->air(x.truth[i].position.z());
+      const EllipsoidFluid* drag = nullptr;
+      if (per_drone_drag_) {
+        EllipsoidFluid& f = drags_[i];
+        f.wind[0] = winds[i].x, f.wind[1] = winds[i].y, f.wind[2] = winds[i].z;
+        if (disturbances_->air_from_altitude()) {
+          f.density = air.density;
+          f.viscosity = air.viscosity;
+          prepare_ellipsoid_fluid(f);
+        }
+        drag = &f;
+      } else if (fs_.drag) {
+        drag = &shared_drag_;
+      }
+      const Eigen::Vector4d thrust = disturbances_->motors_ideal()
+                                         ? u
+                                         : disturbances_->rotor_thrusts(i, u, air.density);
+      apply_wrench(d_, a, x.truth[i], thrust, drag);
+    }
+  }
+
   // Measurements of every drone: statistics when `stats` is set, a row when `log` is.
   void measure(bool stats, bool log) {
     const double t = d_->time;
@@ -672,7 +733,8 @@ class Flight {
         result_.error = fmt("flight cancelled at t = %.3f s", d_->time);
         break;
       }
-      control();
+      if (options_.external_control) control_external();
+      else control();
       // Collision detection only where a contact can happen: with every hull's bounding sphere
       // clear by more than a step's travel, MuJoCo's collision stage would find nothing, and
       // skipping it (a third of a step) changes no number.
@@ -828,6 +890,8 @@ class Flight {
   bool contact_possible_ = true;  // Some hull may touch something in the coming step.
   NearestDrones nearest_;
   std::set<std::pair<int, int>> touching_, touching_now_;  // (geom, geom) pairs in contact.
+  ExternalControlStep external_;       // control_external()'s step, reused.
+  std::vector<Vec3> external_winds_;   // Its winds at the drones.
 };
 
 }  // namespace

@@ -45,6 +45,8 @@
 
 namespace swarmsim {
 
+struct ExternalControlStep;  // fly/external_control.h
+
 struct FlightOptions {
   double log_interval = 0.1;  // Simulated time between flight.csv rows (s), >= one step.
   double max_time = 0;        // Simulated time limit (s); 0 = from the paths (docs/flight.md).
@@ -70,6 +72,11 @@ struct FlightOptions {
   const mjModel* model = nullptr;
   // When set and true, the flight stops at the next step with FlightResult::error "cancelled".
   const std::atomic<bool>* cancel = nullptr;
+  // Bring your own controller (fly/external_control.h): when set, called at every control step
+  // with every drone's state, governed reference and the tracker's rotor thrusts, which it may
+  // replace; the flight applies what it leaves in ExternalControlStep::rotors. Unset: the
+  // tracker flies, as always.
+  std::function<void(ExternalControlStep&)> external_control;
 };
 
 struct FlightResult {
