@@ -295,60 +295,57 @@ class PySim {
     return running;
   }
 
-  // The observation of the current step, or of the final state after the end.
-  py::dict observation() const {
+  // The observation of the current step, or of the final state after the end, as one (n, 59)
+  // block (the package's sim.py names its columns, OBS_COLUMNS); one allocation a step.
+  Array observation() const {
     need();
     const bool done = flight_->finished();
     const std::size_t n = scene_.drones.size();
     const ExternalControlStep* x = done ? &flight_->final_state() : &flight_->step();
-    Array pos({n, std::size_t(3)}), vel({n, std::size_t(3)}), quat({n, std::size_t(4)}),
-        omega({n, std::size_t(3)}), spos({n, std::size_t(3)}), svel({n, std::size_t(3)}),
-        squat({n, std::size_t(4)}), somega({n, std::size_t(3)}), rpos({n, std::size_t(3)}),
-        rvel({n, std::size_t(3)}), racc({n, std::size_t(3)}), rotors({n, std::size_t(4)});
-    py::array_t<bool> frozen(n), ref_done(n);
-    auto put = [](Array& a, std::size_t i, const double* v, int k) {
-      double* o = a.mutable_data() + i * k;
-      for (int j = 0; j < k; ++j) o[j] = v[j];
-    };
-    auto put_body = [&](const BodyState& b, std::size_t i, Array& p, Array& v, Array& q, Array& w) {
-      put(p, i, b.position.data(), 3);
-      put(v, i, b.velocity.data(), 3);
+    constexpr int K = 59;
+    Array block({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(K)});
+    double* out = block.mutable_data();
+    auto body = [](const BodyState& b, double* o, double* rot) {
+      for (int j = 0; j < 3; ++j) o[j] = b.position[j], o[3 + j] = b.velocity[j];
       const Eigen::Quaterniond e(b.R);
-      const double wxyz[4] = {e.w(), e.x(), e.y(), e.z()};
-      put(q, i, wxyz, 4);
-      put(w, i, b.omega.data(), 3);
+      o[6] = e.w(), o[7] = e.x(), o[8] = e.y(), o[9] = e.z();
+      for (int j = 0; j < 3; ++j) o[10 + j] = b.omega[j];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) rot[3 * r + c] = b.R(r, c);
     };
     for (std::size_t i = 0; i < n; ++i) {
-      put_body(x->truth[i], i, pos, vel, quat, omega);
+      double* o = out + i * K;
+      body(x->truth[i], o, o + 41);
       if (!done) {
-        put_body(x->sensed[i], i, spos, svel, squat, somega);
+        body(x->sensed[i], o + 13, o + 50);
         const ReferenceState& r = x->reference[i];
-        const double p[3] = {r.position.x, r.position.y, r.position.z};
-        const double v[3] = {r.velocity.x, r.velocity.y, r.velocity.z};
-        const double a[3] = {r.acceleration.x, r.acceleration.y, r.acceleration.z};
-        put(rpos, i, p, 3), put(rvel, i, v, 3), put(racc, i, a, 3);
-        put(rotors, i, x->rotors[i].data(), 4);
-        frozen.mutable_at(i) = x->frozen[i] != 0;
-        ref_done.mutable_at(i) = r.done;
+        for (int j = 0; j < 3; ++j)
+          o[26 + j] = r.position[j], o[29 + j] = r.velocity[j], o[32 + j] = r.acceleration[j];
+        for (int j = 0; j < 4; ++j) o[35 + j] = x->rotors[i][j];
+        o[39] = r.done, o[40] = x->frozen[i] != 0;
       } else {
-        put_body(x->truth[i], i, spos, svel, squat, somega);
-        std::fill(rpos.mutable_data() + 3 * i, rpos.mutable_data() + 3 * i + 3, NAN);
-        std::fill(rvel.mutable_data() + 3 * i, rvel.mutable_data() + 3 * i + 3, NAN);
-        std::fill(racc.mutable_data() + 3 * i, racc.mutable_data() + 3 * i + 3, NAN);
-        std::fill(rotors.mutable_data() + 4 * i, rotors.mutable_data() + 4 * i + 4, NAN);
-        frozen.mutable_at(i) = false;
-        ref_done.mutable_at(i) = true;
+        body(x->truth[i], o + 13, o + 50);
+        std::fill(o + 26, o + 39, NAN);
+        o[39] = 1, o[40] = 0;
       }
     }
-    py::dict d;
-    d["time"] = x->time;
-    d["position"] = pos, d["velocity"] = vel, d["quaternion"] = quat, d["angular_velocity"] = omega;
-    d["sensed_position"] = spos, d["sensed_velocity"] = svel, d["sensed_quaternion"] = squat;
-    d["sensed_angular_velocity"] = somega;
-    d["reference_position"] = rpos, d["reference_velocity"] = rvel;
-    d["reference_acceleration"] = racc, d["reference_done"] = ref_done;
-    d["tracker_rotor_thrusts"] = rotors, d["frozen"] = frozen;
-    return d;
+    return block;
+  }
+  double time() const {
+    need();
+    return flight_->finished() ? flight_->final_state().time : flight_->step().time;
+  }
+  // Minus the mean distance of the drones from their references (m), during the flight.
+  double reward() const {
+    need();
+    if (flight_->finished()) return NAN;
+    const ExternalControlStep& x = flight_->step();
+    double sum = 0;
+    for (std::size_t i = 0; i < x.truth.size(); ++i)
+      sum += (x.truth[i].position - Eigen::Vector3d(x.reference[i].position.x,
+                                                    x.reference[i].position.y,
+                                                    x.reference[i].position.z)).norm();
+    return -sum / std::max<std::size_t>(1, x.truth.size());
   }
 
   bool finished() const { return flight_ && flight_->finished(); }
@@ -630,6 +627,13 @@ PYBIND11_MODULE(_core, m) {
       .def("reset", &PySim::reset)
       .def("step", &PySim::step)
       .def("observation", &PySim::observation)
+      .def("time", &PySim::time)
+      .def("reward", &PySim::reward)
+      .def("step_observe", [](PySim& s, int kind, const py::object& values, int repeat) {
+        // step, then the observation, time and reward: one call a step.
+        const bool running = s.step(kind, values, repeat);
+        return py::make_tuple(running, s.observation(), s.time(), s.reward());
+      })
       .def("finished", &PySim::finished)
       .def("steps", &PySim::steps)
       .def("airframe", &PySim::airframe)

@@ -15,7 +15,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 scene = swarmsim.Scene(os.path.join(here, "..", "..", "scenes", "paper.toml"))
 plan = swarmsim.plan(scene, algo="recommended", seed=1)
 
-sim = swarmsim.Sim(scene, plan, command="thrust_rates", action_repeat=2)  # 100 Hz commands
+sim = swarmsim.Sim(scene, plan, command="thrust_rates", action_repeat=4)  # 50 Hz commands
 obs, info = sim.reset(seed=1)
 pd = PDController(mass=sim.airframe["mass"], gravity=sim.airframe["gravity"])
 total = 0.0

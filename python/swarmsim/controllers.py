@@ -22,6 +22,15 @@ def rotation_matrices(q):
     return R
 
 
+def _cross(a, b):
+    """Row-wise cross product of two (n, 3) arrays (np.cross's overhead is large for small n)."""
+    c = np.empty_like(a)
+    c[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    c[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    c[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return c
+
+
 class PDController:
     """``controller(observation)`` -> ``{"thrust": (n,), "body_rates": (n, 3)}``.
 
@@ -36,7 +45,7 @@ class PDController:
 
     def __call__(self, obs):
         p, v = obs["sensed_position"], obs["sensed_velocity"]
-        R = rotation_matrices(obs["sensed_quaternion"])
+        R = obs["sensed_rotation"]
         a = (obs["reference_acceleration"] - self.kp * (p - obs["reference_position"])
              - self.kd * (v - obs["reference_velocity"]))
         a[:, 2] = np.maximum(a[:, 2] + self.gravity, 0.3 * self.gravity)
@@ -44,13 +53,21 @@ class PDController:
         h = np.hypot(a[:, 0], a[:, 1])
         scale = np.minimum(1.0, self.tan_tilt * a[:, 2] / np.maximum(h, 1e-9))
         a[:, :2] *= scale[:, None]
-        b3 = a / np.linalg.norm(a, axis=1)[:, None]
-        # Desired attitude: thrust axis along a, yaw held at 0.
-        b2 = np.cross(b3, np.array([1.0, 0.0, 0.0]))
-        b2 /= np.linalg.norm(b2, axis=1)[:, None]
-        b1 = np.cross(b2, b3)
-        Rd = np.stack([b1, b2, b3], axis=2)
-        E = np.einsum("nji,njk->nik", Rd, R) - np.einsum("nji,njk->nik", R, Rd)
-        e_R = 0.5 * np.stack([E[:, 2, 1], E[:, 0, 2], E[:, 1, 0]], axis=1)
+        b3 = a / np.sqrt(np.einsum("ni,ni->n", a, a))[:, None]
+        # Desired attitude: thrust axis along a, yaw held at 0: b2 = b3 x e_x, b1 = b2 x b3.
+        Rd = np.empty((len(a), 3, 3))
+        Rd[:, :, 2] = b3
+        b2 = Rd[:, :, 1]
+        b2[:, 0] = 0.0
+        b2[:, 1] = b3[:, 2]
+        b2[:, 2] = -b3[:, 1]
+        b2 /= np.sqrt(b3[:, 1] ** 2 + b3[:, 2] ** 2)[:, None]
+        Rd[:, :, 0] = _cross(b2, b3)
+        M = np.einsum("nji,njk->nik", Rd, R)  # Rd^T R; e_R = vee(M - M^T) / 2
+        e_R = np.empty((len(a), 3))
+        e_R[:, 0] = M[:, 2, 1] - M[:, 1, 2]
+        e_R[:, 1] = M[:, 0, 2] - M[:, 2, 0]
+        e_R[:, 2] = M[:, 1, 0] - M[:, 0, 1]
+        e_R *= 0.5
         thrust = self.mass * np.einsum("ni,ni->n", a, R[:, :, 2])
         return {"thrust": thrust, "body_rates": -self.k_att * e_R}

@@ -13,6 +13,26 @@ from . import _core
 
 _KINDS = {"tracker": 0, "rotor_thrusts": 1, "thrust_rates": 2}
 
+# The observation's fields: columns of the (n, 59) block the flight fills each step.
+OBS_COLUMNS = {
+    "position": (0, 3), "velocity": (3, 6), "quaternion": (6, 10), "angular_velocity": (10, 13),
+    "sensed_position": (13, 16), "sensed_velocity": (16, 19), "sensed_quaternion": (19, 23),
+    "sensed_angular_velocity": (23, 26), "reference_position": (26, 29),
+    "reference_velocity": (29, 32), "reference_acceleration": (32, 35),
+    "tracker_rotor_thrusts": (35, 39), "rotation": (41, 50), "sensed_rotation": (50, 59)}
+
+
+def _observation(block, time):
+    n = len(block)
+    obs = {"time": time}
+    for name, (a, b) in OBS_COLUMNS.items():
+        obs[name] = block[:, a:b]
+    obs["rotation"] = obs["rotation"].reshape(n, 3, 3)
+    obs["sensed_rotation"] = obs["sensed_rotation"].reshape(n, 3, 3)
+    obs["reference_done"] = block[:, 39] > 0.5
+    obs["frozen"] = block[:, 40] > 0.5
+    return obs
+
 
 class Sim:
     """A flight of ``scene`` along ``plan`` (a Plan, a paths.json path or waypoint arrays),
@@ -34,13 +54,15 @@ class Sim:
 
     Observation (a dict of numpy arrays; world frame z up, metres, seconds):
     ``time`` (s); ``position``, ``velocity`` (n, 3; m, m/s, centre of mass); ``quaternion``
-    (n, 4; w, x, y, z, body to world); ``angular_velocity`` (n, 3; rad/s, body frame);
+    (n, 4; w, x, y, z, body to world) and ``rotation`` (n, 3, 3; the same as matrices, body to
+    world: column 2 is the thrust axis); ``angular_velocity`` (n, 3; rad/s, body frame);
     ``sensed_*`` the same as the drone's sensors give them (equal without sensor noise);
     ``reference_position``, ``reference_velocity``, ``reference_acceleration`` (n, 3; the
     reference along the plan as governed: it waits for a drone far behind it);
     ``reference_done`` (n,) the reference rests on the goal; ``tracker_rotor_thrusts`` (n, 4;
-    N); ``frozen`` (n,) crashed and held (commands ignored). After the end the state is the
-    final one and the reference fields are NaN.
+    N); ``frozen`` (n,) crashed and held (commands ignored). The arrays are views of one
+    (n, 59) block, fresh every step. After the end the state is the final one and the reference
+    fields are NaN.
 
     Reward: minus the mean distance (m) of the drones from their references, after the step.
     ``terminated``: the flight ended on its own (every drone settled at its goal, or crashed, or
@@ -80,7 +102,7 @@ class Sim:
         self.flight = None
         running = self._core.reset(_seed(seed, "--disturbance-seed"))
         self.airframe = self._core.airframe()
-        self._obs = self._core.observation()
+        self._obs = _observation(self._core.observation(), self._core.time())
         info = {"time": self._obs["time"], "steps": 0}
         if not running:
             info.update(self._end())
@@ -110,14 +132,11 @@ class Sim:
         if self.flight is not None:
             raise ValueError("python: the flight has ended; call reset()")
         kind, values = self._parse(action)
-        running = self._core.step(kind, values, self.action_repeat)
-        obs = self._obs = self._core.observation()
-        info = {"time": obs["time"], "steps": self._core.steps()}
+        running, block, time, reward = self._core.step_observe(kind, values, self.action_repeat)
+        obs = self._obs = _observation(block, time)
+        info = {"time": time, "steps": self._core.steps()}
         terminated = truncated = False
-        if running:
-            err = obs["position"] - obs["reference_position"]
-            reward = -float(np.mean(np.sqrt(np.einsum("ij,ij->i", err, err))))
-        else:
+        if not running:
             info.update(self._end())
             ended = info["summary"]["ended"]
             truncated = ended == "time limit"

@@ -89,7 +89,7 @@ def test_body_rate_command_turns_the_drone():
 
 def test_python_pd_flies_the_paper_scene_and_passes(paper):
     scene, plan = paper
-    sim = swarmsim.Sim(scene, plan, command="thrust_rates", action_repeat=2)
+    sim = swarmsim.Sim(scene, plan, command="thrust_rates", action_repeat=4)
     obs, _ = sim.reset(seed=1)
     pd = PDController(sim.airframe["mass"], sim.airframe["gravity"])
     terminated = truncated = False
