@@ -5,6 +5,13 @@
 set(SWARMSIM_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
     "Python interpreter the swarmsim module is built, tested and installed for")
 set(_swarmsim_python_ok FALSE)
+if(SWARMSIM_SANITIZE)
+  # The interpreter does not load the ASan runtime first, so a sanitized module cannot be
+  # imported: the sanitizer build (scripts/sanitize.sh) leaves the module out.
+  set(SWARMSIM_WITH_PYTHON OFF CACHE BOOL "Python module swarmsim (pybind11, numpy)" FORCE)
+  message(STATUS "swarmsim: Python module off under SWARMSIM_SANITIZE (python3 cannot load an ASan module)")
+  return()
+endif()
 if(EXISTS "${SWARMSIM_PYTHON_EXECUTABLE}")
   # pybind11's own config finds Python from PYTHON_EXECUTABLE (FindPythonLibsNew).
   set(PYTHON_EXECUTABLE "${SWARMSIM_PYTHON_EXECUTABLE}" CACHE FILEPATH "" FORCE)

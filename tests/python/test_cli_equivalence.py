@@ -147,3 +147,22 @@ def test_validate_equals_cli_trials_csv(tmp_path):
         cli_odds = json.load(f)
     assert v.odds["formation"]["p_pass"] == cli_odds["formation"]["p_pass"]
     assert 0 <= v.p_pass <= 1
+
+
+def test_record_poster_equals_cli(tmp_path):
+    # The same flight drawn by the same renderer: the CLI's poster byte for byte.
+    r = cli("fly", PAPER, "--algo", "recommended", "--max-time", "30", "--poster",
+            tmp_path / "cli.png", "--width", "320", "--height", "240", "--out", tmp_path / "fly",
+            check=False)
+    if r.returncode == 5:  # No OSMesa or ffmpeg on this machine: the CLI says which.
+        pytest.skip(r.stderr.strip().splitlines()[-1])
+    assert r.returncode == 0, r.stderr
+    scene = swarmsim.Scene(PAPER)
+    plan = swarmsim.Plan.from_json(str(tmp_path / "fly" / "paths.json"), scene)
+    flight = swarmsim.record(scene, plan, poster=str(tmp_path / "py.png"), width=320, height=240,
+                             max_time=30)
+    cli_png = (tmp_path / "cli.png").read_bytes()
+    assert cli_png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (tmp_path / "py.png").read_bytes() == cli_png
+    with open(tmp_path / "fly" / "flight.csv", encoding="utf-8") as f:
+        assert flight.csv() == f.read()
