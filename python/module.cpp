@@ -297,13 +297,23 @@ class PySim {
 
   // The observation of the current step, or of the final state after the end, as one (n, 59)
   // block (the package's sim.py names its columns, OBS_COLUMNS); one allocation a step.
+  static constexpr int K = 59;
   Array observation() const {
+    Array block({static_cast<py::ssize_t>(scene_.drones.size()), static_cast<py::ssize_t>(K)});
+    fill_observation(block);
+    return block;
+  }
+  // Writes the observation into `block`, an (n, 59) C-contiguous float64 array. With ideal
+  // sensors the sensed columns are left as they are (the package shows the true ones).
+  void fill_observation(Array& block) const {
     need();
     const bool done = flight_->finished();
     const std::size_t n = scene_.drones.size();
+    if (block.ndim() != 2 || block.shape(0) != static_cast<py::ssize_t>(n) || block.shape(1) != K ||
+        !(block.flags() & py::array::c_style))
+      throw std::invalid_argument("the observation block must be a C-contiguous (n, 59) array");
     const ExternalControlStep* x = done ? &flight_->final_state() : &flight_->step();
-    constexpr int K = 59;
-    Array block({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(K)});
+    const bool sensed = sensor_noise();
     double* out = block.mutable_data();
     auto body = [](const BodyState& b, double* o, double* rot) {
       for (int j = 0; j < 3; ++j) o[j] = b.position[j], o[3 + j] = b.velocity[j];
@@ -317,19 +327,60 @@ class PySim {
       double* o = out + i * K;
       body(x->truth[i], o, o + 41);
       if (!done) {
-        body(x->sensed[i], o + 13, o + 50);
+        if (sensed) body(x->sensed[i], o + 13, o + 50);
         const ReferenceState& r = x->reference[i];
         for (int j = 0; j < 3; ++j)
           o[26 + j] = r.position[j], o[29 + j] = r.velocity[j], o[32 + j] = r.acceleration[j];
         for (int j = 0; j < 4; ++j) o[35 + j] = x->rotors[i][j];
         o[39] = r.done, o[40] = x->frozen[i] != 0;
       } else {
-        body(x->truth[i], o + 13, o + 50);
+        if (sensed) body(x->truth[i], o + 13, o + 50);
         std::fill(o + 26, o + 39, NAN);
         o[39] = 1, o[40] = 0;
       }
     }
-    return block;
+  }
+  // The observation dict (python/swarmsim/sim.py, Sim's docstring): views of `block`, the
+  // sensed fields the true ones' very arrays with ideal sensors.
+  py::dict observation_dict(const Array& block) const {
+    const py::ssize_t n = block.shape(0), row = K * static_cast<py::ssize_t>(sizeof(double));
+    const double* base = block.data();
+    const py::dtype f8 = py::dtype::of<double>();
+    auto view = [&](int column, py::ssize_t width) {
+      return py::array(f8, {n, width}, {row, py::ssize_t(sizeof(double))}, base + column, block);
+    };
+    auto rotation = [&](int column) {
+      return py::array(f8, {n, py::ssize_t(3), py::ssize_t(3)},
+                       {row, py::ssize_t(3 * sizeof(double)), py::ssize_t(sizeof(double))},
+                       base + column, block);
+    };
+    py::dict d;
+    d["time"] = time();
+    static const char* const kTruth[] = {"position", "velocity", "quaternion", "angular_velocity"};
+    static const char* const kSensed[] = {"sensed_position", "sensed_velocity", "sensed_quaternion",
+                                          "sensed_angular_velocity"};
+    static const int kColumn[] = {0, 3, 6, 10}, kWidth[] = {3, 3, 4, 3};
+    const bool sensed = sensor_noise();
+    for (int k = 0; k < 4; ++k) {
+      py::array v = view(kColumn[k], kWidth[k]);
+      d[kTruth[k]] = v;
+      d[kSensed[k]] = sensed ? view(13 + kColumn[k], kWidth[k]) : v;
+    }
+    d["reference_position"] = view(26, 3);
+    d["reference_velocity"] = view(29, 3);
+    d["reference_acceleration"] = view(32, 3);
+    d["tracker_rotor_thrusts"] = view(35, 4);
+    py::array r = rotation(41);
+    d["rotation"] = r;
+    d["sensed_rotation"] = sensed ? rotation(50) : r;
+    py::array_t<bool> done(n), frozen(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      done.mutable_data()[i] = base[i * K + 39] > 0.5;
+      frozen.mutable_data()[i] = base[i * K + 40] > 0.5;
+    }
+    d["reference_done"] = done;
+    d["frozen"] = frozen;
+    return d;
   }
   double time() const {
     need();
@@ -372,6 +423,7 @@ class PySim {
     return d;
   }
   int drones() const { return static_cast<int>(scene_.drones.size()); }
+  bool sensor_noise() const { return scene_.disturbance.sensor_noise.any(); }
   // What summary.json's "plan" names (as fly's).
   void set_plan_source(const std::string& algorithm, py::object seed, const std::string& paths) {
     source_.algorithm = algorithm;
@@ -629,16 +681,28 @@ PYBIND11_MODULE(_core, m) {
       .def("observation", &PySim::observation)
       .def("time", &PySim::time)
       .def("reward", &PySim::reward)
-      .def("step_observe", [](PySim& s, int kind, const py::object& values, int repeat) {
-        // step, then the observation, time and reward: one call a step.
+      .def("step_observe", [](PySim& s, int kind, const py::object& values, int repeat,
+                              py::object block) {
+        // step, then the observation (into `block` when given, else a new one), time and
+        // reward: one call a step.
+        // With a block (inplace_observation), the observation is written into it and the
+        // caller keeps its own dict of views; without, a new block and dict.
         const bool running = s.step(kind, values, repeat);
-        return py::make_tuple(running, s.observation(), s.time(), s.reward());
+        if (block.is_none()) {
+          const Array b = s.observation();
+          return py::make_tuple(running, s.observation_dict(b), s.time(), s.reward());
+        }
+        Array b = block.cast<Array>();
+        s.fill_observation(b);
+        return py::make_tuple(running, block, s.time(), s.reward());
       })
+      .def("observation_dict", &PySim::observation_dict)
       .def("finished", &PySim::finished)
       .def("steps", &PySim::steps)
       .def("airframe", &PySim::airframe)
       .def("drones", &PySim::drones)
       .def("set_plan_source", &PySim::set_plan_source)
+      .def("sensor_noise", &PySim::sensor_noise)
       .def("result", [](PySim& s) {
         PyFlight f;
         f.result = s.result();

@@ -13,27 +13,6 @@ from . import _core
 
 _KINDS = {"tracker": 0, "rotor_thrusts": 1, "thrust_rates": 2}
 
-# The observation's fields: columns of the (n, 59) block the flight fills each step.
-OBS_COLUMNS = {
-    "position": (0, 3), "velocity": (3, 6), "quaternion": (6, 10), "angular_velocity": (10, 13),
-    "sensed_position": (13, 16), "sensed_velocity": (16, 19), "sensed_quaternion": (19, 23),
-    "sensed_angular_velocity": (23, 26), "reference_position": (26, 29),
-    "reference_velocity": (29, 32), "reference_acceleration": (32, 35),
-    "tracker_rotor_thrusts": (35, 39), "rotation": (41, 50), "sensed_rotation": (50, 59)}
-
-
-def _observation(block, time):
-    n = len(block)
-    obs = {"time": time}
-    for name, (a, b) in OBS_COLUMNS.items():
-        obs[name] = block[:, a:b]
-    obs["rotation"] = obs["rotation"].reshape(n, 3, 3)
-    obs["sensed_rotation"] = obs["sensed_rotation"].reshape(n, 3, 3)
-    obs["reference_done"] = block[:, 39] > 0.5
-    obs["frozen"] = block[:, 40] > 0.5
-    return obs
-
-
 class Sim:
     """A flight of ``scene`` along ``plan`` (a Plan, a paths.json path or waypoint arrays),
     commanded from Python.
@@ -56,12 +35,14 @@ class Sim:
     ``time`` (s); ``position``, ``velocity`` (n, 3; m, m/s, centre of mass); ``quaternion``
     (n, 4; w, x, y, z, body to world) and ``rotation`` (n, 3, 3; the same as matrices, body to
     world: column 2 is the thrust axis); ``angular_velocity`` (n, 3; rad/s, body frame);
-    ``sensed_*`` the same as the drone's sensors give them (equal without sensor noise);
+    ``sensed_*`` the same as the drone's sensors give them (without sensor noise, the very
+    arrays of the true state);
     ``reference_position``, ``reference_velocity``, ``reference_acceleration`` (n, 3; the
     reference along the plan as governed: it waits for a drone far behind it);
     ``reference_done`` (n,) the reference rests on the goal; ``tracker_rotor_thrusts`` (n, 4;
     N); ``frozen`` (n,) crashed and held (commands ignored). The arrays are views of one
-    (n, 59) block, fresh every step. After the end the state is the final one and the reference
+    (n, 59) block, fresh every step; with ``inplace_observation=True`` the same dict and arrays
+    are filled anew at every step instead (faster with many drones: copy what you keep). After the end the state is the final one and the reference
     fields are NaN.
 
     Reward: minus the mean distance (m) of the drones from their references, after the step.
@@ -74,7 +55,7 @@ class Sim:
     metadata = {"render_modes": []}
 
     def __init__(self, scene, plan, command="thrust_rates", action_repeat=1, max_time=None,
-                 no_drag=False, turbulence=None):
+                 no_drag=False, turbulence=None, inplace_observation=False):
         from . import _scene, _waypoints, _flight_args, _plan_source
         scene = _scene(scene)
         p, waypoints = _waypoints(scene, plan)
@@ -91,6 +72,9 @@ class Sim:
         self.drones = scene.drone_count
         self._core = _core.SimCore(scene._data, waypoints, no_drag, turbulence, max_time)
         self._core.set_plan_source(*_plan_source(p))
+        self._ideal = not self._core.sensor_noise()
+        self.inplace_observation = bool(inplace_observation)
+        self._block = None
         self.airframe = None
         self.flight = None
         self._obs = None
@@ -102,7 +86,10 @@ class Sim:
         self.flight = None
         running = self._core.reset(_seed(seed, "--disturbance-seed"))
         self.airframe = self._core.airframe()
-        self._obs = _observation(self._core.observation(), self._core.time())
+        block = self._core.observation()
+        self._obs = self._core.observation_dict(block)
+        self._block = block if self.inplace_observation else None
+        self._steps = 0
         info = {"time": self._obs["time"], "steps": 0}
         if not running:
             info.update(self._end())
@@ -132,11 +119,20 @@ class Sim:
         if self.flight is not None:
             raise ValueError("python: the flight has ended; call reset()")
         kind, values = self._parse(action)
-        running, block, time, reward = self._core.step_observe(kind, values, self.action_repeat)
-        obs = self._obs = _observation(block, time)
-        info = {"time": time, "steps": self._core.steps()}
+        running, block, time, reward = self._core.step_observe(kind, values, self.action_repeat,
+                                                               self._block)
+        if self._block is None:
+            obs = self._obs = block  # A new dict of views of a new block (module.cpp).
+        else:  # The same arrays, filled anew.
+            obs = self._obs
+            obs["time"] = time
+            np.greater(block[:, 39], 0.5, out=obs["reference_done"])
+            np.greater(block[:, 40], 0.5, out=obs["frozen"])
+        self._steps += self.action_repeat
+        info = {"time": time, "steps": self._steps}
         terminated = truncated = False
         if not running:
+            info["steps"] = self._steps = self._core.steps()
             info.update(self._end())
             ended = info["summary"]["ended"]
             truncated = ended == "time limit"

@@ -121,3 +121,24 @@ def test_ctrl_c_stops_a_flight():
     # The flight checks for it every 2000 steps (about 30 ms of wall time with five drones);
     # the whole flight takes several seconds.
     assert time.monotonic() - start < 1.5
+
+
+def test_inplace_observation_is_the_same_flight(paper):
+    # inplace_observation fills one dict's arrays anew each step: the same observations, so the
+    # same commands and the same flight, digit for digit.
+    scene, plan = paper
+    csvs, last = [], []
+    for inplace in (False, True):
+        sim = swarmsim.Sim(scene, plan, max_time=5, inplace_observation=inplace)
+        obs, _ = sim.reset(seed=1)
+        first = obs["position"]
+        pd = PDController(sim.airframe["mass"], sim.airframe["gravity"])
+        done = False
+        while not done:
+            obs, _, term, trunc, _ = sim.step(pd(obs))
+            done = term or trunc
+        assert (obs["position"] is first) == inplace
+        csvs.append(sim.flight.csv())
+        last.append(obs["position"].copy())
+    assert csvs[0] == csvs[1]
+    np.testing.assert_array_equal(last[0], last[1])
