@@ -83,3 +83,16 @@ def test_bad_sim_action_shape():
     sim.reset(seed=1)
     with pytest.raises(ValueError, match=r"shape \(5, 4\)"):
         sim.step(np.zeros((4, 4)))
+
+
+def test_sim_with_paths_that_do_not_fit_the_scene(tmp_path):
+    # The flight's own check, raised from its coroutine by reset(): fly() says the same.
+    scene = swarmsim.Scene(PAPER)
+    plan = [np.array([s, g]) for s, g in zip(scene.starts, scene.goals)][:4]
+    with pytest.raises(ValueError) as fly_error:
+        swarmsim.fly(scene, plan)
+    sim = swarmsim.Sim(scene, plan)
+    with pytest.raises(ValueError) as sim_error:
+        sim.reset(seed=1)
+    assert str(sim_error.value) == str(fly_error.value)
+    assert "the paths give 4 drones, the scene has 5" in str(fly_error.value)
