@@ -11,7 +11,9 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -206,16 +208,18 @@ py::dict run_validate(const Scene& given, const py::list& waypoints, int trials,
   const std::vector<Path> paths = to_paths(waypoints);
   ValidationOptions options;
   options.trials = trials, options.seed = seed, options.threads = threads;
+  // The trials run on a thread of their own while this one (Python's, which alone sees
+  // signals) checks for Ctrl-C every 50 ms; on one, the running flights stop at their next step.
   std::atomic<bool> cancel{false};
-  std::atomic<bool> interrupted{false};
+  bool interrupted = false;
   options.cancel = &cancel;
-  options.on_progress = [&](int, int, int) {
-    if (!interrupted && python_interrupted()) interrupted = true, cancel = true;
-  };
   ValidationRun run;
   {
     py::gil_scoped_release release;
-    run = validate_plan(scene, paths, options);
+    auto work = std::async(std::launch::async, [&] { return validate_plan(scene, paths, options); });
+    while (work.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready)
+      if (!interrupted && python_interrupted()) interrupted = true, cancel = true;
+    run = work.get();
   }
   if (interrupted) throw py::error_already_set();
   const py::ssize_t K = static_cast<py::ssize_t>(run.trials.size());

@@ -142,3 +142,17 @@ def test_inplace_observation_is_the_same_flight(paper):
         last.append(obs["position"].copy())
     assert csvs[0] == csvs[1]
     np.testing.assert_array_equal(last[0], last[1])
+
+
+def test_ctrl_c_stops_a_validation():
+    # The trials run on threads of their own; the caller's thread sees the signal within 50 ms
+    # and the running flights stop at their next step (a trial of this plan takes seconds).
+    scene = swarmsim.Scene(PAPER)
+    plan = [np.array([s, g]) for s, g in zip(scene.starts, scene.goals)]
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        swarmsim.validate(scene, plan, trials=20, threads=1)
+    timer.join()
+    assert time.monotonic() - start < 1.5
