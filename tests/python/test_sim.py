@@ -156,3 +156,28 @@ def test_ctrl_c_stops_a_validation():
         swarmsim.validate(scene, plan, trials=20, threads=1)
     timer.join()
     assert time.monotonic() - start < 1.5
+
+
+def test_array_action_is_read_as_the_command_says(paper):
+    # An (n, 4) array is f, p, q, r for command="thrust_rates" and rotor thrusts for
+    # "rotor_thrusts": the same flights as the named dicts.
+    scene, plan = paper
+    def fly_with(command, make_action):
+        sim = swarmsim.Sim(scene, plan, command=command, max_time=3)
+        obs, _ = sim.reset(seed=1)
+        pd = PDController(sim.airframe["mass"], sim.airframe["gravity"])
+        done = False
+        while not done:
+            obs, _, term, trunc, _ = sim.step(make_action(pd(obs), obs))
+            done = term or trunc
+        return sim.flight.csv()
+    named = fly_with("thrust_rates", lambda a, obs: a)
+    array = fly_with("thrust_rates",
+                     lambda a, obs: np.column_stack([a["thrust"], a["body_rates"]]))
+    assert named == array
+    rotors_named = fly_with("thrust_rates",
+                            lambda a, obs: {"rotor_thrusts": obs["tracker_rotor_thrusts"]})
+    rotors_array = fly_with("rotor_thrusts", lambda a, obs: obs["tracker_rotor_thrusts"])
+    assert rotors_named == rotors_array
+    # The tracker's own rotor thrusts, given back as a command, are the tracker's flight.
+    assert rotors_named == swarmsim.fly(scene, plan, max_time=3, disturbance_seed=1).csv()
