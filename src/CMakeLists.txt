@@ -144,6 +144,7 @@ add_library(swarmsim_fly
   fly/atmosphere.cpp
   fly/disturbance.cpp
   fly/estimator.cpp
+  fly/external_control.cpp
   fly/flight.cpp
   fly/flight_contacts.cpp
   fly/flight_control.cpp

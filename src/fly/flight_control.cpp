@@ -1,6 +1,7 @@
 #include "fly/flight_control.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swarmsim {
 namespace {
@@ -39,6 +40,24 @@ const EllipsoidFluid* drag_of(const FlightInput& in, FlightDisturbance& fd, int 
     return &f;
   }
   return in.settings.drag ? &fd.shared_drag : nullptr;
+}
+
+// Drone i's rotor thrusts u (N) into mjData: the per-rotor model's controls, or the motors
+// (lag, scatter, air density) and the wrench with the drag at the wind (m/s) at it.
+void apply_rotors(const FlightInput& in, FlightState& s, int i, const BodyState& truth, Vec3 wind,
+                  const Eigen::Vector4d& u) {
+  mjData* d = s.physics.d;
+  const Airframe& a = s.drones.airframes[i];
+  FlightDisturbance& fd = s.disturbance;
+  Disturbances& dist = *fd.model;
+  if (in.options.actuated) {
+    for (int r = 0; r < 4; ++r) d->ctrl[a.actuator[r]] = u[r];
+    return;
+  }
+  const Disturbances::Air air = dist.air(truth.position.z());
+  const EllipsoidFluid* drag = drag_of(in, fd, i, wind, air);
+  const Eigen::Vector4d thrust = dist.motors_ideal() ? u : dist.rotor_thrusts(i, u, air.density);
+  apply_wrench(d, a, truth, thrust, drag);
 }
 
 }  // namespace
@@ -82,15 +101,46 @@ void control_drones(const FlightInput& in, FlightState& s) {
     const ReferenceState governed =
         governed_reference(dr.references[i].state(), body, in.settings.corridor, &dr.pace[i]);
     const Eigen::Vector4d u = track(body, gravity, a, dr.gains[i], governed, dt, dr.tracker_states[i]);
-    if (in.options.actuated) {
-      for (int r = 0; r < 4; ++r) d->ctrl[a.actuator[r]] = u[r];
-      continue;
-    }
-    // The motors (lag, scatter, air density) and the wrench with the drag.
-    const Disturbances::Air air = dist.air(truth.position.z());
-    const EllipsoidFluid* drag = drag_of(in, fd, i, wind, air);
-    const Eigen::Vector4d thrust = dist.motors_ideal() ? u : dist.rotor_thrusts(i, u, air.density);
-    apply_wrench(d, a, truth, thrust, drag);
+    apply_rotors(in, s, i, truth, wind, u);
+  }
+}
+
+// Reads and writes what control_drones does; between the tracker and the motors, hands every
+// drone's state, governed reference and tracker thrusts to options.external_control, and
+// applies the rotor thrusts it leaves (clipped to the rotor's range, a non-finite one at its
+// minimum).
+void control_drones_external(const FlightInput& in, FlightState& s) {
+  mjData* d = s.physics.d;
+  const double dt = s.physics.dt, gravity = s.physics.gravity;
+  FlightDrones& dr = s.drones;
+  FlightDisturbance& fd = s.disturbance;
+  Disturbances& dist = *fd.model;
+  const int n = in.drones;
+  ExternalControlStep& x = s.external.step;
+  std::vector<Vec3>& winds = s.external.winds;
+  x.time = d->time;
+  x.truth.resize(n), x.sensed.resize(n), x.reference.resize(n), x.rotors.resize(n), winds.resize(n);
+  x.frozen.assign(n, 0);
+  // 1 - What each drone knows and what the tracker would do.
+  for (int i = 0; i < n; ++i) {
+    x.frozen[i] = s.contacts.frozen[i];
+    if (x.frozen[i]) continue;
+    const Airframe& a = dr.airframes[i];
+    x.truth[i] = body_state(d, a);
+    winds[i] = dist.advance_wind(i, x.truth[i].position, x.truth[i].velocity, dt);
+    x.sensed[i] = dist.sensed(i, x.truth[i], fd.specific_force[i], gravity);
+    x.reference[i] = governed_reference(dr.references[i].state(), x.sensed[i], in.settings.corridor, &dr.pace[i]);
+    x.rotors[i] = track(x.sensed[i], gravity, a, dr.gains[i], x.reference[i], dt, dr.tracker_states[i]);
+  }
+  // 2 - The controller's say, then its rotor thrusts applied.
+  in.options.external_control(x);
+  for (int i = 0; i < n; ++i) {
+    if (x.frozen[i]) continue;
+    const Airframe& a = dr.airframes[i];
+    Eigen::Vector4d u = x.rotors[i];
+    for (int r = 0; r < 4; ++r)
+      u[r] = std::isfinite(u[r]) ? std::clamp(u[r], a.thrust_min, a.thrust_max) : a.thrust_min;
+    apply_rotors(in, s, i, x.truth[i], winds[i], u);
   }
 }
 

@@ -12,6 +12,11 @@ namespace swarmsim {
 // d->ctrl).
 void control_drones(const FlightInput& in, FlightState& s);
 
+// control_drones with an external controller (FlightOptions::external_control) between the
+// tracker and the motors: it sees every drone's state, governed reference and the tracker's
+// rotor thrusts, and the rotor thrusts it leaves are applied.
+void control_drones_external(const FlightInput& in, FlightState& s);
+
 // Writes drone a's rotor and drag wrench into its free joint's generalised applied force: the
 // free joint's first three dofs are the body origin's world translation, the last three its
 // rotation about body axes, so a force F (world) at the centre of mass (the body origin) and a

@@ -118,7 +118,8 @@ void sense_specific_forces(const FlightInput& in, FlightState& s) {
 bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   const FlightOptions& o = in.options;
   mjData* d = s.physics.d;
-  control_drones(in, s);
+  if (in.options.external_control) control_drones_external(in, s);
+  else control_drones(in, s);
   gate_collisions(in, s);
   mj_step(s.physics.m, d);
   ++st.step;

@@ -21,6 +21,7 @@
 
 #include "common/vec3.h"
 #include "fly/disturbance.h"
+#include "fly/external_step.h"
 #include "fly/flight.h"
 #include "fly/fluid_drag.h"
 #include "fly/metrics.h"
@@ -118,6 +119,12 @@ struct ContactState {
 };
 
 // Everything a flight changes, stage by stage; result is what fly() returns.
+// The step handed to FlightOptions::external_control, reused from step to step.
+struct ExternalControlState {
+  ExternalControlStep step;
+  std::vector<Vec3> winds;  // The wind at each drone in this step (m/s).
+};
+
 struct FlightState {
   FlightPhysics physics;
   FlightDrones drones;
@@ -126,6 +133,7 @@ struct FlightState {
   MonitorState monitor;
   ContactState contacts;
   FlightResult result;
+  ExternalControlState external;
 };
 
 // Drone airframe's position and velocity in d (m, m/s; world frame).
