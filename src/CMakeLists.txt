@@ -101,21 +101,39 @@ else()
                   "(fly --video will say: apt-get install libosmesa6)")
 endif()
 
-# experiment: the paper's Monte-Carlo comparison on top of plan (swarmsim bench).
+# experiment: the paper's Monte-Carlo comparison on top of plan (swarmsim bench), validation,
+# campaigns and their scheduler (one worker pool for all three; the campaign's transports).
 add_library(swarmsim_experiment
   experiment/campaign.cpp
   experiment/campaign_store.cpp
   experiment/csv_output.cpp
   experiment/figures.cpp
+  experiment/local_transport.cpp
   experiment/protocol.cpp
+  experiment/rank_messages.cpp
+  experiment/scheduler.cpp
   experiment/segment_check.cpp
   experiment/statistics.cpp
   experiment/summary.cpp
   experiment/tables.cpp
   experiment/validation.cpp
+  experiment/worker_pool.cpp
 )
 target_link_libraries(swarmsim_experiment PUBLIC swarmsim_planners swarmsim_fly Threads::Threads)
 target_compile_options(swarmsim_experiment PRIVATE -Wall -Wextra)
+# The campaign's ranks (experiment/ranks.h): under mpirun/srun with OpenMPI from Debian
+# (experiment/mpi_ranks.cpp, the one file that calls MPI); without MPI, one rank on local
+# threads (experiment/single_rank.cpp).
+find_package(MPI QUIET COMPONENTS CXX)
+option(SWARMSIM_WITH_MPI "campaign on MPI ranks (mpirun -n K swarmsim campaign ...)" ${MPI_CXX_FOUND})
+if(SWARMSIM_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(swarmsim_experiment PRIVATE experiment/mpi_ranks.cpp)
+  target_link_libraries(swarmsim_experiment PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(swarmsim_experiment PRIVATE experiment/single_rank.cpp)
+endif()
+message(STATUS "swarmsim: MPI campaigns ${SWARMSIM_WITH_MPI}")
 
 # model + fly: the MuJoCo scene of a plan (MJCF from models/quadrotor.xml, embedded at build
 # time) and the physics-in-the-loop flight with its logs and verdict.
@@ -156,13 +174,4 @@ add_executable(swarmsim
   cli/cmd_campaign.cpp
 )
 target_link_libraries(swarmsim PRIVATE swarmsim_planners swarmsim_fly swarmsim_record swarmsim_experiment)
-# campaign under mpirun/srun (OpenMPI from Debian); without MPI it runs on local threads only.
-find_package(MPI QUIET COMPONENTS CXX)
-option(SWARMSIM_WITH_MPI "campaign on MPI ranks (mpirun -n K swarmsim campaign ...)" ${MPI_CXX_FOUND})
-if(SWARMSIM_WITH_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
-  target_link_libraries(swarmsim PRIVATE MPI::MPI_CXX)
-  set_source_files_properties(cli/cmd_campaign.cpp PROPERTIES COMPILE_DEFINITIONS SWARMSIM_HAVE_MPI)
-endif()
-message(STATUS "swarmsim: MPI campaigns ${SWARMSIM_WITH_MPI}")
 target_compile_options(swarmsim PRIVATE -Wall -Wextra)

@@ -44,3 +44,5 @@ swarmsim_test(numbering_test numbering_test.cpp LIBS swarmsim_record swarmsim_fl
 swarmsim_test(scene_generate_test scene_generate_test.cpp)
 swarmsim_test(campaign_test campaign_test.cpp LIBS swarmsim_experiment)
 target_compile_definitions(campaign_test PRIVATE SWARMSIM_TEST_MPI=$<BOOL:${SWARMSIM_WITH_MPI}>)
+swarmsim_test(worker_pool_test worker_pool_test.cpp LIBS swarmsim_experiment)
+swarmsim_test(scheduler_test scheduler_test.cpp LIBS swarmsim_experiment)

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <mutex>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +15,7 @@
 #include "common/numbering.h"
 #include "common/rng.h"
 #include "experiment/statistics.h"
+#include "experiment/worker_pool.h"
 #include "fly/flight.h"
 
 namespace swarmsim {
@@ -106,51 +106,38 @@ std::vector<TrialRecord> run_flights(const Scene& scene, int count,
                                      const std::function<void(int, int, int)>& on_progress,
                                      const std::atomic<bool>* cancel) {
   std::vector<TrialRecord> records(count);
-  std::atomic<int> next{0};
-  std::mutex progress;
-  int done = 0, failed = 0;
-  std::exception_ptr first_error;
-  auto worker = [&]() {
-    for (;;) {
-      if (cancel && cancel->load()) return;
-      const int k = next.fetch_add(1);
-      if (k >= count) return;
-      FlightOptions fo;
-      fo.disturbance_seed = seed_of(k);
-      fo.keep_log = false;
-      fo.keep_mjcf = false;
-      fo.model = model;
-      fo.profile_bins = profile_bins;
-      fo.cancel = cancel;
-      TrialRecord& t = records[k];
-      t.trial = k;
-      t.seed = *fo.disturbance_seed;
-      try {
-        FlightResult r = fly(scene, paths_of(k), fo);
-        if (cancel && cancel->load()) return;  // Stopped part-way: not kept.
-        t.finished = true;
-        t.pass = r.summary.pass;
-        t.error = r.error;
-        t.sim_time = r.sim_time;
-        t.wall_seconds = r.wall_seconds;
-        t.drones = std::move(r.summary.drones);
-        t.reasons = std::move(r.summary.reasons);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(progress);
-        if (!first_error) first_error = std::current_exception();
-        return;
-      }
-      std::lock_guard<std::mutex> lock(progress);
-      ++done;
-      failed += t.pass ? 0 : 1;
-      if (on_progress) on_progress(done, count, failed);
-    }
+  // Each flight writes its own record; a flight stopped part-way by a cancel is not kept.
+  auto run = [&](int k) {
+    FlightOptions fo;
+    fo.disturbance_seed = seed_of(k);
+    fo.keep_log = false;
+    fo.keep_mjcf = false;
+    fo.model = model;
+    fo.profile_bins = profile_bins;
+    fo.cancel = cancel;
+    TrialRecord& t = records[k];
+    t.trial = k;
+    t.seed = *fo.disturbance_seed;
+    FlightResult r = fly(scene, paths_of(k), fo);
+    if (cancel && cancel->load()) return;
+    t.finished = true;
+    t.pass = r.summary.pass;
+    t.error = r.error;
+    t.sim_time = r.sim_time;
+    t.wall_seconds = r.wall_seconds;
+    t.drones = std::move(r.summary.drones);
+    t.reasons = std::move(r.summary.reasons);
   };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < threads; ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (first_error) std::rethrow_exception(first_error);
+  int done = 0, failed = 0;
+  RunEachHooks hooks;
+  hooks.stop = cancel;
+  hooks.finished = [&](int k) {
+    if (!records[k].finished) return;
+    ++done;
+    failed += records[k].pass ? 0 : 1;
+    if (on_progress) on_progress(done, count, failed);
+  };
+  run_each(count, threads, run, hooks);
   return records;
 }
 

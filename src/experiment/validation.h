@@ -5,7 +5,7 @@
 // Wilson interval; clearance percentiles; the worst trial and its seed (docs/disturbance.md).
 //
 // Trial n (numbered from 1 in trials.csv and validation.json) flies with seed trial_seed(S, n - 1):
-// `swarmsim fly SCENE --paths P --disturbance-seed <that seed>` replays it exactly. Trials run on worker threads, one mjData each, sharing one
+// `swarmsim fly SCENE --paths P --disturbance-seed <that seed>` replays it exactly. Trials run on worker threads, one mjData each (experiment/worker_pool.h), sharing one
 // compiled model; a trial's result depends on its seed alone, so the outputs are the same for any
 // thread count.
 #pragma once
@@ -31,7 +31,7 @@ struct ValidationOptions {
   std::uint64_t seed = 1;      // Base seed S.
   int threads = 0;             // Worker threads, 0 = every core.
   int profile_bins = 100;      // Bins of path length for the cross-track envelope.
-  // Called after each finished trial (from the worker that finished it, one call at a time).
+  // Called after each finished trial, from the thread that called validate_plan.
   std::function<void(int done, int total, int failed)> on_progress;
   // When set and true: no new trial starts, running ones stop; the finished ones are kept.
   const std::atomic<bool>* cancel = nullptr;
