@@ -5,7 +5,14 @@
 # after (found by this fuzzer: "[/[drone]]", tests/fuzz_regressions/).
 set(fuzz_core
   ${PROJECT_SOURCE_DIR}/src/common/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/src/scene/scene_loader.cpp
+  ${PROJECT_SOURCE_DIR}/src/common/file_safe.cpp
+  ${PROJECT_SOURCE_DIR}/src/common/text_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/common/utf8.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/planner_settings.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/scene.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/scene_reader.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/scene_validation.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/toml_lexer.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/paths_io.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/feasibility.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/cost.cpp

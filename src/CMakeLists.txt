@@ -10,8 +10,15 @@ configure_file(common/version.h.in common/version.h @ONLY)
 # scene + plan: the paper's model and its planners.
 add_library(swarmsim_core
   common/atomic_file.cpp
-  scene/scene_loader.cpp
+  common/file_safe.cpp
+  common/text_file.cpp
+  common/utf8.cpp
   scene/generate.cpp
+  scene/planner_settings.cpp
+  scene/scene.cpp
+  scene/scene_reader.cpp
+  scene/scene_validation.cpp
+  scene/toml_lexer.cpp
   plan/algorithm.cpp
   plan/bee_colony.cpp
   plan/cost.cpp

@@ -1,7 +1,7 @@
 // UTF-8 in scene files: it reads in comments and strings (the loaded bytes are the file's),
 // is refused with line and column anywhere else, invalid UTF-8 is refused anywhere, and the TOML
 // parser never sees a byte above 0x7F (toml++ 3.3 mishandles some code points; see ascii_toml in
-// src/scene/scene_loader.cpp).
+// src/scene/toml_lexer.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>

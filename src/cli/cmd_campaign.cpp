@@ -13,9 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <thread>
 
 #include "cli/args.h"
@@ -23,6 +21,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/stopwatch.h"
+#include "common/text_file.h"
 #include "common/version.h"
 #include "experiment/campaign.h"
 #include "experiment/campaign_store.h"
@@ -82,12 +81,9 @@ bool read_campaign(int argc, char** argv, Campaign& c) {
     throw InputError("command line", "CAMPAIGN", "exactly one campaign file is expected, got " +
                                                      std::to_string(args.positional().size()));
   const std::string file = args.positional()[0];
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", "cannot open campaign file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_input_file(file, "campaign");
   c.threads = threads_option(args);
-  c.work.spec = parse_campaign(ss.str(), file);
+  c.work.spec = parse_campaign(text, file);
   c.work.scenes = materialize_scenes(c.work.spec);
   c.work.jobs = make_jobs(c.work.spec, c.work.scenes);
   c.out = args.get("--out", "renders/campaign-" + file_safe(c.work.spec.name));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/vec3.h"
+#include "scene/planner_settings.h"
 
 namespace swarmsim {
 
@@ -18,56 +19,6 @@ struct Obstacle {
 struct Drone {
   Vec3 start;  // First waypoint (m).
   Vec3 goal;   // Last waypoint (m).
-};
-
-// What happens to a coordinate an update moves outside the bounds.
-enum class BoundaryHandling {
-  kClamp,    // Set it to the violated bound (Mirjalili's SCA code does this).
-  kReflect,  // Mirror it back into the box.
-};
-
-// Which cost the planner minimises.
-enum class CostModel {
-  kPaper,    // Eqs 6-11 as printed: obstacle and member terms on waypoints only.
-  kSegment,  // Segment-aware variant (docs/feasibility.md).
-};
-
-struct PlannerSettings {
-  int waypoints = 10;             // D: waypoints per path, start and goal included (>= 3).
-  double alpha = 1.0;             // alpha of eqs 8 and 10, in (0, 1].
-  double safety_distance = 200;   // sd of eq. 10 (m), > 0.
-  int population = 300;           // N (>= 2).
-  int iterations = 150;           // T = Max_iteration (>= 1).
-  double beta = 2.0;              // beta of eqs 24, 25 (and a of SCA's eq. 19).
-  double gamma = 1.0;             // gamma of eq. 24.
-  double mu = 4.0;                // Logistic map coefficient of eq. 20, in [3.57, 4].
-  double failure_threshold = 1.13;  // FV >= this counts as a failure.
-  BoundaryHandling boundary = BoundaryHandling::kClamp;
-  CostModel cost = CostModel::kPaper;
-  std::uint64_t seed = 1;         // Default seed of a run (the CLI's --seed overrides it).
-  double drone_radius = 0.5;      // Drone radius used as margin by the segment cost and the
-                                  // feasibility check (m), >= 0.
-  double clearance_margin = 0;    // Obstacle clearance asked beyond the corridor and the drone
-                                  // radius (m), >= 0: the certificate's obstacle margin grows by
-                                  // it, and the segment cost sees each obstacle this much larger.
-
-  // PSO (Table 3): inertia from w_start to w_end linearly, acceleration c1, c2.
-  double pso_w_start = 0.8, pso_w_end = 0.4, pso_c1 = 1.47, pso_c2 = 1.47;
-  double pso_vmax = 1.0;          // Velocity limit as a fraction of each variable's range.
-  // IPSO (Shao et al. 2020): inertia 0.9 -> 0.4, mutation 0.9 -> 0.05, Vmax 0.3 of the range.
-  double ipso_w_start = 0.9, ipso_w_end = 0.4, ipso_c1 = 1.47, ipso_c2 = 1.47;
-  double ipso_mutation_start = 0.9, ipso_mutation_end = 0.05, ipso_vmax = 0.3;
-  // ABC (Karaboga): a source is abandoned once its trial counter exceeds limit; 0 = SN * dim.
-  int abc_limit = 0;
-  // OMPL RRT* peer (docs/peers.md): time budget per drone (s), by default iSCA's measured
-  // planning time per drone on the paper scene.
-  double ompl_seconds = 0.022;
-  // When > 0, RRT* stops after this many iterations instead of the time budget: the same path on
-  // any machine and under any load (campaigns require it).
-  int ompl_iterations = 0;
-  // The recommended planner (docs/peers.md): its optimiser's population and iterations.
-  int recommended_population = 20;
-  int recommended_iterations = 150;
 };
 
 // Settings of the physics-in-the-loop flight (src/fly/); defaults are physical and documented
@@ -165,21 +116,6 @@ struct Scene {
   DisturbanceSettings disturbance;
 };
 
-// Reads and validates a scene file. Throws InputError naming file, field, line and rule.
-Scene load_scene(const std::string& path);
-
-// Parses and validates scene text; `source` names it in errors.
-Scene parse_scene(const std::string& text, const std::string& source);
-
-// TOML text rewritten as pure ASCII of the same meaning on the same lines, for toml++ (which
-// mishandles some non-ASCII code points): UTF-8 in comments is replaced, in strings escaped;
-// elsewhere, and invalid UTF-8 anywhere, throws InputError naming line and column.
-std::string ascii_toml(const std::string& text, const std::string& source);
-
-// Checks the scene's rules (bounds, radii, starts and goals inside the space and outside every
-// obstacle, D >= 3, N >= 2, T >= 1, finite numbers). Throws InputError.
-void validate_scene(const Scene& scene);
-
 // The scene moved by `shift` (bounds, obstacles, starts, goals): the paper's cost is invariant.
 Scene translated(const Scene& scene, Vec3 shift);
 
@@ -187,13 +123,13 @@ Scene translated(const Scene& scene, Vec3 shift);
 // "severe": W20 0, 15, 30, 45 kt, MIL-HDBK-1797). Returns false (d unchanged) for another name.
 bool set_turbulence_level(const std::string& level, DisturbanceSettings& d);
 
-// The scene name made safe as part of a file or folder name: every ASCII character but letters,
-// digits, '.', '_' and '-' becomes '_', a leading '.' too ("sub/dir" -> "sub_dir"); printable
-// UTF-8 characters stay ("Zürich"), a C1 control or no-break space becomes one '_', and a byte
-// that is not UTF-8 one '_' each. Never empty.
-std::string file_safe(const std::string& name);
-
 const char* to_string(BoundaryHandling b);
 const char* to_string(CostModel c);
 
 }  // namespace swarmsim
+
+// The functions that read, check and name scenes, for the callers that include this header:
+#include "common/file_safe.h"          // file_safe
+#include "scene/scene_reader.h"        // load_scene, parse_scene
+#include "scene/scene_validation.h"    // validate_scene
+#include "scene/toml_lexer.h"          // ascii_toml

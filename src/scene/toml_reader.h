@@ -174,7 +174,7 @@ class TableReader {
 };
 
 // Parses TOML text. The TOML library never sees a byte outside ASCII: UTF-8 in comments and
-// strings is rewritten first (scene_loader.cpp), NUL bytes and UTF-8 elsewhere are refused.
+// strings is rewritten first (scene/toml_lexer.cpp), NUL bytes and UTF-8 elsewhere are refused.
 // Throws InputError naming `source` and the line.
 toml::table parse_toml(const std::string& text, const std::string& source);
 
