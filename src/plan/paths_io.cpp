@@ -1,8 +1,6 @@
 #include "plan/paths_io.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -11,6 +9,7 @@
 
 #include "common/error.h"
 #include "common/numbering.h"
+#include "common/text_file.h"
 
 namespace swarmsim {
 
@@ -155,14 +154,7 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
 }
 
 std::vector<Path> read_paths(const std::string& file, const Scene& scene, PathsFileInfo* info) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(file, "", "is a directory, not a paths file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", "cannot open paths file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_paths(ss.str(), file, scene, info);
+  return parse_paths(read_input_file(file, "paths"), file, scene, info);
 }
 
 }  // namespace swarmsim
