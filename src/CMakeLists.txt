@@ -10,8 +10,15 @@ configure_file(common/version.h.in common/version.h @ONLY)
 # scene + plan: the paper's model and its planners.
 add_library(swarmsim_core
   common/atomic_file.cpp
-  scene/scene_loader.cpp
+  common/file_safe.cpp
+  common/text_file.cpp
+  common/utf8.cpp
   scene/generate.cpp
+  scene/planner_settings.cpp
+  scene/scene.cpp
+  scene/scene_reader.cpp
+  scene/scene_validation.cpp
+  scene/toml_lexer.cpp
   plan/algorithm.cpp
   plan/bee_colony.cpp
   plan/cost.cpp
@@ -101,7 +108,8 @@ target_link_libraries(swarmsim_record PUBLIC swarmsim_fly mujoco::mujoco PRIVATE
 target_compile_options(swarmsim_record PRIVATE -Wall -Wextra)
 find_library(SWARMSIM_OSMESA_LIBRARY NAMES OSMesa)
 
-# experiment: the paper's Monte-Carlo comparison on top of plan (swarmsim bench).
+# experiment: the paper's Monte-Carlo comparison on top of plan (swarmsim bench), validation,
+# campaigns and their scheduler (one worker pool for all three; the campaign's transports).
 add_library(swarmsim_experiment
   experiment/campaign_figures.cpp
   experiment/campaign_jobs.cpp
@@ -118,15 +126,31 @@ add_library(swarmsim_experiment
   experiment/csv_output.cpp
   experiment/figures.cpp
   experiment/gnuplot.cpp
+  experiment/local_transport.cpp
   experiment/protocol.cpp
+  experiment/rank_messages.cpp
+  experiment/scheduler.cpp
   experiment/segment_check.cpp
   experiment/statistics.cpp
   experiment/summary.cpp
   experiment/tables.cpp
   experiment/validation.cpp
+  experiment/worker_pool.cpp
 )
 target_link_libraries(swarmsim_experiment PUBLIC swarmsim_planners swarmsim_fly Threads::Threads)
 target_compile_options(swarmsim_experiment PRIVATE -Wall -Wextra)
+# The campaign's ranks (experiment/ranks.h): under mpirun/srun with OpenMPI from Debian
+# (experiment/mpi_ranks.cpp, the one file that calls MPI); without MPI, one rank on local
+# threads (experiment/single_rank.cpp).
+find_package(MPI QUIET COMPONENTS CXX)
+option(SWARMSIM_WITH_MPI "campaign on MPI ranks (mpirun -n K swarmsim campaign ...)" ${MPI_CXX_FOUND})
+if(SWARMSIM_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(swarmsim_experiment PRIVATE experiment/mpi_ranks.cpp)
+  target_link_libraries(swarmsim_experiment PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(swarmsim_experiment PRIVATE experiment/single_rank.cpp)
+endif()
 
 # model + fly: the MuJoCo scene of a plan (MJCF from models/quadrotor.xml, embedded at build
 # time) and the physics-in-the-loop flight with its logs and verdict.
@@ -175,12 +199,4 @@ add_executable(swarmsim
   cli/cmd_campaign.cpp
 )
 target_link_libraries(swarmsim PRIVATE swarmsim_planners swarmsim_fly swarmsim_record swarmsim_experiment)
-# campaign under mpirun/srun (OpenMPI from Debian); without MPI it runs on local threads only.
-find_package(MPI QUIET COMPONENTS CXX)
-option(SWARMSIM_WITH_MPI "campaign on MPI ranks (mpirun -n K swarmsim campaign ...)" ${MPI_CXX_FOUND})
-if(SWARMSIM_WITH_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
-  target_link_libraries(swarmsim PRIVATE MPI::MPI_CXX)
-  set_source_files_properties(cli/cmd_campaign.cpp PROPERTIES COMPILE_DEFINITIONS SWARMSIM_HAVE_MPI)
-endif()
 target_compile_options(swarmsim PRIVATE -Wall -Wextra)
