@@ -1,5 +1,7 @@
-// Planner speed: one cost evaluation on the paper scene (drone 5, four drones already planned)
-// and one full five-drone iSCA plan. Run: build/bench/planner_benchmark
+// Planner speed: one cost evaluation on the paper scene (drone 5, four drones already planned),
+// one full five-drone iSCA plan, and the tangent-graph planner on separated lanes of 10, 100 and
+// 1000 drones (straight, and with an obstacle on every fifth lane). Run:
+// build/bench/planner_benchmark (--benchmark_filter=Tangent for the tangent planner alone).
 #include <benchmark/benchmark.h>
 
 #include "common/rng.h"
@@ -53,6 +55,42 @@ void BM_PlanFormation(benchmark::State& state, const char* algo) {
 BENCHMARK_CAPTURE(BM_PlanFormation, isca, "isca")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PlanFormation, pso, "pso")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PlanFormation, abc, "abc")->Unit(benchmark::kMillisecond);
+
+// n parallel lanes along +x, 30 m apart in y, 1800 m long at z = 100 m, in a space sized to
+// them; with `obstacles`, a sphere of radius 5 m halfway along every fifth lane (each drone of
+// such a lane goes round it, inside its own lane: 30 m apart, the separation is 12 m).
+Scene lanes(int n, bool obstacles) {
+  Scene s;
+  s.name = "lanes";
+  s.lower = {0, 0, 0};
+  s.upper = {2000, 30.0 * n + 60, 300};
+  s.planner.safety_distance = 12;
+  for (int k = 0; k < n; ++k) {
+    const double y = 30.0 + 30.0 * k;
+    s.drones.push_back({{100, y, 100}, {1900, y, 100}});
+    if (obstacles && k % 5 == 0) s.obstacles.push_back({{1000, y, 100}, 5});
+  }
+  return s;
+}
+
+// Wall time of one formation of n drones; the counter is the time per drone.
+void BM_TangentLanes(benchmark::State& state, bool obstacles) {
+  const Scene s = lanes(static_cast<int>(state.range(0)), obstacles);
+  const auto a = make_algorithm("tangent", s.planner);
+  int certified = 0;
+  for (auto _ : state) {
+    const SwarmPlan p = plan_swarm(s, *a, 1);
+    certified = 0;
+    for (const auto& f : p.feasibility) certified += f.certified;
+    benchmark::DoNotOptimize(p.drones.back().path.size());
+  }
+  state.counters["certified"] = certified;
+  state.counters["per_drone"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * state.range(0),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_TangentLanes, straight, false)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TangentLanes, obstacles, true)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace swarmsim

@@ -52,11 +52,41 @@ CertificateRules certificate_rules(const Scene& scene) {
   return r;
 }
 
+namespace {
+
+// The axis-aligned box of n points (m).
+struct Box {
+  Vec3 lo, hi;
+};
+Box box_of(const Vec3* points, std::size_t n) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (n == 0) return {{inf, inf, inf}, {-inf, -inf, -inf}};  // Far from everything.
+  Box b{points[0], points[0]};
+  for (std::size_t i = 1; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+      b.lo[a] = std::min(b.lo[a], points[i][a]), b.hi[a] = std::max(b.hi[a], points[i][a]);
+  return b;
+}
+// Distance between two boxes (m), 0 when they overlap: a lower bound of the distance between
+// anything inside one and anything inside the other.
+double box_gap(const Box& a, const Box& b) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g = std::max({0.0, b.lo[k] - a.hi[k], a.lo[k] - b.hi[k]});
+    s += g * g;
+  }
+  return std::sqrt(s);
+}
+
+}  // namespace
+
 std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
                                                 const std::vector<Path>& paths) {
   const CertificateRules rules = certificate_rules(scene);
   const double ground = scene.lower.z;
   std::vector<DroneFeasibility> out(paths.size());
+  std::vector<Box> boxes;
+  for (const Path& p : paths) boxes.push_back(box_of(p.data(), p.size()));
   for (std::size_t i = 0; i < paths.size(); ++i) {
     DroneFeasibility& f = out[i];
     f.min_clearance = std::numeric_limits<double>::infinity();
@@ -80,8 +110,13 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
       f.obstacle_crossings += crosses;
       // A segment's lowest point is one of its ends.
       f.ground_crossings += std::min(p[j].z, p[j + 1].z) - ground < rules.ground_margin;
+      const Box segment = box_of(&p[j], 2);
       for (std::size_t o = 0; o < paths.size(); ++o) {
         if (o == i) continue;
+        // No segment of path o is nearer than the gap between the boxes: when that is no less
+        // than the smallest separation so far, none can lower it (the result is the same as
+        // measuring every pair, only sooner).
+        if (box_gap(segment, boxes[o]) >= f.min_separation) continue;
         for (std::size_t m = 0; m + 1 < paths[o].size(); ++m) {
           const double d = segment_segment_distance(p[j], p[j + 1], paths[o][m], paths[o][m + 1]);
           if (d < f.min_separation) f.min_separation = d, f.separation_drone = static_cast<int>(o);

@@ -16,16 +16,25 @@ FreeSpace::FreeSpace(const Scene& scene, const std::vector<Path>& prior) {
   upper_ = scene.upper;
   lower_.z = std::max(lower_.z, scene.lower.z + rules.ground_margin + kEpsilon);
   separation_ = rules.separation + kEpsilon;
-  for (const Path& p : prior)
-    for (std::size_t j = 0; j + 1 < p.size(); ++j) {
-      prior_.emplace_back(p[j], p[j + 1]);
-      Vec3 lo, hi;
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(p[j][a], p[j + 1][a]) - separation_;
-        hi[a] = std::max(p[j][a], p[j + 1][a]) + separation_;
-      }
-      prior_boxes_.emplace_back(lo, hi);
+  for (const Path& p : prior) add_prior(p);
+}
+
+void FreeSpace::add_prior(const Path& p) {
+  for (std::size_t j = 0; j + 1 < p.size(); ++j) {
+    prior_.emplace_back(p[j], p[j + 1]);
+    Vec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(p[j][a], p[j + 1][a]) - separation_;
+      hi[a] = std::max(p[j][a], p[j + 1][a]) + separation_;
     }
+    prior_boxes_.emplace_back(lo, hi);
+  }
+}
+
+void FreeSpace::keep_priors(std::size_t segments) {
+  if (segments >= prior_.size()) return;
+  prior_.resize(segments);
+  prior_boxes_.resize(segments);
 }
 
 Blocker FreeSpace::first_blocker(Vec3 a, Vec3 b) const {

@@ -27,6 +27,11 @@ class FreeSpace {
 
   FreeSpace(const Scene& scene, const std::vector<Path>& prior);
 
+  // Adds the segments of a path planned before (its drone's separation then applies).
+  void add_prior(const Path& path);
+  // Keeps the first `segments` prior segments, forgetting those added after.
+  void keep_priors(std::size_t segments);
+
   // True when the waypoint lies in the flying space, above the ground margin, outside every
   // inflated obstacle and at least the separation from every prior segment.
   bool point_free(Vec3 p) const { return first_blocker(p, p).kind == Blocker::Kind::kNone; }

@@ -252,13 +252,8 @@ Path pull_taut(const FreeSpace& free, Path p) {
   return p;
 }
 
-}  // namespace
-
-double path_length(const Path& path) { return length(path); }
-
-Path tangent_path(const Scene& scene, int drone, const std::vector<Path>& prior, long long* checks) {
-  const FreeSpace free(scene, prior);
-  const Vec3 start = scene.drones[drone].start, goal = scene.drones[drone].goal;
+// Steps 1-3 for one drone in `free`; empty when the search finds no free path.
+Path free_path(const FreeSpace& free, Vec3 start, Vec3 goal) {
   Path p;
   // 1 - Straight, when free.
   if (free.segment_free(start, goal)) {
@@ -268,8 +263,18 @@ Path tangent_path(const Scene& scene, int drone, const std::vector<Path>& prior,
     p = graph_path(free, start, goal);
     if (!p.empty()) p = pull_taut(free, p);
   }
-  if (checks) *checks = free.checks();
   if (!p.empty()) p.front() = start, p.back() = goal;
+  return p;
+}
+
+}  // namespace
+
+double path_length(const Path& path) { return length(path); }
+
+Path tangent_path(const Scene& scene, int drone, const std::vector<Path>& prior, long long* checks) {
+  const FreeSpace free(scene, prior);
+  const Path p = free_path(free, scene.drones[drone].start, scene.drones[drone].goal);
+  if (checks) *checks = free.checks();
   return p;
 }
 
@@ -299,28 +304,32 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
   std::vector<Path> paths(n);
   std::vector<long long> checks(n, 0);
   std::vector<double> seconds(n, 0);
+  // One free space for the swarm: the paths of the drones before position q in the order are
+  // its first segments_before[q] prior segments.
+  FreeSpace free(scene, {});
+  const FreeSpace obstacles_only(scene, {});
+  std::vector<std::size_t> segments_before(n + 1, 0);
   int revisions = 0;
   int pos = 0;
   while (pos < n) {
     const int k = order[pos];
-    std::vector<Path> prior;
-    for (int q = 0; q < pos; ++q) prior.push_back(paths[order[q]]);
+    const Vec3 start = scene.drones[k].start, goal = scene.drones[k].goal;
+    free.keep_priors(segments_before[pos]);
     const auto t0 = Clock::now();
-    long long c = 0;
-    Path p = tangent_path(scene, k, prior, &c);
-    checks[k] += c;
+    const long long c0 = free.checks(), a0 = obstacles_only.checks();
+    Path p = free_path(free, start, goal);
     if (p.empty()) {
       // No free path among the earlier drones: find the earliest one in the way of the drone's
       // path against the obstacles alone (or of its start and goal), move the drone ahead of it.
-      Path alone = tangent_path(scene, k, {}, &c);
-      checks[k] += c;
-      if (alone.empty()) alone = {scene.drones[k].start, scene.drones[k].goal};
+      Path alone = free_path(obstacles_only, start, goal);
+      if (alone.empty()) alone = {start, goal};
       int blocker_pos = -1;
       for (int q = 0; q < pos && blocker_pos < 0; ++q) {
         const FreeSpace one(scene, {paths[order[q]]});
         for (std::size_t j = 0; j + 1 < alone.size() && blocker_pos < 0; ++j)
           if (one.first_blocker(alone[j], alone[j + 1]).kind == Blocker::Kind::kPrior) blocker_pos = q;
       }
+      checks[k] += free.checks() - c0 + obstacles_only.checks() - a0;
       seconds[k] += std::chrono::duration<double>(Clock::now() - t0).count();
       if (blocker_pos >= 0 && revisions < 2 * n) {
         ++revisions;
@@ -331,28 +340,31 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
       }
       p = alone;  // Uncertified: the certificate names the neighbour.
     } else {
+      checks[k] += free.checks() - c0;
       seconds[k] += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     paths[k] = p;
+    free.add_prior(p);
+    segments_before[pos + 1] = free.prior_segments().size();
     ++pos;
   }
-  // Costs against the drones before each in the final order, as Algorithm 3 computes them.
+  // Costs against the drones before each in the final order, as Algorithm 3 computes them (the
+  // paper's F_mc sums over every earlier drone: O(n) a drone, the one all-pairs part left).
   std::vector<DronePlan> plans(n);
   std::vector<Path> before;
-  std::vector<std::vector<Path>> prior_of(n);
+  before.reserve(n);
   for (int q = 0; q < n; ++q) {
-    prior_of[order[q]] = before;
-    before.push_back(paths[order[q]]);
-  }
-  for (int k = 0; k < n; ++k) {
+    const int k = order[q];
     DronePlan& dp = plans[k];
     dp.path = paths[k];
-    dp.cost = path_cost(scene, k, dp.path, prior_of[k]);
+    dp.cost = path_cost(scene, k, dp.path, before);
     dp.evaluations = checks[k];
     dp.curve = {dp.cost.total};
     dp.seconds = seconds[k];
-    if (progress) progress(k, dp);
+    before.push_back(paths[k]);
   }
+  if (progress)
+    for (int k = 0; k < n; ++k) progress(k, plans[k]);
   (void)rng;
   return plans;
 }
