@@ -617,6 +617,28 @@ TEST(CampaignCli, AFullDiskStopsWithExitSixAndTheSameCommandResumes) {
   EXPECT_EQ(without_timings(read_text(dir + "/o/results.csv")), without_timings(read_text(dir + "/ref/results.csv")));
 }
 
+// A closing file that cannot be written (here a directory where results.csv goes, as an
+// unwritable folder or a full disk would refuse it) is one line, exit 6, saying the finished
+// jobs are kept; once the cause is gone the same command writes the same file.
+TEST(CampaignCli, AClosingFileThatCannotBeWrittenKeepsTheJobsAndExitsSix) {
+  const std::string dir = temp_dir("campaign_closing");
+  write_text(dir + "/c.toml", kTiny);
+  const std::string args = "campaign " + dir + "/c.toml --threads 1 --out " + dir + "/o";
+  ASSERT_EQ(run_swarmsim(args).exit_code, 0);
+  const std::string reference = read_text(dir + "/o/results.csv");
+  std::filesystem::remove(dir + "/o/results.csv");
+  std::filesystem::create_directory(dir + "/o/results.csv");
+  const auto r = run_swarmsim(args);
+  EXPECT_EQ(r.exit_code, 6) << r.output;
+  EXPECT_NE(r.output.find("exists and is a directory"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("; the 24 finished jobs are kept in " + dir + "/o/jobs.log"), std::string::npos)
+      << r.output;
+  std::filesystem::remove(dir + "/o/results.csv");
+  const auto again = run_swarmsim(args);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(without_timings(read_text(dir + "/o/results.csv")), without_timings(reference));
+}
+
 // Every job handed out comes back before the campaign ends. Rank 0 once decided it was done
 // when its pool looked idle: a job finishing between "is the pool busy?" and "anything to
 // take?" was recorded but its slot never given the next job, and the run ended early with

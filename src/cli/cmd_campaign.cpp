@@ -1,8 +1,9 @@
 // swarmsim campaign CAMPAIGN.toml [--out DIR] [--threads N]
 // Runs every (scene, planner, seed) job of a campaign file on local threads, or under
 // `mpirun -n K` on K ranks (docs/campaigns.md). Exit codes: 0 done (failed jobs are results, not
-// errors), 2 bad input (nothing written), 130 interrupted (finished jobs kept; run the same
-// command again to go on).
+// errors), 2 bad input (nothing written), 6 an output that cannot be written (jobs.log mid-run,
+// results.csv or summary.md at the end: finished jobs kept), 130 interrupted (finished jobs
+// kept; run the same command again to go on).
 //
 // Rank 0 reads the campaign and schedules it (experiment/scheduler.h): its own threads and each
 // worker rank's threads (experiment/ranks.h) take the jobs, the largest first, one at a time.
@@ -173,24 +174,38 @@ Progress run_jobs(Campaign& c, Ranks& ranks, const std::vector<int>& pending) {
   return progress;
 }
 
+// Writes one of the closing files; a file that cannot be written (an unwritable folder, a full
+// disk, a directory in its place) is an OutputError (exit 6) saying that the finished jobs are
+// kept in jobs.log and that the same command writes the file once the cause is gone.
+void write_closing_file(const Campaign& c, const std::string& name, const std::string& content,
+                        std::size_t finished) {
+  try {
+    write_file_atomic((std::filesystem::path(c.out) / name).string(), content);
+  } catch (const InputError& e) {
+    throw OutputError(std::string(e.what()) + "; the " + std::to_string(finished) +
+                      " finished jobs are kept in " + c.out + "/jobs.log: run the same command "
+                      "again, once it can be written, to write it");
+  }
+}
+
 // results.csv, summary.md and the figures, from every finished job, in job order; the closing
 // lines and the exit code.
 int finish_campaign(const Campaign& c, const Progress& progress, int ranks) {
-  namespace fs = std::filesystem;
   const CampaignSpec& spec = c.work.spec;
   const std::vector<std::string> rows = c.store->rows_in_order();
   std::string csv = results_header() + "\n";
   for (const std::string& r : rows) csv += r + "\n";
-  write_file_atomic((fs::path(c.out) / "results.csv").string(), csv);
+  write_closing_file(c, "results.csv", csv, progress.done);
   std::string summary = campaign_summary(spec, rows);
   if (progress.done < progress.total)
     summary.insert(summary.find("\n\n") + 2,
                    "**Incomplete: " + std::to_string(progress.done) + " of " +
                        std::to_string(progress.total) + " jobs finished.** Run the same command "
                        "again to go on; this summary is of the finished jobs only.\n\n");
-  write_file_atomic((fs::path(c.out) / "summary.md").string(),
-                    summary + "\nProgram: swarmsim " + kVersion + "; campaign file: campaign.toml "
-                    "(a copy of " + spec.source + ").\n");
+  write_closing_file(c, "summary.md",
+                     summary + "\nProgram: swarmsim " + kVersion + "; campaign file: campaign.toml "
+                     "(a copy of " + spec.source + ").\n",
+                     progress.done);
   const FigureOutcome figures = write_campaign_figures(spec, rows, c.out);
   const double wall = seconds_since(progress.start);
   std::printf("  %d of %d jobs done (%d failed) in %.1f s on %d rank(s): %.3f jobs/s; "
