@@ -448,9 +448,8 @@ class PySim {
   std::unique_ptr<SteppedFlight> flight_;
 };
 
-}  // namespace
-
-PYBIND11_MODULE(_core, m) {
+// The module's doc and version, and InputError as ValueError, Ctrl-C as KeyboardInterrupt.
+void bind_errors(py::module_& m) {
   m.doc() = "swarmsim's C++ library (the swarmsim package wraps it)";
   m.attr("__version__") = kVersion;
   py::register_exception_translator([](std::exception_ptr p) {
@@ -462,7 +461,10 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetNone(PyExc_KeyboardInterrupt);
     }
   });
+}
 
+// The scene's settings: planner, flight and disturbance.
+void bind_settings(py::module_& m) {
   py::class_<PlannerSettings>(m, "PlannerSettings")
       .def_readwrite("waypoints", &PlannerSettings::waypoints)
       .def_readwrite("alpha", &PlannerSettings::alpha)
@@ -510,7 +512,10 @@ PYBIND11_MODULE(_core, m) {
       .def("any", &DisturbanceSettings::any)
       .def("random", &DisturbanceSettings::random)
       .def("describe", [](const DisturbanceSettings& d) { return describe(d); });
+}
 
+// A scene: its geometry as arrays, its settings, copy, validate, translated, certificate rules.
+void bind_scene(py::module_& m) {
   py::class_<Scene>(m, "SceneData")
       .def(py::init<>())
       .def_readwrite("name", &Scene::name)
@@ -553,7 +558,10 @@ PYBIND11_MODULE(_core, m) {
         d["separation"] = r.separation;
         return d;
       });
+}
 
+// Scenes from files, text and the generator; the planner names; seed text.
+void bind_scene_files(py::module_& m) {
   m.def("load_scene", [](const std::string& path) { return load_scene(path); });
   m.def("parse_scene", [](const std::string& text, const std::string& source) {
     return parse_scene(text, source);
@@ -582,7 +590,10 @@ PYBIND11_MODULE(_core, m) {
     return v;
   });
   m.def("seed_text", &seed_text);
+}
 
+// A plan: SwarmPlan, plan, the feasibility certificate and paths files.
+void bind_plan(py::module_& m) {
   py::class_<SwarmPlan>(m, "SwarmPlan")
       .def_readonly("scene", &SwarmPlan::scene)
       .def_readonly("algorithm", &SwarmPlan::algorithm)
@@ -654,7 +665,10 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(l, info.algorithm,
                           info.has_seed ? py::object(py::int_(info.seed)) : py::object(py::none()));
   });
+}
 
+// A flight: its result, fly, validate and the trial seeds.
+void bind_flight(py::module_& m) {
   py::class_<PyFlight>(m, "FlightResult")
       .def_property_readonly("log", [](const PyFlight& f) { return log_array(f.result.log, f.drones); })
       .def("csv", [](const PyFlight& f) { return flight_csv(f.result.log); })
@@ -677,7 +691,10 @@ PYBIND11_MODULE(_core, m) {
         py::arg("seed"), py::arg("threads"), py::arg("turbulence"), py::arg("no_drag"),
         py::arg("paths_file"));
   m.def("trial_seed", &trial_seed);
+}
 
+// Sim: a flight stepped by a controller of one's own.
+void bind_sim(py::module_& m) {
   py::class_<PySim>(m, "SimCore")
       .def(py::init<const Scene&, const py::list&, bool, const std::string&, double>())
       .def("reset", &PySim::reset)
@@ -714,4 +731,17 @@ PYBIND11_MODULE(_core, m) {
         f.drones = s.drones();
         return f;
       });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  // One step a concept, in the order the types are first used.
+  bind_errors(m);
+  bind_settings(m);
+  bind_scene(m);
+  bind_scene_files(m);
+  bind_plan(m);
+  bind_flight(m);
+  bind_sim(m);
 }

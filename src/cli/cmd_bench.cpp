@@ -164,9 +164,8 @@ void fly_bench_plans(const Scene& scene, const ProtocolConfig& config, const Pro
   std::printf("  wrote %s/flown.csv, flown.md\n", dir.string().c_str());
 }
 
-}  // namespace
-
-int run_bench(int argc, char** argv) {
+// bench's options: its own, then the scene's.
+std::vector<OptionSpec> bench_specs() {
   std::vector<OptionSpec> specs = {
       {"--runs", true, "Monte-Carlo runs per algorithm (default 40)"},
       {"--algos", true, "comma-separated algorithms (default sca,isca,rcn,cl,pso,ipso,abc)"},
@@ -180,20 +179,11 @@ int run_bench(int argc, char** argv) {
                            "it and r, the same for every algorithm (default disturbance.seed)"},
       {"--help", false, "this text"}};
   for (auto& s : scene_option_specs()) specs.push_back(s);
-  const Args args(argc, argv, 2, specs);
-  if (args.has("--help")) {
-    std::fputs(usage("swarmsim bench SCENE [options]", specs).c_str(), stdout);
-    return 0;
-  }
-  // 1 - Everything is checked before anything runs or is written.
-  const Scene scene = load_scene_with_overrides(args);
-  Scene flown_scene = scene;
-  const bool fly_plans_too = args.has("--fly");
-  if (fly_plans_too) {
-    apply_turbulence_level(args.get("--fly", ""), flown_scene.disturbance);
-    check_airframe_can_fly(flown_scene);
-  }
-  const std::uint64_t fly_seed = args.get_seed("--fly-seed", scene.disturbance.seed);
+  return specs;
+}
+
+// The protocol asked for on the command line: algorithms, runs, threads and seed.
+ProtocolConfig protocol_config_of(const Args& args, const Scene& scene) {
   ProtocolConfig config;
   std::string default_algos;
   for (const auto& n : algorithm_names()) default_algos += (default_algos.empty() ? "" : ",") + n;
@@ -202,20 +192,11 @@ int run_bench(int argc, char** argv) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   config.threads = static_cast<int>(args.get_int("--threads", cores, 1, 1024));
   config.seed = seed_of(args, scene);
-  const std::string out = args.get("--out", "renders/bench-" + file_safe(scene.name));
-  ensure_output_dir(out);
-  std::string command = "swarmsim";
-  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  return config;
+}
 
-  const PlannerSettings& p = scene.planner;
-  std::printf("swarmsim bench: scene %s, %zu algorithms x %d runs x %zu drones, seed %s, "
-              "N = %d, T = %d, D = %d, cost %s, %d threads\n",
-              scene.name.c_str(), config.algorithms.size(), config.runs, scene.drones.size(),
-              seed_text(config.seed).c_str(), p.population, p.iterations, p.waypoints,
-              to_string(p.cost), config.threads);
-  std::fflush(stdout);
-
-  // 2 - Run, Ctrl-C asking the workers to stop (a second Ctrl-C ends the process at once).
+// Run, Ctrl-C asking the workers to stop (a second Ctrl-C ends the process at once).
+ProtocolResult run_stoppable(const Scene& scene, const ProtocolConfig& config) {
   g_stop.store(false);
   struct sigaction sa = {}, old = {};
   sa.sa_handler = on_sigint;
@@ -223,25 +204,18 @@ int run_bench(int argc, char** argv) {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old);
   ProgressLine line;
-  const ProtocolResult result =
+  ProtocolResult result =
       run_protocol(scene, config, g_stop, [&](int d, int t, double e) { line(d, t, e); });
   sigaction(SIGINT, &old, nullptr);
   line.end_line();
+  return result;
+}
 
-  // 3 - Stopped: only the finished runs' rows, under a name that says so.
-  const fs::path dir(out);
-  const int total = static_cast<int>(result.records.size());
-  if (result.stopped) {
-    write_file_atomic((dir / "runs.partial.csv").string(), runs_csv(scene, config, result));
-    std::fprintf(stderr,
-                 "swarmsim bench: stopped by Ctrl-C after %d of %d runs; their rows are in "
-                 "%s/runs.partial.csv (incomplete: no tables, curves or figures written)\n",
-                 result.finished, total, out.c_str());
-    return 130;
-  }
-
-  // 4 - Complete: every output, each written whole.
-  const std::vector<AlgorithmSummary> summaries = summarize(scene, config, result);
+// Complete: every output, each written whole.
+void write_bench_outputs(const Scene& scene, const ProtocolConfig& config,
+                         const ProtocolResult& result,
+                         const std::vector<AlgorithmSummary>& summaries,
+                         const std::string& command, const fs::path& dir) {
   BenchInfo info{command, result.seconds, config.threads};
   write_file_atomic((dir / "runs.csv").string(), runs_csv(scene, config, result));
   write_file_atomic((dir / "curves.csv").string(), curves_csv(summaries));
@@ -251,9 +225,13 @@ int run_bench(int argc, char** argv) {
                       paths_json(result.records[result.index(static_cast<int>(a), 1, config.runs)].plan,
                                  scene));
   fs::remove(dir / "runs.partial.csv");  // a stale one from an earlier stopped run
+}
 
-  // The certificate first (runs whose every path is certified), then the paper's measures:
-  // AFV, its failure criterion (FV >= planner.failure_threshold) and FAMI.
+// The certificate first (runs whose every path is certified), then the paper's measures:
+// AFV, its failure criterion (FV >= planner.failure_threshold) and FAMI.
+void print_bench_summaries(const PlannerSettings& p, const ProtocolConfig& config,
+                           const ProtocolResult& result,
+                           const std::vector<AlgorithmSummary>& summaries, const std::string& out) {
   long long evaluations = 0;
   char paper_failures[32];
   std::snprintf(paper_failures, sizeof paper_failures, "paper FV>=%g", p.failure_threshold);
@@ -271,6 +249,59 @@ int run_bench(int argc, char** argv) {
   std::printf("  %lld evaluations, wall time %.2f s on %d threads\n", evaluations, result.seconds,
               config.threads);
   std::printf("  wrote %s/runs.csv, curves.csv, tables.md, paths-run1-*.json\n", out.c_str());
+}
+
+}  // namespace
+
+int run_bench(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = bench_specs();
+  const Args args(argc, argv, 2, specs);
+  if (args.has("--help")) {
+    std::fputs(usage("swarmsim bench SCENE [options]", specs).c_str(), stdout);
+    return 0;
+  }
+  // 1 - Everything is checked before anything runs or is written.
+  const Scene scene = load_scene_with_overrides(args);
+  Scene flown_scene = scene;
+  const bool fly_plans_too = args.has("--fly");
+  if (fly_plans_too) {
+    apply_turbulence_level(args.get("--fly", ""), flown_scene.disturbance);
+    check_airframe_can_fly(flown_scene);
+  }
+  const std::uint64_t fly_seed = args.get_seed("--fly-seed", scene.disturbance.seed);
+  const ProtocolConfig config = protocol_config_of(args, scene);
+  const std::string out = args.get("--out", "renders/bench-" + file_safe(scene.name));
+  ensure_output_dir(out);
+  std::string command = "swarmsim";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+
+  const PlannerSettings& p = scene.planner;
+  std::printf("swarmsim bench: scene %s, %zu algorithms x %d runs x %zu drones, seed %s, "
+              "N = %d, T = %d, D = %d, cost %s, %d threads\n",
+              scene.name.c_str(), config.algorithms.size(), config.runs, scene.drones.size(),
+              seed_text(config.seed).c_str(), p.population, p.iterations, p.waypoints,
+              to_string(p.cost), config.threads);
+  std::fflush(stdout);
+
+  // 2 - Run.
+  const ProtocolResult result = run_stoppable(scene, config);
+
+  // 3 - Stopped: only the finished runs' rows, under a name that says so.
+  const fs::path dir(out);
+  const int total = static_cast<int>(result.records.size());
+  if (result.stopped) {
+    write_file_atomic((dir / "runs.partial.csv").string(), runs_csv(scene, config, result));
+    std::fprintf(stderr,
+                 "swarmsim bench: stopped by Ctrl-C after %d of %d runs; their rows are in "
+                 "%s/runs.partial.csv (incomplete: no tables, curves or figures written)\n",
+                 result.finished, total, out.c_str());
+    return 130;
+  }
+
+  // 4 - Complete: every output, the summary lines, the flown plans and the figures.
+  const std::vector<AlgorithmSummary> summaries = summarize(scene, config, result);
+  write_bench_outputs(scene, config, result, summaries, command, dir);
+  print_bench_summaries(p, config, result, summaries, out);
   if (fly_plans_too) fly_bench_plans(flown_scene, config, result, fly_seed, dir, args.get("--fly", ""));
   if (!args.has("--no-figures")) {
     const FigureOutcome f = write_figures(scene, config, summaries, result, (dir / "figures").string());

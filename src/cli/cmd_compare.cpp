@@ -97,9 +97,10 @@ struct Run {
   std::exception_ptr error;
 };
 
-}  // namespace
+namespace fs = std::filesystem;
 
-int run_compare(int argc, char** argv) {
+// compare's options: its own, then the flight's (before --help), then the scene's.
+std::vector<OptionSpec> compare_specs() {
   std::vector<OptionSpec> specs = {
       {"--algos", true, "the two planners, left pane first (default isca,recommended)"},
       {"--out", true, "output directory (default renders/compare-SCENE): DIR/A and DIR/B as fly's"},
@@ -114,28 +115,23 @@ int run_compare(int argc, char** argv) {
   const std::vector<OptionSpec> flight = flight_option_specs();
   specs.insert(specs.end() - 1, flight.begin(), flight.end());  // Before --help.
   for (auto& s : scene_option_specs()) specs.push_back(s);
-  const Args args(argc, argv, 2, specs);
-  if (args.has("--help")) {
-    std::fputs(usage("swarmsim compare SCENE [options]", specs).c_str(), stdout);
-    return 0;
-  }
-  namespace fs = std::filesystem;
+  return specs;
+}
 
-  // 1 - Everything is checked before anything is written.
-  const Scene scene = load_scene_to_fly(args);
+// The two planners of --algos, A,B, different.
+void read_algos(const Args& args, Run (&runs)[2]) {
   const std::string algos = args.get("--algos", "isca,recommended");
   const size_t comma = algos.find(',');
   if (comma == std::string::npos || algos.find(',', comma + 1) != std::string::npos)
     throw InputError("command line", "--algos", "must name two planners as A,B, got '" + algos + "'");
-  Run runs[2];
   runs[0].algo = algos.substr(0, comma);
   runs[1].algo = algos.substr(comma + 1);
   if (runs[0].algo == runs[1].algo)
     throw InputError("command line", "--algos", "must name two different planners, got '" + algos + "'");
-  std::unique_ptr<Algorithm> algorithms[2];
-  for (int k = 0; k < 2; ++k) algorithms[k] = make_algorithm(runs[k].algo, scene.planner, "--algos");
-  FlightOptions options = flight_options_of(args, scene);  // The same air for both.
-  const std::string out = args.get("--out", "renders/compare-" + file_safe(scene.name));
+}
+
+// The recording asked for on the command line, checked against the scene and the two panes.
+RecordOptions compare_record_options(const Args& args, const Scene& scene) {
   RecordOptions record;
   record.video = args.get("--video", "");
   record.poster = args.get("--poster", "");
@@ -149,22 +145,12 @@ int run_compare(int argc, char** argv) {
     throw InputError("command line", "--width",
                      "must be a multiple of 4 (two panes of even width), got " +
                          std::to_string(record.width));
-  prepare_record_outputs(record);  // Refuses a poster or video over a device before any folder.
-  for (Run& r : runs) {
-    r.out = (fs::path(out) / r.algo).string();
-    ensure_output_dir(r.out);
-  }
+  return record;
+}
 
-  // 2 - Plan and fly each, on its own thread; the recording tapes the states.
-  const std::uint64_t seed = seed_of(args, scene);
-  for (const Run& r : runs) {
-    const auto [population, iterations] = population_and_iterations(r.algo, scene.planner);
-    std::printf("swarmsim compare: scene %s, %s, seed %s, N = %d, T = %d -> %s\n", scene.name.c_str(),
-                r.algo.c_str(), seed_text(seed).c_str(), population, iterations, r.out.c_str());
-  }
-  std::fflush(stdout);
-  options.frame_interval =
-      args.has("--timelapse") ? std::min(kTapeInterval, record.frame_interval()) : kTapeInterval;
+// Plan and fly each run on its own thread, taping the states; returns the wall time (s).
+double plan_and_fly_both(const Scene& scene, std::unique_ptr<Algorithm> (&algorithms)[2],
+                         std::uint64_t seed, const FlightOptions& options, Run (&runs)[2]) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::thread threads[2];
   for (int k = 0; k < 2; ++k) {
@@ -184,57 +170,98 @@ int run_compare(int argc, char** argv) {
   for (std::thread& t : threads) t.join();
   for (const Run& r : runs)
     if (r.error) std::rethrow_exception(r.error);
-  const double flights_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+}
+
+// One flight's outputs, as fly writes them, and its summary; false when it stopped early.
+bool write_run_outputs(Run& r, const Scene& scene, std::uint64_t seed) {
+  FlightResult& res = r.result;
+  PlanSource source;
+  source.paths_file = (fs::path(r.out) / "paths.json").string();
+  source.algorithm = r.algo, source.has_seed = true, source.seed = seed;
+  res.summary.plan = source;
+  write_file_atomic(source.paths_file, paths_json(r.plan, scene));
+  write_file_atomic((fs::path(r.out) / "scene.xml").string(), res.mjcf);
+  const bool ok = res.error.empty();
+  const fs::path log_path = fs::path(r.out) / (ok ? "flight.csv" : "flight.incomplete.csv");
+  if (!ok) fs::remove(fs::path(r.out) / "flight.csv");
+  write_file_atomic(log_path.string(), flight_csv(res.log));
+  write_file_atomic((fs::path(r.out) / "summary.json").string(), summary_json(res.summary));
+  std::printf("\n%s (plan %.1f s): simulated %.1f s in %lld steps, wall %.3f s\n", r.algo.c_str(),
+              r.plan.seconds, res.sim_time, res.steps, res.wall_seconds);
+  std::fputs(summary_text(res.summary).c_str(), stdout);
+  std::printf("  wrote %s/{paths.json, scene.xml, %s, summary.json}\n", r.out.c_str(),
+              log_path.filename().c_str());
+  if (!ok)
+    std::fprintf(stderr, "swarmsim compare: error: %s: %s; the log up to then is %s (incomplete)\n",
+                 r.algo.c_str(), res.error.c_str(), log_path.string().c_str());
+  return ok;
+}
+
+// Side by side: the video at the chosen time-lapse, the poster; false when one could not be made.
+bool record_both(const Args& args, const Scene& scene, RecordOptions record, Run (&runs)[2]) {
+  if (!args.has("--timelapse")) {
+    const double longest = std::max(runs[0].result.sim_time, runs[1].result.sim_time);
+    record.timelapse = std::max(1.0, std::ceil(longest / kDefaultVideoSeconds));
+  }
+  ComparedFlight panes[2];
+  for (int k = 0; k < 2; ++k) {
+    panes[k].tape = &runs[k].tape;
+    panes[k].space = FlyingSpace{scene.lower, scene.upper, runs[k].paths};
+    panes[k].heading = heading_of(runs[k].algo);
+    panes[k].verdict_lines = verdict_lines(runs[k].result.summary);
+    panes[k].pass = runs[k].result.summary.pass;
+  }
+  return record_side_by_side(panes[0], panes[1], record, scene.name, stderr);
+}
+
+}  // namespace
+
+int run_compare(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = compare_specs();
+  const Args args(argc, argv, 2, specs);
+  if (args.has("--help")) {
+    std::fputs(usage("swarmsim compare SCENE [options]", specs).c_str(), stdout);
+    return 0;
+  }
+
+  // 1 - Everything is checked before anything is written.
+  const Scene scene = load_scene_to_fly(args);
+  Run runs[2];
+  read_algos(args, runs);
+  std::unique_ptr<Algorithm> algorithms[2];
+  for (int k = 0; k < 2; ++k) algorithms[k] = make_algorithm(runs[k].algo, scene.planner, "--algos");
+  FlightOptions options = flight_options_of(args, scene);  // The same air for both.
+  const std::string out = args.get("--out", "renders/compare-" + file_safe(scene.name));
+  const RecordOptions record = compare_record_options(args, scene);
+  prepare_record_outputs(record);  // Refuses a poster or video over a device before any folder.
+  for (Run& r : runs) {
+    r.out = (fs::path(out) / r.algo).string();
+    ensure_output_dir(r.out);
+  }
+
+  // 2 - Plan and fly each, on its own thread; the recording tapes the states.
+  const std::uint64_t seed = seed_of(args, scene);
+  for (const Run& r : runs) {
+    const auto [population, iterations] = population_and_iterations(r.algo, scene.planner);
+    std::printf("swarmsim compare: scene %s, %s, seed %s, N = %d, T = %d -> %s\n", scene.name.c_str(),
+                r.algo.c_str(), seed_text(seed).c_str(), population, iterations, r.out.c_str());
+  }
+  std::fflush(stdout);
+  options.frame_interval =
+      args.has("--timelapse") ? std::min(kTapeInterval, record.frame_interval()) : kTapeInterval;
+  const double flights_wall = plan_and_fly_both(scene, algorithms, seed, options, runs);
 
   // 3 - Each flight's outputs, as fly writes them, and its summary.
   bool complete = true;
-  for (Run& r : runs) {
-    FlightResult& res = r.result;
-    PlanSource source;
-    source.paths_file = (fs::path(r.out) / "paths.json").string();
-    source.algorithm = r.algo, source.has_seed = true, source.seed = seed;
-    res.summary.plan = source;
-    write_file_atomic(source.paths_file, paths_json(r.plan, scene));
-    write_file_atomic((fs::path(r.out) / "scene.xml").string(), res.mjcf);
-    const bool ok = res.error.empty();
-    const fs::path log_path = fs::path(r.out) / (ok ? "flight.csv" : "flight.incomplete.csv");
-    if (!ok) fs::remove(fs::path(r.out) / "flight.csv");
-    write_file_atomic(log_path.string(), flight_csv(res.log));
-    write_file_atomic((fs::path(r.out) / "summary.json").string(), summary_json(res.summary));
-    std::printf("\n%s (plan %.1f s): simulated %.1f s in %lld steps, wall %.3f s\n", r.algo.c_str(),
-                r.plan.seconds, res.sim_time, res.steps, res.wall_seconds);
-    std::fputs(summary_text(res.summary).c_str(), stdout);
-    std::printf("  wrote %s/{paths.json, scene.xml, %s, summary.json}\n", r.out.c_str(),
-                log_path.filename().c_str());
-    if (!ok) {
-      std::fprintf(stderr, "swarmsim compare: error: %s: %s; the log up to then is %s (incomplete)\n",
-                   r.algo.c_str(), res.error.c_str(), log_path.string().c_str());
-      complete = false;
-    }
-  }
+  for (Run& r : runs) complete = write_run_outputs(r, scene, seed) && complete;
   std::printf("\nswarmsim compare: planned and flown in %.1f s of wall time\n", flights_wall);
   for (const Run& r : runs)
     std::printf("  %-12s %s\n", r.algo.c_str(), verdict_lines(r.result.summary)[0].c_str());
   std::fflush(stdout);
 
   // 4 - Side by side: the video at the chosen time-lapse, the poster.
-  bool recorded = true;
-  if (record.any()) {
-    if (!args.has("--timelapse")) {
-      const double longest = std::max(runs[0].result.sim_time, runs[1].result.sim_time);
-      record.timelapse = std::max(1.0, std::ceil(longest / kDefaultVideoSeconds));
-    }
-    ComparedFlight panes[2];
-    for (int k = 0; k < 2; ++k) {
-      panes[k].tape = &runs[k].tape;
-      panes[k].space = FlyingSpace{scene.lower, scene.upper, runs[k].paths};
-      panes[k].heading = heading_of(runs[k].algo);
-      panes[k].verdict_lines = verdict_lines(runs[k].result.summary);
-      panes[k].pass = runs[k].result.summary.pass;
-    }
-    recorded = record_side_by_side(panes[0], panes[1], record, scene.name, stderr);
-  }
+  const bool recorded = !record.any() || record_both(args, scene, record, runs);
   if (!complete) return 4;
   return recorded ? 0 : 5;
 }

@@ -24,7 +24,12 @@
 
 namespace swarmsim {
 
-int run_fly(int argc, char** argv) {
+namespace {
+
+namespace fs = std::filesystem;
+
+// fly's options: its own, then the flight's (before --help), then the scene's.
+std::vector<OptionSpec> fly_specs() {
   std::vector<OptionSpec> specs = {
       {"--paths", true, "paths.json to fly (default: plan first with --algo and write it to --out)"},
       {"--algo", true, "planner when no --paths is given (default isca; recommended: docs/peers.md)"},
@@ -41,12 +46,104 @@ int run_fly(int argc, char** argv) {
   const std::vector<OptionSpec> flight = flight_option_specs();
   specs.insert(specs.end() - 1, flight.begin(), flight.end());  // Before --help.
   for (auto& s : scene_option_specs()) specs.push_back(s);
+  return specs;
+}
+
+// The recording asked for on the command line, checked against the scene.
+RecordOptions fly_record_options(const Args& args, const Scene& scene) {
+  RecordOptions record;
+  record.video = args.get("--video", "");
+  record.poster = args.get("--poster", "");
+  record.camera = parse_camera(args.get("--camera", "overview"), static_cast<int>(scene.drones.size()));
+  record.timelapse = args.get_double("--timelapse", record.timelapse, 1e-6, 1e6);
+  record.width = static_cast<int>(args.get_int("--width", record.width, 16, 4096));
+  record.height = static_cast<int>(args.get_int("--height", record.height, 16, 4096));
+  record.fps = static_cast<int>(args.get_int("--fps", record.fps, 1, 240));
+  validate_record_options(record);
+  if (record.any()) check_frame_interval(record, scene.flight.timestep);
+  return record;
+}
+
+// Without --paths: plan with the default algorithm and the scene's (or --seed's) seed, and
+// write the plan to OUT/paths.json; returns the paths and records their source.
+std::vector<Path> plan_to_fly(const Args& args, const Scene& scene, const std::string& algo_name,
+                              const Algorithm& algorithm, const std::string& out,
+                              PlanSource& source) {
+  const std::uint64_t seed = seed_of(args, scene);
+  const auto [population, iterations] = population_and_iterations(algo_name, scene.planner);
+  std::printf("swarmsim fly: planning scene %s with %s, seed %s, N = %d, T = %d\n",
+              scene.name.c_str(), algo_name.c_str(), seed_text(seed).c_str(), population,
+              iterations);
+  const SwarmPlan plan = plan_swarm(scene, algorithm, seed);
+  source.paths_file = (fs::path(out) / "paths.json").string();
+  source.algorithm = algo_name, source.has_seed = true, source.seed = seed;
+  write_file_atomic(source.paths_file, paths_json(plan, scene));
+  return plan.paths();
+}
+
+// The flight's opening lines: scene, settings and disturbance.
+void print_flight_header(const Scene& scene, const FlightOptions& options) {
+  const FlightSettings& f = scene.flight;
+  std::printf("swarmsim fly: scene %s, %zu drones, cruise %.1f m/s, a_max %.1f m/s^2, "
+              "step %.1f ms (control every step), drag %s\n"
+              "  disturbance: %s (seed %s)\n",
+              scene.name.c_str(), scene.drones.size(), f.cruise_speed, f.max_accel,
+              f.timestep * 1e3, f.drag ? "on" : "off", describe(scene.disturbance).c_str(),
+              seed_text(*options.disturbance_seed).c_str());
+  std::fflush(stdout);
+}
+
+// Fly, handing frames to the recorder (if any) and printing a progress line on stderr every
+// 5 s of wall time, for long flights.
+FlightResult fly_reporting(const Scene& scene, const std::vector<Path>& paths,
+                           FlightOptions options, Recorder* recorder) {
+  if (recorder) {
+    options.frame_interval = recorder->frame_interval();
+    options.on_frame = [recorder](const mjModel* m, const mjData* d, double t) {
+      recorder->on_frame(m, d, t);
+    };
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  double next_report = 5;  // (s of wall time)
+  options.on_progress = [&](double t, double limit) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (wall < next_report) return;
+    next_report = wall + 5;
+    std::fprintf(stderr, "  flying: t = %.0f s simulated (limit %.0f s), %.0f s elapsed\n", t, limit,
+                 wall);
+  };
+  return fly(scene, paths, options);
+}
+
+// Outputs, each written whole or not at all; returns the flight log's path. A flight that
+// stopped early keeps its rows under a name that says so; a flight.csv left by an earlier run in
+// the same folder is removed so it cannot pass for this one.
+fs::path write_fly_outputs(const FlightResult& r, const std::string& out, bool planned_here) {
+  write_file_atomic((fs::path(out) / "scene.xml").string(), r.mjcf);
+  const bool complete = r.error.empty();
+  const fs::path log_path = fs::path(out) / (complete ? "flight.csv" : "flight.incomplete.csv");
+  if (!complete) fs::remove(fs::path(out) / "flight.csv");
+  write_file_atomic(log_path.string(), flight_csv(r.log));
+  write_file_atomic((fs::path(out) / "summary.json").string(), summary_json(r.summary));
+  std::printf("  simulated %.1f s in %lld steps, wall %.3f s (%.0fx real time)\n", r.sim_time,
+              r.steps, r.wall_seconds, r.wall_seconds > 0 ? r.sim_time / r.wall_seconds : 0.0);
+  std::fputs(summary_text(r.summary).c_str(), stdout);
+  std::printf("  wrote %s/{%sscene.xml, %s, summary.json}\n", out.c_str(),
+              planned_here ? "paths.json, " : "", log_path.filename().c_str());
+  std::fflush(stdout);
+  return log_path;
+}
+
+}  // namespace
+
+int run_fly(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = fly_specs();
   const Args args(argc, argv, 2, specs);
   if (args.has("--help")) {
     std::fputs(usage("swarmsim fly SCENE [options]", specs).c_str(), stdout);
     return 0;
   }
-  namespace fs = std::filesystem;
   // 1 - Everything is checked before anything is written.
   const Scene scene = load_scene_to_fly(args);
   FlightOptions options = flight_options_of(args, scene);
@@ -62,31 +159,13 @@ int run_fly(int argc, char** argv) {
     paths = read_paths(source.paths_file, scene, &from);
     source.algorithm = from.algorithm, source.has_seed = from.has_seed, source.seed = from.seed;
   }
-  RecordOptions record;
-  record.video = args.get("--video", "");
-  record.poster = args.get("--poster", "");
-  record.camera = parse_camera(args.get("--camera", "overview"), static_cast<int>(scene.drones.size()));
-  record.timelapse = args.get_double("--timelapse", record.timelapse, 1e-6, 1e6);
-  record.width = static_cast<int>(args.get_int("--width", record.width, 16, 4096));
-  record.height = static_cast<int>(args.get_int("--height", record.height, 16, 4096));
-  record.fps = static_cast<int>(args.get_int("--fps", record.fps, 1, 240));
-  validate_record_options(record);
-  if (record.any()) check_frame_interval(record, scene.flight.timestep);
+  const RecordOptions record = fly_record_options(args, scene);
   prepare_record_outputs(record);  // Refuses a poster or video over a device before any folder.
   ensure_output_dir(out);  // After every check: a refused --camera leaves no folder behind.
 
-  // 2 - Without --paths: plan with the default algorithm and the scene's (or --seed's) seed.
+  // 2 - Without --paths: plan first; with them: say where they come from.
   if (planned_here) {
-    const std::uint64_t seed = seed_of(args, scene);
-    const auto [population, iterations] = population_and_iterations(algo_name, scene.planner);
-    std::printf("swarmsim fly: planning scene %s with %s, seed %s, N = %d, T = %d\n",
-                scene.name.c_str(), algo_name.c_str(), seed_text(seed).c_str(), population,
-                iterations);
-    const SwarmPlan plan = plan_swarm(scene, *algorithm, seed);
-    paths = plan.paths();
-    source.paths_file = (fs::path(out) / "paths.json").string();
-    source.algorithm = algo_name, source.has_seed = true, source.seed = seed;
-    write_file_atomic(source.paths_file, paths_json(plan, scene));
+    paths = plan_to_fly(args, scene, algo_name, *algorithm, out, source);
   } else {
     std::printf("swarmsim fly: paths %s (algorithm %s, seed %s)\n", source.paths_file.c_str(),
                 source.algorithm.empty() ? "not named" : source.algorithm.c_str(),
@@ -94,54 +173,18 @@ int run_fly(int argc, char** argv) {
   }
 
   // 3 - Fly.
-  const FlightSettings& f = scene.flight;
-  std::printf("swarmsim fly: scene %s, %zu drones, cruise %.1f m/s, a_max %.1f m/s^2, "
-              "step %.1f ms (control every step), drag %s\n"
-              "  disturbance: %s (seed %s)\n",
-              scene.name.c_str(), scene.drones.size(), f.cruise_speed, f.max_accel,
-              f.timestep * 1e3, f.drag ? "on" : "off", describe(scene.disturbance).c_str(),
-              seed_text(*options.disturbance_seed).c_str());
-  std::fflush(stdout);
+  print_flight_header(scene, options);
   std::unique_ptr<Recorder> recorder;
-  if (record.any()) {
+  if (record.any())
     recorder = std::make_unique<Recorder>(record, FlyingSpace{scene.lower, scene.upper, paths},
                                           scene.name);
-    options.frame_interval = recorder->frame_interval();
-    options.on_frame = [&](const mjModel* m, const mjData* d, double t) {
-      recorder->on_frame(m, d, t);
-    };
-  }
-  // A progress line on stderr every 5 s of wall time, for long flights.
-  const auto wall_start = std::chrono::steady_clock::now();
-  double next_report = 5;  // (s of wall time)
-  options.on_progress = [&](double t, double limit) {
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    if (wall < next_report) return;
-    next_report = wall + 5;
-    std::fprintf(stderr, "  flying: t = %.0f s simulated (limit %.0f s), %.0f s elapsed\n", t, limit,
-                 wall);
-  };
-  FlightResult r = fly(scene, paths, options);
+  FlightResult r = fly_reporting(scene, paths, options, recorder.get());
   r.summary.plan = source;
 
-  // 4 - Outputs, each written whole or not at all.
-  write_file_atomic((fs::path(out) / "scene.xml").string(), r.mjcf);
-  // A flight that stopped early keeps its rows under a name that says so; a flight.csv left by an
-  // earlier run in the same folder is removed so it cannot pass for this one.
-  const bool complete = r.error.empty();
-  const fs::path log_path = fs::path(out) / (complete ? "flight.csv" : "flight.incomplete.csv");
-  if (!complete) fs::remove(fs::path(out) / "flight.csv");
-  write_file_atomic(log_path.string(), flight_csv(r.log));
-  write_file_atomic((fs::path(out) / "summary.json").string(), summary_json(r.summary));
-  std::printf("  simulated %.1f s in %lld steps, wall %.3f s (%.0fx real time)\n", r.sim_time,
-              r.steps, r.wall_seconds, r.wall_seconds > 0 ? r.sim_time / r.wall_seconds : 0.0);
-  std::fputs(summary_text(r.summary).c_str(), stdout);
-  std::printf("  wrote %s/{%sscene.xml, %s, summary.json}\n", out.c_str(),
-              planned_here ? "paths.json, " : "", log_path.filename().c_str());
-  std::fflush(stdout);
+  // 4 - Outputs, then the recording, then the exit code.
+  const fs::path log_path = write_fly_outputs(r, out, planned_here);
   const bool recorded = !recorder || recorder->finish();  // After the logs: they never wait on it.
-  if (!complete) {
+  if (!r.error.empty()) {
     std::fprintf(stderr, "swarmsim fly: error: %s; the log up to then is %s (incomplete)\n",
                  r.error.c_str(), log_path.string().c_str());
     return 4;

@@ -36,58 +36,27 @@ void apply_turbulence_level(const std::string& level, DisturbanceSettings& d) {
                      "must be none, light, moderate or severe, got '" + level + "'");
 }
 
-int run_validate(int argc, char** argv) {
-  const std::vector<OptionSpec> specs = {
-      {"--paths", true, "paths.json to validate (default: plan first with --algo, written to --out)"},
-      {"--algo", true, "planner when no --paths is given (default recommended)"},
-      {"--trials", true, "number of flights K (default 100)"},
-      {"--seed", true, "base disturbance seed S; trial n flies with a seed derived from S and n "
-                       "(default: the scene's disturbance.seed)"},
-      {"--threads", true, "worker threads (default: every core); results do not depend on it"},
-      turbulence_option(),
-      {"--out", true, "output directory (default renders/validate-SCENE)"},
-      {"--help", false, "this text (also -h)"}};
-  const Args args(argc, argv, 2, specs);
-  if (args.has("--help")) {
-    std::fputs(usage("swarmsim validate SCENE [options]", specs).c_str(), stdout);
-    return 0;
-  }
-  namespace fs = std::filesystem;
-  // 1 - Everything is checked before anything is written.
-  if (args.positional().size() != 1)
-    throw InputError("command line", "SCENE", "exactly one scene file is expected, got " +
-                                                  std::to_string(args.positional().size()));
-  Scene scene = load_scene(args.positional()[0]);
-  apply_turbulence_option(args, scene);
-  check_airframe_can_fly(scene);
-  ValidationOptions options;
-  options.trials = static_cast<int>(args.get_int("--trials", 100, 1, 1000000));
-  options.seed = args.get_seed("--seed", scene.disturbance.seed);
-  options.threads = static_cast<int>(args.get_int("--threads", 0, 1, 1024));  // Unset: 0, every core.
-  const std::string out = args.get("--out", "renders/validate-" + file_safe(scene.name));
-  const bool planned_here = !args.has("--paths");
-  if (!planned_here && args.has("--algo"))
-    throw InputError("command line", "--algo",
-                     "plans the paths validated, so it cannot go with --paths (give one of them)");
-  const std::string algo_name = args.get("--algo", "recommended");
-  const auto algorithm = make_algorithm(algo_name, scene.planner);
-  std::vector<Path> paths;
-  std::string paths_file = args.get("--paths", "");
-  if (!planned_here) paths = read_paths(paths_file, scene);
-  ensure_output_dir(out);
+namespace {
 
-  // 2 - Without --paths: plan with the scene's planner seed.
-  if (planned_here) {
-    const std::uint64_t seed = scene.planner.seed;
-    std::printf("swarmsim validate: planning scene %s with %s, seed %s\n", scene.name.c_str(),
-                algo_name.c_str(), seed_text(seed).c_str());
-    const SwarmPlan plan = plan_swarm(scene, *algorithm, seed);
-    paths = plan.paths();
-    paths_file = (fs::path(out) / "paths.json").string();
-    write_file_atomic(paths_file, paths_json(plan, scene));
-  }
+namespace fs = std::filesystem;
 
-  // 3 - The trials, with a progress line on stderr and Ctrl-C keeping the finished ones.
+// Without --paths: plan with the scene's planner seed and write the plan to OUT/paths.json;
+// returns the paths and names their file in paths_file.
+std::vector<Path> plan_to_validate(const Scene& scene, const std::string& algo_name,
+                                   const Algorithm& algorithm, const std::string& out,
+                                   std::string& paths_file) {
+  const std::uint64_t seed = scene.planner.seed;
+  std::printf("swarmsim validate: planning scene %s with %s, seed %s\n", scene.name.c_str(),
+              algo_name.c_str(), seed_text(seed).c_str());
+  const SwarmPlan plan = plan_swarm(scene, algorithm, seed);
+  paths_file = (fs::path(out) / "paths.json").string();
+  write_file_atomic(paths_file, paths_json(plan, scene));
+  return plan.paths();
+}
+
+// The trials, with a progress line on stderr and Ctrl-C keeping the finished ones.
+ValidationRun run_trials(const Scene& scene, const std::vector<Path>& paths,
+                         ValidationOptions& options) {
   std::printf("swarmsim validate: scene %s, %zu drones, %d trials, base seed %s, disturbance: "
               "%s\n",
               scene.name.c_str(), scene.drones.size(), options.trials,
@@ -115,8 +84,13 @@ int run_validate(int argc, char** argv) {
     throw;
   }
   std::signal(SIGINT, previous);
+  return run;
+}
 
-  // 4 - Outputs, each written whole or not at all.
+// Outputs, each written whole or not at all, and the run's lines on stdout.
+void write_validate_outputs(const Scene& scene, const ValidationRun& run,
+                            const ValidationOptions& options, const std::string& out,
+                            const std::string& paths_file, bool planned_here) {
   write_file_atomic((fs::path(out) / "trials.csv").string(), trials_csv(run));
   write_file_atomic((fs::path(out) / "validation.json").string(),
                     validation_json(scene, run, options, paths_file));
@@ -129,6 +103,55 @@ int run_validate(int argc, char** argv) {
               planned_here ? "paths.json, " : "",
               figures.drawn ? ", clearance_cdf.png, cross_track_envelope.png" : "");
   if (!figures.drawn) std::printf("  figures not drawn: %s\n", figures.message.c_str());
+}
+
+}  // namespace
+
+int run_validate(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = {
+      {"--paths", true, "paths.json to validate (default: plan first with --algo, written to --out)"},
+      {"--algo", true, "planner when no --paths is given (default recommended)"},
+      {"--trials", true, "number of flights K (default 100)"},
+      {"--seed", true, "base disturbance seed S; trial n flies with a seed derived from S and n "
+                       "(default: the scene's disturbance.seed)"},
+      {"--threads", true, "worker threads (default: every core); results do not depend on it"},
+      turbulence_option(),
+      {"--out", true, "output directory (default renders/validate-SCENE)"},
+      {"--help", false, "this text (also -h)"}};
+  const Args args(argc, argv, 2, specs);
+  if (args.has("--help")) {
+    std::fputs(usage("swarmsim validate SCENE [options]", specs).c_str(), stdout);
+    return 0;
+  }
+  // 1 - Everything is checked before anything is written.
+  if (args.positional().size() != 1)
+    throw InputError("command line", "SCENE", "exactly one scene file is expected, got " +
+                                                  std::to_string(args.positional().size()));
+  Scene scene = load_scene(args.positional()[0]);
+  apply_turbulence_option(args, scene);
+  check_airframe_can_fly(scene);
+  ValidationOptions options;
+  options.trials = static_cast<int>(args.get_int("--trials", 100, 1, 1000000));
+  options.seed = args.get_seed("--seed", scene.disturbance.seed);
+  options.threads = static_cast<int>(args.get_int("--threads", 0, 1, 1024));  // Unset: 0, every core.
+  const std::string out = args.get("--out", "renders/validate-" + file_safe(scene.name));
+  const bool planned_here = !args.has("--paths");
+  if (!planned_here && args.has("--algo"))
+    throw InputError("command line", "--algo",
+                     "plans the paths validated, so it cannot go with --paths (give one of them)");
+  const std::string algo_name = args.get("--algo", "recommended");
+  const auto algorithm = make_algorithm(algo_name, scene.planner);
+  std::vector<Path> paths;
+  std::string paths_file = args.get("--paths", "");
+  if (!planned_here) paths = read_paths(paths_file, scene);
+  ensure_output_dir(out);
+
+  // 2 - Without --paths: plan with the scene's planner seed.
+  if (planned_here) paths = plan_to_validate(scene, algo_name, *algorithm, out, paths_file);
+
+  // 3 - The trials; 4 - their outputs.
+  const ValidationRun run = run_trials(scene, paths, options);
+  write_validate_outputs(scene, run, options, out, paths_file, planned_here);
   if (run.cancelled) {
     std::fprintf(stderr, "swarmsim validate: interrupted: kept %zu of %d trials\n",
                  run.trials.size(), options.trials);

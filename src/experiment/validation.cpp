@@ -236,14 +236,11 @@ nlohmann::ordered_json percentiles(std::vector<double> v) {
           {"p95", quantile(finite, 0.95)}};
 }
 
-}  // namespace
-
-std::string validation_json(const Scene& scene, const ValidationRun& run,
-                            const ValidationOptions& options, const std::string& paths_file) {
+// The run's header fields: what was flown, how many trials, how fast, and the definitions.
+void validation_header(nlohmann::ordered_json& j, const Scene& scene, const ValidationRun& run,
+                       const ValidationOptions& options, const std::string& paths_file) {
   const int n = static_cast<int>(scene.drones.size());
   const long long trials = static_cast<long long>(run.trials.size());
-  const double sd = scene.planner.safety_distance;
-  nlohmann::ordered_json j;
   j["scene"] = scene.name;
   j["paths"] = paths_file;
   j["disturbance"] = describe(scene.disturbance);
@@ -258,73 +255,98 @@ std::string validation_json(const Scene& scene, const ValidationRun& run,
   j["flights_per_second"] = run.wall_seconds > 0 ? trials / run.wall_seconds : 0.0;
   j["drone_seconds_per_second"] = run.wall_seconds > 0 ? drone_seconds / run.wall_seconds : 0.0;
   j["drone_radius"] = run.drone_radius;
-  j["safety_distance"] = sd;
+  j["safety_distance"] = scene.planner.safety_distance;
   j["definitions"] = {
       {"reach_goal", "came within flight.goal_tolerance of the goal"},
       {"contact", "MuJoCo reported a contact with an obstacle, the ground or another drone"},
       {"clearance_below_radius", "minimum obstacle clearance (hull sphere to surface) < drone_radius"},
       {"separation_below_sd", "minimum distance to another drone < planner.safety_distance"},
       {"pass", "the flight verdict passed (docs/flight.md)"}};
+}
 
-  auto block = [&](auto&& take) {
-    long long reached = 0, contact = 0, close = 0, crowded = 0, pass = 0;
-    std::vector<double> clearance, ground;
-    for (const TrialRecord& t : run.trials) {
-      Outcome o;
-      double c = kNone, gc = kNone;
-      take(t, o, c, gc);
-      reached += o.reached, contact += o.contact, close += o.close, crowded += o.crowded,
-          pass += o.pass;
-      clearance.push_back(c);
-      ground.push_back(gc);
-    }
-    return nlohmann::ordered_json{{"p_reach_goal", proportion(reached, trials)},
-                                  {"p_contact", proportion(contact, trials)},
-                                  {"p_clearance_below_radius", proportion(close, trials)},
-                                  {"p_separation_below_sd", proportion(crowded, trials)},
-                                  {"p_pass", proportion(pass, trials)},
-                                  {"min_clearance", percentiles(clearance)},
-                                  {"min_ground_clearance", percentiles(ground)}};
-  };
-  j["formation"] = block([&](const TrialRecord& t, Outcome& o, double& c, double& gc) {
+// One block of proportions and clearance percentiles over the trials; take(t, o, c, gc) gives a
+// trial's outcome and its obstacle and ground clearances (m).
+template <typename Take>
+nlohmann::ordered_json outcome_block(const ValidationRun& run, Take&& take) {
+  const long long trials = static_cast<long long>(run.trials.size());
+  long long reached = 0, contact = 0, close = 0, crowded = 0, pass = 0;
+  std::vector<double> clearance, ground;
+  for (const TrialRecord& t : run.trials) {
+    Outcome o;
+    double c = kNone, gc = kNone;
+    take(t, o, c, gc);
+    reached += o.reached, contact += o.contact, close += o.close, crowded += o.crowded,
+        pass += o.pass;
+    clearance.push_back(c);
+    ground.push_back(gc);
+  }
+  return nlohmann::ordered_json{{"p_reach_goal", proportion(reached, trials)},
+                                {"p_contact", proportion(contact, trials)},
+                                {"p_clearance_below_radius", proportion(close, trials)},
+                                {"p_separation_below_sd", proportion(crowded, trials)},
+                                {"p_pass", proportion(pass, trials)},
+                                {"min_clearance", percentiles(clearance)},
+                                {"min_ground_clearance", percentiles(ground)}};
+}
+
+// The formation's block, then one block per drone.
+void validation_outcomes(nlohmann::ordered_json& j, const Scene& scene, const ValidationRun& run) {
+  const int n = static_cast<int>(scene.drones.size());
+  const double sd = scene.planner.safety_distance;
+  j["formation"] = outcome_block(run, [&](const TrialRecord& t, Outcome& o, double& c, double& gc) {
     o = formation_outcome(t, run.drone_radius, sd);
     for (const DroneSummary& d : t.drones)
       c = std::min(c, d.min_clearance), gc = std::min(gc, d.min_ground_clearance);
   });
   j["drones"] = nlohmann::ordered_json::array();
   for (int i = 0; i < n; ++i) {
-    nlohmann::ordered_json b = block([&](const TrialRecord& t, Outcome& o, double& c, double& gc) {
+    nlohmann::ordered_json b = outcome_block(run, [&](const TrialRecord& t, Outcome& o, double& c, double& gc) {
       o = outcome(t.drones[i], run.drone_radius, sd);
       c = t.drones[i].min_clearance, gc = t.drones[i].min_ground_clearance;
     });
     b["drone"] = number_of(i);
     j["drones"].push_back(b);
   }
-  // The worst trial: failed ones first, then the most drones in contact, then the closest call.
+}
+
+// The worst trial: failed ones first, then the most drones in contact, then the closest call.
+void validation_worst_trial(nlohmann::ordered_json& j, const Scene& scene, const ValidationRun& run,
+                            const std::string& paths_file) {
+  const int n = static_cast<int>(scene.drones.size());
   const TrialRecord* worst = nullptr;
   for (const TrialRecord& t : run.trials)
     if (!worst || worse(t, *worst)) worst = &t;
-  if (worst) {
-    int drone = 0;
-    auto closest = [](const DroneSummary& d) { return std::min(d.min_clearance, d.min_ground_clearance); };
-    for (int i = 0; i < n; ++i)
-      if (closest(worst->drones[i]) < closest(worst->drones[drone])) drone = i;
-    const double c = trial_clearance(*worst);
-    j["worst_trial"] = {
-        {"trial", number_of(worst->trial)},
-        {"seed", seed_text(worst->seed)},
-        {"ranked_by", "failed first, then drones in contact, then the smallest clearance to an "
-                      "obstacle or the ground"},
-        {"clearance", std::isfinite(c) ? nlohmann::ordered_json(c) : nlohmann::ordered_json(nullptr)},
-        {"min_clearance", finite_or_null(worst->drones[drone].min_clearance)},
-        {"min_ground_clearance", finite_or_null(worst->drones[drone].min_ground_clearance)},
-        {"drone", number_of(drone)},
-        {"drones_in_contact", drones_in_contact(*worst)},
-        {"verdict", worst->pass ? "pass" : "fail"},
-        {"reasons", worst->reasons},
-        {"replay", "swarmsim fly " + scene.source + " --paths " + paths_file +
-                       " --disturbance-seed " + seed_text(worst->seed)}};
-  }
+  if (!worst) return;
+  int drone = 0;
+  auto closest = [](const DroneSummary& d) { return std::min(d.min_clearance, d.min_ground_clearance); };
+  for (int i = 0; i < n; ++i)
+    if (closest(worst->drones[i]) < closest(worst->drones[drone])) drone = i;
+  const double c = trial_clearance(*worst);
+  j["worst_trial"] = {
+      {"trial", number_of(worst->trial)},
+      {"seed", seed_text(worst->seed)},
+      {"ranked_by", "failed first, then drones in contact, then the smallest clearance to an "
+                    "obstacle or the ground"},
+      {"clearance", std::isfinite(c) ? nlohmann::ordered_json(c) : nlohmann::ordered_json(nullptr)},
+      {"min_clearance", finite_or_null(worst->drones[drone].min_clearance)},
+      {"min_ground_clearance", finite_or_null(worst->drones[drone].min_ground_clearance)},
+      {"drone", number_of(drone)},
+      {"drones_in_contact", drones_in_contact(*worst)},
+      {"verdict", worst->pass ? "pass" : "fail"},
+      {"reasons", worst->reasons},
+      {"replay", "swarmsim fly " + scene.source + " --paths " + paths_file +
+                     " --disturbance-seed " + seed_text(worst->seed)}};
+}
+
+}  // namespace
+
+std::string validation_json(const Scene& scene, const ValidationRun& run,
+                            const ValidationOptions& options, const std::string& paths_file) {
+  // Header, outcome blocks and the worst trial, then the first 50 failed trials.
+  nlohmann::ordered_json j;
+  validation_header(j, scene, run, options, paths_file);
+  validation_outcomes(j, scene, run);
+  validation_worst_trial(j, scene, run, paths_file);
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   for (const TrialRecord& t : run.trials)
     if (!t.pass && failed.size() < 50)
@@ -354,27 +376,33 @@ std::string validation_text(const Scene& scene, const ValidationRun& run) {
   return o;
 }
 
-FigureOutcome write_validation_figures(const ValidationRun& run, const ValidationOptions& options,
-                                       const Scene& scene, const std::string& dir) {
-  if (run.trials.empty()) return {false, {}, "no trial finished"};
-  ensure_output_dir(dir);
-  const fs::path d(dir);
-  const int n = run.trials.empty() ? 0 : static_cast<int>(run.trials[0].drones.size());
-  // 1 - Data: one block per drone.
+namespace {
+
+// The figures' data, one block per drone, and the ranges the script needs.
+struct ValidationFigureData {
   std::string cdf, env;
   double p95_top = 0;  // Largest 95th percentile of the cross-track (m), for the y range.
+  double lowest = 0, closest_median = kNone;  // The CDF's x range (m).
+};
+
+// 1 - Data: one block per drone.
+ValidationFigureData validation_figure_data(const ValidationRun& run,
+                                            const ValidationOptions& options, int n) {
+  ValidationFigureData f;
+  std::string& cdf = f.cdf;
+  std::string& env = f.env;
   // The CDF's x range: from the lowest clearance (or minus one radius) to three times the
   // smallest drone median, so the drones that come close are readable; farther ones run off
   // the right edge (they are safe by a wide margin).
-  double lowest = -run.drone_radius, closest_median = kNone;
+  f.lowest = -run.drone_radius;
   for (int i = 0; i < n; ++i) {
     std::vector<double> c;
     for (const TrialRecord& t : run.trials)
       if (std::isfinite(t.drones[i].min_clearance)) c.push_back(t.drones[i].min_clearance);
     std::sort(c.begin(), c.end());
     if (!c.empty()) {
-      lowest = std::min(lowest, c.front());
-      closest_median = std::min(closest_median, quantile(c, 0.5));
+      f.lowest = std::min(f.lowest, c.front());
+      f.closest_median = std::min(f.closest_median, quantile(c, 0.5));
     }
     cdf += "# drone " + std::to_string(number_of(i)) + ": min clearance (m), fraction of trials <= it\n";
     for (std::size_t k = 0; k < c.size(); ++k)
@@ -389,15 +417,19 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
         if (static_cast<int>(t.drones[i].cross_track_profile.size()) == options.profile_bins)
           v.push_back(t.drones[i].cross_track_profile[b]);
       if (v.empty()) continue;
-      p95_top = std::max(p95_top, quantile(v, 0.95));
+      f.p95_top = std::max(f.p95_top, quantile(v, 0.95));
       env += fmt("%.6g %.6g ", (b + 0.5) / options.profile_bins, quantile(v, 0.5)) +
              fmt("%.6g %.6g\n", quantile(v, 0.95), *std::max_element(v.begin(), v.end()));
     }
     env += "\n\n";
   }
-  write_file_atomic((d / "clearance_cdf.dat").string(), cdf);
-  write_file_atomic((d / "cross_track_envelope.dat").string(), env);
-  // 2 - The script; drone colours as in the videos (src/common/palette.h).
+  return f;
+}
+
+// 2 - The script; drone colours as in the videos (src/common/palette.h).
+std::string validation_figure_script(const ValidationRun& run, const Scene& scene, int n,
+                                     const ValidationFigureData& f) {
+  const double lowest = f.lowest, closest_median = f.closest_median;
   std::string o = "# Generated by swarmsim validate; run `gnuplot validation.gp` in this folder.\n";
   o += "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { set terminal pngcairo size 1200,700 "
        "font 'Sans,11' } else { set terminal png size 1200,700 }\n";
@@ -427,7 +459,7 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
        "unset arrow\nunset label 1\nset xrange [*:*]\n";
   // The y range shows the corridor and the typical envelope; a crash's outliers are clipped
   // (their values are in cross_track_envelope.dat).
-  const double top = std::max(1.5 * corridor, 1.3 * p95_top);
+  const double top = std::max(1.5 * corridor, 1.3 * f.p95_top);
   o += "set output 'cross_track_envelope.png.part'\n"
        "set title 'Cross-track error along the path over " + k +
        " trials: median (thick), 95th percentile (thin), largest (dashed); black: the " +
@@ -440,7 +472,22 @@ FigureOutcome write_validation_figures(const ValidationRun& run, const Validatio
        "for [d=0:D-1] '' index d using 1:4 with lines lw 1 dt 2 lc rgb C[d%8+1] notitle, " +
        fmt("%.6g", corridor) + " with lines lw 2 dt 3 lc rgb 'black' title 'corridor'\n";
   o += "unset output\n";
-  write_file_atomic((d / "validation.gp").string(), o);
+  return o;
+}
+
+}  // namespace
+
+FigureOutcome write_validation_figures(const ValidationRun& run, const ValidationOptions& options,
+                                       const Scene& scene, const std::string& dir) {
+  // The data files, then the script, then gnuplot.
+  if (run.trials.empty()) return {false, {}, "no trial finished"};
+  ensure_output_dir(dir);
+  const fs::path d(dir);
+  const int n = run.trials.empty() ? 0 : static_cast<int>(run.trials[0].drones.size());
+  const ValidationFigureData f = validation_figure_data(run, options, n);
+  write_file_atomic((d / "clearance_cdf.dat").string(), f.cdf);
+  write_file_atomic((d / "cross_track_envelope.dat").string(), f.env);
+  write_file_atomic((d / "validation.gp").string(), validation_figure_script(run, scene, n, f));
   return run_gnuplot(dir, "validation.gp", {"clearance_cdf", "cross_track_envelope"});
 }
 
