@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "common/numbering.h"
-#include "experiment/number_text.h"
+#include "common/number_format.h"
 
 namespace swarmsim {
 namespace {

@@ -7,8 +7,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/number_format.h"
 #include "experiment/campaign_results.h"
-#include "experiment/number_text.h"
 #include "experiment/validation.h"
 #include "fly/flight.h"
 #include "plan/feasibility.h"

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "common/number_format.h"
 #include "experiment/campaign_tally.h"
-#include "experiment/number_text.h"
 #include "experiment/statistics.h"
 
 namespace swarmsim {

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "common/atomic_file.h"
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "common/palette.h"
 #include "experiment/paper_values.h"
@@ -17,12 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fmt(const char* f, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, a);
-  return buf;
-}
-std::string g(double v) { return fmt("%.10g", v); }
 
 // The paper's spelling of its algorithms' names; the others as the command line spells them.
 std::string display_name(const std::string& n) {
@@ -63,8 +58,8 @@ std::string curves_dat(const std::vector<AlgorithmSummary>& s) {
     o += "# " + a.name + "\n";
     for (std::size_t t = 0; t < a.afv_curve[0].size(); ++t) {
       o += std::to_string(t);
-      for (int d = 0; d < a.drones; ++d) o += " " + g(a.run1_curve[d][std::min(t, a.run1_curve[d].size() - 1)]);
-      for (int d = 0; d < a.drones; ++d) o += " " + g(a.afv_curve[d][t]);
+      for (int d = 0; d < a.drones; ++d) o += " " + significant(a.run1_curve[d][std::min(t, a.run1_curve[d].size() - 1)], 10);
+      for (int d = 0; d < a.drones; ++d) o += " " + significant(a.afv_curve[d][t], 10);
       o += "\n";
     }
     o += "\n\n";
@@ -83,7 +78,7 @@ void path_data(const Scene& scene, const ProtocolConfig& config, const ProtocolR
     const RunRecord& rec = result.records[result.index(a, 1, config.runs)];
     crossings += "NaN NaN NaN\n";
     for (const auto& dp : rec.plan.drones) {
-      for (const Vec3& w : dp.path) paths += g(w.x) + " " + g(w.y) + " " + g(w.z) + "\n";
+      for (const Vec3& w : dp.path) paths += significant(w.x, 10) + " " + significant(w.y, 10) + " " + significant(w.z, 10) + "\n";
       paths += "\n\n";
       for (std::size_t j = 0; j + 1 < dp.path.size(); ++j) {
         bool through = false;
@@ -91,7 +86,7 @@ void path_data(const Scene& scene, const ProtocolConfig& config, const ProtocolR
           through |= point_segment_distance(o.center, dp.path[j], dp.path[j + 1]) < o.radius;
         if (!through) continue;
         for (const Vec3& w : {dp.path[j], dp.path[j + 1]})
-          crossings += g(w.x) + " " + g(w.y) + " " + g(w.z) + "\n";
+          crossings += significant(w.x, 10) + " " + significant(w.y, 10) + " " + significant(w.z, 10) + "\n";
         crossings += "\n";
       }
     }
@@ -102,11 +97,11 @@ void path_data(const Scene& scene, const ProtocolConfig& config, const ProtocolR
 // bars.dat: name, our FAMI, paper FAMI, our failure number, our time (s), paper time (s).
 std::string bars_dat(const std::vector<AlgorithmSummary>& s) {
   std::string o = "# name fami paper_fami failures seconds paper_seconds ('?' = not in the paper)\n";
-  auto val = [](double v) { return std::isnan(v) ? std::string("?") : g(v); };
+  auto val = [](double v) { return std::isnan(v) ? std::string("?") : significant(v, 10); };
   for (const auto& a : s) {
     const PaperValues p = paper_values(a.name);
-    o += "\"" + display_name(a.name) + "\" " + g(a.formation_ami) + " " + val(p.formation_ami) +
-         " " + std::to_string(a.failure_total) + " " + g(a.mean_seconds) + " " +
+    o += "\"" + display_name(a.name) + "\" " + significant(a.formation_ami, 10) + " " + val(p.formation_ami) +
+         " " + std::to_string(a.failure_total) + " " + significant(a.mean_seconds, 10) + " " +
          val(p.formation_seconds) + "\n";
   }
   return o;
@@ -145,8 +140,8 @@ struct Box {
   double left, bottom, right, top;
 };
 std::string margins(const Box& b) {
-  return "set lmargin at screen " + g(b.left) + "\nset rmargin at screen " + g(b.right) +
-         "\nset bmargin at screen " + g(b.bottom) + "\nset tmargin at screen " + g(b.top) + "\n";
+  return "set lmargin at screen " + significant(b.left, 10) + "\nset rmargin at screen " + significant(b.right, 10) +
+         "\nset bmargin at screen " + significant(b.bottom, 10) + "\nset tmargin at screen " + significant(b.top, 10) + "\n";
 }
 
 // The terminal line for a canvas of w x h pixels (pngcairo when there, else png).
@@ -288,16 +283,16 @@ std::string top_view(const ScriptInput& in, const PathCanvas& c, int a) {
   const double ystep = tick_step(scene.upper.y - scene.lower.y, 4);
   std::string o = margins(c.view(in, a, false)) + ground_background() + "set title " +
                   quoted(display_name(in.s[a].name)) + " offset 0,-0.6\nset yrange [" +
-                  g(scene.lower.y) + ":" + g(scene.upper.y) + "]\nset ytics " +
-                  g(scene.lower.y + ystep) + "," + g(ystep) +
+                  significant(scene.lower.y, 10) + ":" + significant(scene.upper.y, 10) + "]\nset ytics " +
+                  significant(scene.lower.y + ystep, 10) + "," + significant(ystep, 10) +
                   "\nset format x ''\nunset xlabel\nset ylabel 'y (m)'\n";
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     const Obstacle& ob = scene.obstacles[k];
-    o += "set object " + std::to_string(k + 2) + " ellipse at " + g(ob.center.x) + "," +
-         g(ob.center.y) + " size " + g(2 * ob.radius) + "," + g(2 * ob.radius) + " " +
+    o += "set object " + std::to_string(k + 2) + " ellipse at " + significant(ob.center.x, 10) + "," +
+         significant(ob.center.y, 10) + " size " + significant(2 * ob.radius, 10) + "," + significant(2 * ob.radius, 10) + " " +
          kObstacleFill + " back\n";
     o += "set label " + std::to_string(k + 1) + " 'obs " + std::to_string(number_of(k)) + "' at " +
-         g(ob.center.x + 0.71 * ob.radius) + "," + g(ob.center.y + 0.71 * ob.radius) +
+         significant(ob.center.x + 0.71 * ob.radius, 10) + "," + significant(ob.center.y + 0.71 * ob.radius, 10) +
          " left offset 0.2,0.2 font ',9' tc rgb 'white' front\n";
   }
   o += "plot for [d=0:D-1] 'paths.dat' index (" + std::to_string(a) +
@@ -317,12 +312,12 @@ std::string side_view(const ScriptInput& in, const PathCanvas& c, int a) {
   top_z = std::min(scene.upper.z, scene.lower.z + 1.08 * (top_z - scene.lower.z));
   const double zstep = tick_step(top_z - scene.lower.z, 4);
   std::string o = margins(c.view(in, a, true)) + ground_background() + "unset title\nset yrange [" +
-                  g(scene.lower.z) + ":" + g(top_z) + "]\nset ytics " + g(zstep) +
+                  significant(scene.lower.z, 10) + ":" + significant(top_z, 10) + "]\nset ytics " + significant(zstep, 10) +
                   "\nset format x '%g'\nset xlabel 'x (m)' offset 0,0.4\nset ylabel 'z (m)'\n";
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     const Obstacle& ob = scene.obstacles[k];
-    o += "set object " + std::to_string(k + 2) + " ellipse at " + g(ob.center.x) + "," +
-         g(ob.center.z) + " size " + g(2 * ob.radius) + "," + g(2 * ob.radius) + " " +
+    o += "set object " + std::to_string(k + 2) + " ellipse at " + significant(ob.center.x, 10) + "," +
+         significant(ob.center.z, 10) + " size " + significant(2 * ob.radius, 10) + "," + significant(2 * ob.radius, 10) + " " +
          kObstacleFill + " back\n";
   }
   o += "plot for [d=0:D-1] 'paths.dat' index (" + std::to_string(a) +
@@ -342,8 +337,8 @@ std::string path_views(const ScriptInput& in) {
                  "and numbered as on the terminal; below it the side view (x, z), z stretched",
                  "red: a segment through an obstacle") +
        "\n";
-  o += "set key off\nset grid lc rgb '#d0d0d0'\nset xrange [" + g(scene.lower.x) + ":" +
-       g(scene.upper.x) + "]\nset xtics " + g(tick_step(scene.upper.x - scene.lower.x, 4)) + "\n";
+  o += "set key off\nset grid lc rgb '#d0d0d0'\nset xrange [" + significant(scene.lower.x, 10) + ":" +
+       significant(scene.upper.x, 10) + "]\nset xtics " + significant(tick_step(scene.upper.x - scene.lower.x, 4), 10) + "\n";
   for (int a = 0; a < in.n; ++a)
     o += "# " + in.s[a].name + "\n" + top_view(in, c, a) + side_view(in, c, a);
   return o + path_legend(c.legend_px / c.height, true, !scene.obstacles.empty()) + "unset multiplot\n";
@@ -361,25 +356,25 @@ std::string view_3d(const ScriptInput& in) {
   o += "set multiplot title 'Planned paths of run 1, 3D view, equal axes (Figs 7, 10)'\n"
        "set key off\n";
   o += "set parametric\nset urange [0:2*pi]\nset vrange [-pi/2:pi/2]\nset isosamples 16,9\n";
-  o += "set view 60,30\nset view equal xyz\nset border 4095\nset xyplane at " + g(scene.lower.z) +
+  o += "set view 60,30\nset view equal xyz\nset border 4095\nset xyplane at " + significant(scene.lower.z, 10) +
        "\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nunset zlabel\n"
-       "set format z '%g m'\nset xtics " + g(step) + "\nset ytics " + g(step) + "\nset ztics " +
-       g(step) + "\n";
-  o += "set xrange [" + g(scene.lower.x) + ":" + g(scene.upper.x) + "]\nset yrange [" +
-       g(scene.lower.y) + ":" + g(scene.upper.y) + "]\nset zrange [" + g(scene.lower.z) + ":" +
-       g(scene.upper.z) + "]\n";
+       "set format z '%g m'\nset xtics " + significant(step, 10) + "\nset ytics " + significant(step, 10) + "\nset ztics " +
+       significant(step, 10) + "\n";
+  o += "set xrange [" + significant(scene.lower.x, 10) + ":" + significant(scene.upper.x, 10) + "]\nset yrange [" +
+       significant(scene.lower.y, 10) + ":" + significant(scene.upper.y, 10) + "]\nset zrange [" + significant(scene.lower.z, 10) + ":" +
+       significant(scene.upper.z, 10) + "]\n";
   std::string spheres;
   for (const Obstacle& ob : scene.obstacles)
-    spheres += g(ob.center.x) + "+" + g(ob.radius) + "*cos(u)*cos(v), " + g(ob.center.y) + "+" +
-               g(ob.radius) + "*sin(u)*cos(v), " + g(ob.center.z) + "+" + g(ob.radius) +
+    spheres += significant(ob.center.x, 10) + "+" + significant(ob.radius, 10) + "*cos(u)*cos(v), " + significant(ob.center.y, 10) + "+" +
+               significant(ob.radius, 10) + "*sin(u)*cos(v), " + significant(ob.center.z, 10) + "+" + significant(ob.radius, 10) +
                "*sin(v) with lines lc rgb '#c8c8c8' notitle, ";
   for (int a = 0; a < in.n; ++a) {
     const int row = a / in.cols, col = a % in.cols;
     const double x0 = col * panel_w, y0 = legend_frac + (in.rows - 1 - row) * panel_h;
     // The plot a little right of the panel's edge, so the z tick labels stay inside it.
-    o += "set origin " + g(x0 + 0.03 * panel_w) + "," + g(y0) + "\nset size " + g(0.97 * panel_w) +
-         "," + g(panel_h) + "\nset object 1 rectangle from screen " + g(x0 + 0.004) + "," +
-         g(y0 + 0.004) + " to screen " + g(x0 + panel_w - 0.004) + "," + g(y0 + panel_h - 0.004) +
+    o += "set origin " + significant(x0 + 0.03 * panel_w, 10) + "," + significant(y0, 10) + "\nset size " + significant(0.97 * panel_w, 10) +
+         "," + significant(panel_h, 10) + "\nset object 1 rectangle from screen " + significant(x0 + 0.004, 10) + "," +
+         significant(y0 + 0.004, 10) + " to screen " + significant(x0 + panel_w - 0.004, 10) + "," + significant(y0 + panel_h - 0.004, 10) +
          " behind fc rgb '" + kGround + "' fs solid 1.0 noborder\n";
     o += "set title " + quoted(display_name(in.s[a].name)) + "\n";
     o += "splot " + spheres + "for [d=0:D-1] 'paths.dat' index (" + std::to_string(a) +
@@ -418,7 +413,7 @@ std::string script(const Scene& scene, const ProtocolConfig& config,
   const int n = static_cast<int>(s.size());
   const Grid panels = grid(n);
   const ScriptInput in{scene, config, s, result, n, static_cast<int>(scene.drones.size()),
-                       g(scene.planner.failure_threshold), panels.rows, panels.cols};
+                       significant(scene.planner.failure_threshold, 10), panels.rows, panels.cols};
   return script_header(in) + curve_figure(in, 0) + curve_figure(in, 1) + path_views(in) +
          view_3d(in) + bar_charts(in);
 }

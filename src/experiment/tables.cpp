@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "experiment/paper_values.h"
 #include "experiment/statistics.h"
@@ -12,18 +12,10 @@
 namespace swarmsim {
 namespace {
 
-std::string fmt(const char* f, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, f);
-  std::vsnprintf(buf, sizeof buf, f, ap);
-  va_end(ap);
-  return buf;
-}
-
-// A number or "n/a" (NaN).
-std::string num(double v, const char* f = "%.4f") { return std::isnan(v) ? "n/a" : fmt(f, v); }
-std::string pct(double v) { return std::isnan(v) ? "n/a" : fmt("%+.3f", v); }
+// A number or "n/a" (NaN), the tables' spelling of a value the paper's table has lost; the
+// formats are src/common/number_format.h's.
+std::string num(double v, const char* f = "%.4f") { return std::isnan(v) ? "n/a" : format_doubles(f, v); }
+std::string pct(double v) { return std::isnan(v) ? "n/a" : format_doubles("%+.3f", v); }
 
 // Percent change of a against b: 100 (a - b) / b.
 double change(double a, double b) { return 100.0 * (a - b) / b; }
@@ -36,7 +28,7 @@ const AlgorithmSummary* find(const std::vector<AlgorithmSummary>& s, const std::
 
 std::string drone_header(int drones, const char* prefix) {
   std::string h;
-  for (int d = 1; d <= drones; ++d) h += fmt(" %s%d |", prefix, d);
+  for (int d = 1; d <= drones; ++d) h += format_text(" %s%d |", prefix, d);
   return h;
 }
 
@@ -67,7 +59,7 @@ std::string certified_table(const std::vector<AlgorithmSummary>& s) {
   for (const auto& a : s) {
     double worst = 0;
     for (double r : a.length_ratio) worst = std::isnan(r) ? r : std::max(worst, r);
-    o += fmt("| %s | %d of %d | %d of %d | %d of %d | %.5f | %.5f | %.3f |\n", a.name.c_str(),
+    o += format_text("| %s | %d of %d | %d of %d | %d of %d | %.5f | %.5f | %.3f |\n", a.name.c_str(),
              a.certified_paths, a.runs * a.drones, a.certified_runs, a.runs,
              a.certified_success_runs, a.runs, a.mean_length_ratio, worst, a.mean_seconds);
   }
@@ -117,13 +109,13 @@ std::string what_was_run(const TableInput& in) {
   for (const auto& a : s) evaluations += static_cast<long long>(a.mean_evaluations * a.runs);
   o += "# Monte-Carlo comparison: scene " + scene.name + "\n\n";
   o += "Command: `" + in.info.command + "`\n\n";
-  o += fmt("%d runs per algorithm, base seed %s (run r uses derive_seed(seed, r), the same for "
+  o += format_text("%d runs per algorithm, base seed %s (run r uses derive_seed(seed, r), the same for "
            "every algorithm), %d drone(s), N = %d, T = %d, D = %d, alpha = %g, sd = %g m, cost %s, "
            "boundary %s, the paper's failure criterion FV >= %g.\n\n",
            config.runs, seed_text(config.seed).c_str(), drones, p.population, p.iterations,
            p.waypoints, p.alpha, p.safety_distance, to_string(p.cost), to_string(p.boundary),
            p.failure_threshold);
-  o += fmt("Whole protocol: %lld cost evaluations, wall time %.2f s on %d threads.\n\n",
+  o += format_text("Whole protocol: %lld cost evaluations, wall time %.2f s on %d threads.\n\n",
            evaluations, in.info.seconds, in.info.threads);
   if (paper) {
     o += "Paper values are those that survive in its text and Tables 6, 8, 11 "
@@ -132,7 +124,7 @@ std::string what_was_run(const TableInput& in) {
     if (p.population != 300 || p.iterations != 150)
       o += "The paper ran N = 300, T = 150: with this budget its values are a loose guide.\n\n";
   } else {
-    o += fmt("Not the paper's scene (its 16 km cube and the five drones of its Table 1): no paper "
+    o += format_text("Not the paper's scene (its 16 km cube and the five drones of its Table 1): no paper "
              "values are shown, and FV >= %g (planner.failure_threshold) is the paper's failure "
              "criterion, not a measure of this scene. Whether a path can be flown is the "
              "certificate's (first table). Formation FV is the sum of the drones' FV.\n\n",
@@ -152,7 +144,7 @@ std::string afv_table(const TableInput& in) {
   const bool paper = in.paper;
   std::string o;
   o += "## AFV per drone and of the formation (Tables 5, 9)\n\n";
-  o += fmt("FV: cost %s of the path each algorithm returns, for every algorithm (the recommended "
+  o += format_text("FV: cost %s of the path each algorithm returns, for every algorithm (the recommended "
            "planner optimises the segment-aware cost and is scored in this one too); AFV: its "
            "mean over the runs, the last point of the AFV curve (curves.csv). ",
            to_string(p.cost));
@@ -195,8 +187,8 @@ std::string ami_table(const TableInput& in) {
     const PaperValues pv = paper_values(a.name);
     o += "| " + a.name + " |";
     for (int d = 0; d < drones; ++d)
-      o += a.ami[d] >= 0 ? fmt(" %d |", a.ami[d]) : fmt(" >%d |", a.last_iteration);
-    o += fmt(" %s%.1f |", a.formation_ami_censored ? ">=" : "", a.formation_ami);
+      o += a.ami[d] >= 0 ? format_text(" %d |", a.ami[d]) : format_text(" >%d |", a.last_iteration);
+    o += format_text(" %s%.1f |", a.formation_ami_censored ? ">=" : "", a.formation_ami);
     if (paper) {
       o += " " + num(pv.formation_ami, "%.1f") + " |";
       std::string per;
@@ -218,7 +210,7 @@ std::string failure_table(const TableInput& in) {
   const bool paper = in.paper;
   std::string o;
   o += "\n## Failure number and rate by the paper's criterion, FV >= " +
-       fmt("%g", p.failure_threshold) + " (Tables 7, 10)\n\n";
+       format_text("%g", p.failure_threshold) + " (Tables 7, 10)\n\n";
   o += "FN per drone: runs in which that drone's FV reached the paper's threshold; AFN: failures "
        "per formation (FN / runs); FR: FN / (runs x drones). Improvement vs SCA = 100 (FR_SCA - "
        "FR) / FR_SCA; iSCA vs it = 100 (FR - FR_iSCA) / FR.\n\n";
@@ -229,8 +221,8 @@ std::string failure_table(const TableInput& in) {
   for (const auto& a : s) {
     const PaperValues pv = paper_values(a.name);
     o += "| " + a.name + " |";
-    for (int d = 0; d < drones; ++d) o += fmt(" %d |", a.failures[d]);
-    o += fmt(" %d | %.3f | %.2f |", a.failure_total, static_cast<double>(a.failure_total) / a.runs,
+    for (int d = 0; d < drones; ++d) o += format_text(" %d |", a.failures[d]);
+    o += format_text(" %d | %.3f | %.2f |", a.failure_total, static_cast<double>(a.failure_total) / a.runs,
              100 * a.failure_rate);
     auto improvement = [](double base, double x) {
       return base > 0 ? 100 * (base - x) / base : NAN;
@@ -253,7 +245,7 @@ std::string time_table(const TableInput& in) {
   const bool paper = in.paper;
   std::string o;
   o += "\n## Formation running time (Tables 8, 12)\n\n";
-  o += fmt("Mean over the runs of one formation's wall time (%d drone%s planned in order, one "
+  o += format_text("Mean over the runs of one formation's wall time (%d drone%s planned in order, one "
            "thread; runs in parallel share the machine). Improvement vs SCA = 100 (t_SCA - t) / "
            "t_SCA; iSCA vs it = 100 (t - t_iSCA) / t.",
            drones, drones == 1 ? "" : "s");
@@ -263,7 +255,7 @@ std::string time_table(const TableInput& in) {
   o += rule(paper ? 8 : 5);
   for (const auto& a : s) {
     const PaperValues pv = paper_values(a.name);
-    o += fmt("| %s | %.4f | %.0f |", a.name.c_str(), a.mean_seconds, a.mean_evaluations);
+    o += format_text("| %s | %.4f | %.0f |", a.name.c_str(), a.mean_seconds, a.mean_evaluations);
     o += " " + (sca ? pct(100 * (sca->mean_seconds - a.mean_seconds) / sca->mean_seconds) : "n/a") +
          " |";
     o += " " + (isca ? pct(100 * (a.mean_seconds - isca->mean_seconds) / a.mean_seconds) : "n/a") +
@@ -302,7 +294,7 @@ std::string distribution_table(const TableInput& in) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto& a = s[i];
     const double q1 = quantile(a.formation_fv, 0.25), q3 = quantile(a.formation_fv, 0.75);
-    o += fmt("| %s | %.4f | %.4f | %.4f | %.4f |", a.name.c_str(), median(a.formation_fv), q1, q3,
+    o += format_text("| %s | %.4f | %.4f | %.4f | %.4f |", a.name.c_str(), median(a.formation_fv), q1, q3,
              q3 - q1);
     std::size_t k = 0;
     while (k < tested.size() && tested[k] != i) ++k;
@@ -311,7 +303,7 @@ std::string distribution_table(const TableInput& in) {
       continue;
     }
     const RankSumResult& t = tests[i];
-    o += fmt(" %.1f | %+.3f | %.3f | %.3g | %.3g | %s |\n", t.u, t.z, t.a12, t.p, adjusted[k],
+    o += format_text(" %.1f | %+.3f | %.3f | %.3g | %.3g | %s |\n", t.u, t.z, t.a12, t.p, adjusted[k],
              adjusted[k] < 0.05 ? "yes" : "no");
   }
   return o;
@@ -331,9 +323,9 @@ std::string crossings_table(const TableInput& in) {
   o += rule(drones + 4);
   for (const auto& a : s) {
     o += "| " + a.name + " |";
-    for (int d = 0; d < drones; ++d) o += fmt(" %d |", a.crossing_segments[d]);
+    for (int d = 0; d < drones; ++d) o += format_text(" %d |", a.crossing_segments[d]);
     const int paths = a.runs * a.drones;
-    o += fmt(" %d of %d | %.2f | %d |\n", a.paths_crossing, paths, 100.0 * a.paths_crossing / paths,
+    o += format_text(" %d of %d | %.2f | %d |\n", a.paths_crossing, paths, 100.0 * a.paths_crossing / paths,
              a.paths_crossing_passed);
   }
   return o;

@@ -12,6 +12,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "common/rng.h"
 #include "experiment/statistics.h"
@@ -24,14 +25,9 @@ namespace {
 
 constexpr double kNone = std::numeric_limits<double>::infinity();
 
-std::string fmt(const char* format, double a, double b = 0, double c = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, format, a, b, c);
-  return buf;
-}
-
-// Numbers for CSV: full precision, empty for "none" (+inf: no obstacle or no other drone).
-std::string num(double v) { return std::isfinite(v) ? fmt("%.15g", v) : std::string(); }
+// Numbers for CSV: full precision (15 significant digits), empty for "none" (+inf: no obstacle
+// or no other drone).
+std::string num(double v) { return std::isfinite(v) ? significant(v, 15) : std::string(); }
 
 bool any_contact(const DroneSummary& d) {
   return d.contacts.drone_obstacle + d.contacts.drone_ground + d.contacts.drone_drone > 0;
@@ -365,7 +361,7 @@ std::string validation_text(const Scene& scene, const ValidationRun& run) {
   auto line = [&](const char* what, long long k) {
     const Interval ci = wilson_interval(k, trials);
     return std::string("  ") + what + ": " + std::to_string(k) + " of " + std::to_string(trials) +
-           fmt(" (%.1f %%; 95 %% CI %.1f-%.1f %%)\n", trials > 0 ? 100.0 * k / trials : 0.0,
+           format_doubles(" (%.1f %%; 95 %% CI %.1f-%.1f %%)\n", trials > 0 ? 100.0 * k / trials : 0.0,
                100 * ci.lower, 100 * ci.upper);
   };
   std::string o = "  " + std::to_string(trials) + " trial(s) of " + scene.name + " (" +
@@ -406,7 +402,7 @@ ValidationFigureData validation_figure_data(const ValidationRun& run,
     }
     cdf += "# drone " + std::to_string(number_of(i)) + ": min clearance (m), fraction of trials <= it\n";
     for (std::size_t k = 0; k < c.size(); ++k)
-      cdf += fmt("%.6g %.6g\n", c[k], static_cast<double>(k + 1) / c.size());
+      cdf += format_doubles("%.6g %.6g\n", c[k], static_cast<double>(k + 1) / c.size());
     if (c.empty()) cdf += "0 0\n";
     cdf += "\n\n";
     env += "# drone " + std::to_string(number_of(i)) +
@@ -418,8 +414,8 @@ ValidationFigureData validation_figure_data(const ValidationRun& run,
           v.push_back(t.drones[i].cross_track_profile[b]);
       if (v.empty()) continue;
       f.p95_top = std::max(f.p95_top, quantile(v, 0.95));
-      env += fmt("%.6g %.6g ", (b + 0.5) / options.profile_bins, quantile(v, 0.5)) +
-             fmt("%.6g %.6g\n", quantile(v, 0.95), *std::max_element(v.begin(), v.end()));
+      env += format_doubles("%.6g %.6g ", (b + 0.5) / options.profile_bins, quantile(v, 0.5)) +
+             format_doubles("%.6g %.6g\n", quantile(v, 0.95), *std::max_element(v.begin(), v.end()));
     }
     env += "\n\n";
   }
@@ -447,12 +443,12 @@ std::string validation_figure_script(const ValidationRun& run, const Scene& scen
        "set xlabel 'minimum clearance, hull sphere to obstacle surface (m)'\n"
        "set ylabel 'fraction of trials'\nset yrange [0:1.02]\n" +
        (std::isfinite(closest_median)
-            ? "set xrange [" + fmt("%.6g", lowest - 0.05 * std::fabs(lowest)) + ":" +
-                  fmt("%.6g", std::max(3 * closest_median, 5 * radius)) + "]\n"
+            ? "set xrange [" + significant(lowest - 0.05 * std::fabs(lowest), 6) + ":" +
+                  significant(std::max(3 * closest_median, 5 * radius), 6) + "]\n"
             : std::string()) +
        "set label 1 'drones farther off run past the right edge' at graph 0.98, graph 0.04 right\n"
        "set arrow 1 from 0, graph 0 to 0, graph 1 nohead lw 2 lc rgb 'red' front\n"
-       "set arrow 2 from " + fmt("%.6g", radius) + ", graph 0 to " + fmt("%.6g", radius) +
+       "set arrow 2 from " + significant(radius, 6) + ", graph 0 to " + significant(radius, 6) +
        ", graph 1 nohead lw 1 dt 2 lc rgb '#ff8800' front\n"
        "plot for [d=0:D-1] 'clearance_cdf.dat' index d using 1:2 with steps lw 2 lc rgb C[d%8+1] "
        "title title_of(d)\n"
@@ -463,14 +459,14 @@ std::string validation_figure_script(const ValidationRun& run, const Scene& scen
   o += "set output 'cross_track_envelope.png.part'\n"
        "set title 'Cross-track error along the path over " + k +
        " trials: median (thick), 95th percentile (thin), largest (dashed); black: the " +
-       fmt("%.3g", corridor) + " m corridor'\n"
+       significant(corridor, 3) + " m corridor'\n"
        "set xlabel 'fraction of the planned path length'\nset ylabel 'cross-track error (m)'\n"
-       "set yrange [0:" + fmt("%.6g", top) + "]\n"
+       "set yrange [0:" + significant(top, 6) + "]\n"
        "plot for [d=0:D-1] 'cross_track_envelope.dat' index d using 1:2 with lines lw 3 "
        "lc rgb C[d%8+1] title title_of(d), "
        "for [d=0:D-1] '' index d using 1:3 with lines lw 1 lc rgb C[d%8+1] notitle, "
        "for [d=0:D-1] '' index d using 1:4 with lines lw 1 dt 2 lc rgb C[d%8+1] notitle, " +
-       fmt("%.6g", corridor) + " with lines lw 2 dt 3 lc rgb 'black' title 'corridor'\n";
+       significant(corridor, 6) + " with lines lw 2 dt 3 lc rgb 'black' title 'corridor'\n";
   o += "unset output\n";
   return o;
 }

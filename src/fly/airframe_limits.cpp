@@ -6,8 +6,8 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/number_format.h"
 #include "fly/atmosphere.h"
-#include "fly/format.h"
 #include "fly/tracker.h"
 #include "model/mjcf.h"
 
@@ -39,7 +39,7 @@ void check_thrust_at_height(const Scene& scene, double z, const char* where) {
   if (altitude > 20000)
     throw InputError(scene.source, "disturbance.air_density",
                      std::string("\"isa\" covers altitudes up to 20000 m; ") + where +
-                         fmt(" is at %.0f m", altitude));
+                         format_doubles(" is at %.0f m", altitude));
   const mjModel* tm = quadrotor_template_model();
   const Airframe a = read_airframe(tm, -1);
   const double ratio = isa_atmosphere(altitude).density / kAirDensity;
@@ -48,10 +48,10 @@ void check_thrust_at_height(const Scene& scene, double z, const char* where) {
   if (4 * a.thrust_max * ratio < need / 0.8)
     throw InputError(scene.source, "disturbance.air_density",
                      std::string("at ") + where +
-                         fmt(" (%.0f m above sea level) the ISA density %.3f kg/m^3 leaves the "
+                         format_doubles(" (%.0f m above sea level) the ISA density %.3f kg/m^3 leaves the "
                              "rotors ",
                              altitude, ratio * kAirDensity) +
-                         fmt("%.1f N, less than the %.1f N the airframe needs there (weight and "
+                         format_doubles("%.1f N, less than the %.1f N the airframe needs there (weight and "
                              "max_accel, with 20 %% in hand)",
                              4 * a.thrust_max * ratio, need / 0.8));
 }
@@ -75,15 +75,15 @@ void check_airframe_can_fly(const Scene& scene) {
   check_thrust_at_height(scene, top, "the highest start or goal");
   if (fs.max_accel > available)
     throw InputError(scene.source, "flight.max_accel",
-                     fmt("%.3g m/s^2 asks more than the airframe gives: at most %.2f m/s^2 (80 %% "
+                     format_doubles("%.3g m/s^2 asks more than the airframe gives: at most %.2f m/s^2 (80 %% "
                          "of g tan(max tilt)), less the drag at cruise",
                          fs.max_accel, available));
   if (drag_accel + fs.max_accel > available)
     throw InputError(scene.source, "flight.cruise_speed",
-                     fmt("with flight.max_accel %.3g m/s^2 asks more than the airframe gives: drag "
+                     format_doubles("with flight.max_accel %.3g m/s^2 asks more than the airframe gives: drag "
                          "at %.3g m/s is ",
                          fs.max_accel, fs.cruise_speed) +
-                         fmt("%.2f m/s^2, drag + max_accel must be at most %.2f m/s^2 (80 %% of "
+                         format_doubles("%.2f m/s^2, drag + max_accel must be at most %.2f m/s^2 (80 %% of "
                              "g tan(max tilt))",
                              drag_accel, available));
 }

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/number_format.h"
 #include "common/rng.h"
 #include "fly/atmosphere.h"
 #include "fly/estimator.h"
-#include "fly/format.h"
 #include "fly/turbulence.h"
 #include "model/mjcf.h"
 
@@ -132,19 +132,19 @@ std::string describe(const DisturbanceSettings& d) {
   std::string out;
   auto add = [&](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
   if (norm(d.wind) > 0)
-    add(fmt("mean wind (%.3g, %.3g, ", d.wind.x, d.wind.y) + fmt("%.3g) m/s", d.wind.z));
+    add(format_doubles("mean wind (%.3g, %.3g, ", d.wind.x, d.wind.y) + format_doubles("%.3g) m/s", d.wind.z));
   if (d.turbulence_w20 > 0)
     add((d.turbulence == "w20" ? std::string("Dryden turbulence") : d.turbulence + " Dryden turbulence") +
-        fmt(" (W20 %.3g m/s)", d.turbulence_w20));
+        format_doubles(" (W20 %.3g m/s)", d.turbulence_w20));
   if (d.gust.amplitude > 0)
-    add(fmt("1-cosine gusts of %.3g m/s over %.3g m", d.gust.amplitude, d.gust.length) +
-        (d.gust.rate > 0 ? fmt(" at %.3g per s", d.gust.rate)
+    add(format_doubles("1-cosine gusts of %.3g m/s over %.3g m", d.gust.amplitude, d.gust.length) +
+        (d.gust.rate > 0 ? format_doubles(" at %.3g per s", d.gust.rate)
                          : " at " + std::to_string(d.gust.times.size()) + " time(s)"));
-  if (d.motor_time_constant > 0) add(fmt("motor lag %.3g s", d.motor_time_constant));
-  if (d.thrust_scatter > 0) add(fmt("thrust scatter %.3g", d.thrust_scatter));
-  if (d.mass_scatter > 0) add(fmt("mass scatter %.3g", d.mass_scatter));
+  if (d.motor_time_constant > 0) add(format_doubles("motor lag %.3g s", d.motor_time_constant));
+  if (d.thrust_scatter > 0) add(format_doubles("thrust scatter %.3g", d.thrust_scatter));
+  if (d.mass_scatter > 0) add(format_doubles("mass scatter %.3g", d.mass_scatter));
   if (d.sensor_noise.any()) add("sensor noise");
-  if (d.isa_density) add(fmt("ISA air from %.0f m", d.ground_altitude));
+  if (d.isa_density) add(format_doubles("ISA air from %.0f m", d.ground_altitude));
   return out.empty() ? "none" : out;
 }
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <utility>
 
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "fly/flight_contacts.h"
 #include "fly/flight_control.h"
 #include "fly/flight_monitor.h"
-#include "fly/format.h"
 
 namespace swarmsim {
 namespace {
@@ -52,7 +52,7 @@ bool check_state(const FlightInput& in, FlightState& s, double t) {
   for (const auto& [w, what] : kChecked) {
     if (d->warning[w].number == 0) continue;
     const int drone = drone_of_warning(in, s, w, d->warning[w].lastinfo);
-    s.result.error = fmt("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
+    s.result.error = format_doubles("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
                      "' on drone " + (drone >= 0 ? std::to_string(number_of(drone)) : "?") +
                      (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
     return false;
@@ -60,7 +60,7 @@ bool check_state(const FlightInput& in, FlightState& s, double t) {
   for (int i = 0; i < in.drones; ++i)
     for (int k = 0; k < 7; ++k)
       if (!std::isfinite(d->qpos[s.drones.airframes[i].qpos + k])) {
-        s.result.error = fmt("flight stopped at t = %.3f s: non-finite state of drone ", t) +
+        s.result.error = format_doubles("flight stopped at t = %.3f s: non-finite state of drone ", t) +
                          std::to_string(number_of(i));
         return false;
       }
@@ -160,7 +160,7 @@ void run_flight_loop(const FlightInput& in, FlightState& s) {
   const auto wall_start = std::chrono::steady_clock::now();
   while (st.step < s.clock.max_steps) {
     if (o.cancel && o.cancel->load(std::memory_order_relaxed)) {
-      s.result.error = fmt("flight cancelled at t = %.3f s", d->time);
+      s.result.error = format_doubles("flight cancelled at t = %.3f s", d->time);
       break;
     }
     if (!step_once(in, s, st)) break;

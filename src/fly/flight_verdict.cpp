@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/number_format.h"
 #include "common/numbering.h"
-#include "fly/format.h"
 
 namespace swarmsim {
 namespace {
@@ -28,16 +28,16 @@ void contact_reasons(const std::string& who, DroneSummary& s, std::vector<std::s
   if (s.contacts.drone_obstacle > 0)
     code("obstacle_contact"),
         why.push_back(who + " hit obstacle " + std::to_string(number_of(s.first_contact_obstacle)) +
-                      fmt(" at t = %.2f s", s.first_obstacle_contact) +
+                      format_doubles(" at t = %.2f s", s.first_obstacle_contact) +
                       episodes(s.contacts.drone_obstacle));
   if (s.contacts.drone_ground > 0)
     code("ground_contact"),
-        why.push_back(who + fmt(" touched the ground at t = %.2f s", s.first_ground_contact) +
+        why.push_back(who + format_doubles(" touched the ground at t = %.2f s", s.first_ground_contact) +
                       episodes(s.contacts.drone_ground));
   if (s.contacts.drone_drone > 0)
     code("drone_contact"),
         why.push_back(who + " touched drone " + std::to_string(number_of(s.first_contact_drone)) +
-                      fmt(" at t = %.2f s", s.first_drone_contact) +
+                      format_doubles(" at t = %.2f s", s.first_drone_contact) +
                       episodes(s.contacts.drone_drone));
 }
 
@@ -47,28 +47,28 @@ void limit_reasons(const FlightSettings& fs, const std::string& who, DroneSummar
   auto code = [&](const char* c) { s.failures.push_back(c); };
   if (s.min_clearance < 0)
     code("clearance"),
-        why.push_back(who + fmt(" clearance %.2f m < 0 at t = %.2f s", s.min_clearance,
+        why.push_back(who + format_doubles(" clearance %.2f m < 0 at t = %.2f s", s.min_clearance,
                                 s.min_clearance_time) +
                       " (obstacle " + std::to_string(number_of(s.min_clearance_obstacle)) + ")");
   if (s.min_ground_clearance < 0)
-    code("ground_clearance"), why.push_back(who + fmt(" ground clearance %.2f m < 0 at t = %.2f s",
+    code("ground_clearance"), why.push_back(who + format_doubles(" ground clearance %.2f m < 0 at t = %.2f s",
                                                       s.min_ground_clearance,
                                                       s.min_ground_clearance_time));
   if (s.flip_time >= 0)
-    code("tilt"), why.push_back(who + fmt(" tilted beyond %.0f degrees at t = %.2f s (at most "
+    code("tilt"), why.push_back(who + format_doubles(" tilted beyond %.0f degrees at t = %.2f s (at most "
                                           "%.1f degrees)",
                                           fs.tilt_limit_deg, s.flip_time, s.max_tilt_deg));
   if (s.corridor_exit_time >= 0)
     code("corridor"),
-        why.push_back(who + fmt(" left its %.2f m corridor at t = %.2f s", fs.corridor,
+        why.push_back(who + format_doubles(" left its %.2f m corridor at t = %.2f s", fs.corridor,
                                 s.corridor_exit_time) +
-                      fmt(" (cross-track %.2f m, at most %.2f m)", s.corridor_exit_distance,
+                      format_doubles(" (cross-track %.2f m, at most %.2f m)", s.corridor_exit_distance,
                           s.max_cross_track));
   if (s.space_exit_time >= 0)
-    code("space"), why.push_back(who + fmt(" left the flying space at t = %.2f s", s.space_exit_time) +
-                                 fmt(" at (%.1f, %.1f, ", s.space_exit_position.x,
+    code("space"), why.push_back(who + format_doubles(" left the flying space at t = %.2f s", s.space_exit_time) +
+                                 format_doubles(" at (%.1f, %.1f, ", s.space_exit_position.x,
                                      s.space_exit_position.y) +
-                                 fmt("%.1f) m", s.space_exit_position.z));
+                                 format_doubles("%.1f) m", s.space_exit_position.z));
 }
 
 }  // namespace
@@ -82,14 +82,14 @@ void verdict_reasons(const FlightSettings& fs, double drone_radius, double sim_t
   if (s.min_separation < 2 * drone_radius) s.failures.push_back("separation");
   if (s.min_separation_drone > i && s.min_separation < 2 * drone_radius)
     why.push_back(who + " and drone " + std::to_string(number_of(s.min_separation_drone)) +
-                  fmt(" came %.2f m apart (< %.2f m, two drone radii) at t = %.2f s",
+                  format_doubles(" came %.2f m apart (< %.2f m, two drone radii) at t = %.2f s",
                       s.min_separation, 2 * drone_radius, s.min_separation_time));
   // Arrival.
   if (!s.reached_goal)
     s.failures.push_back("not_arrived"),
-        why.push_back(who + fmt(" is not at its goal at the end, t = %.1f s (%.2f m from it, ",
+        why.push_back(who + format_doubles(" is not at its goal at the end, t = %.1f s (%.2f m from it, ",
                                 sim_time, s.final_goal_distance) +
-                      fmt("closest %.2f m, tolerance %.2f m)", s.closest_goal_distance,
+                      format_doubles("closest %.2f m, tolerance %.2f m)", s.closest_goal_distance,
                           fs.goal_tolerance));
 }
 

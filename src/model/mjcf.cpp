@@ -6,22 +6,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/number_format.h"
 #include "common/palette.h"
 #include "model/quadrotor_template.h"
 
 namespace swarmsim {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+// Coordinates and sizes: 10 significant digits (src/common/number_format.h).
+std::string vec(Vec3 v) {
+  return significant(v.x, 10) + " " + significant(v.y, 10) + " " + significant(v.z, 10);
 }
-std::string vec(Vec3 v) { return num(v.x) + " " + num(v.y) + " " + num(v.z); }
 // Drone i's colour (src/common/palette.h, the renderer's too) with opacity alpha, for MJCF.
 std::string rgba(int drone, double alpha) {
   const DroneColour c = drone_palette(drone);
-  return num(c.r) + " " + num(c.g) + " " + num(c.b) + " " + num(alpha);
+  return significant(c.r, 10) + " " + significant(c.g, 10) + " " + significant(c.b, 10) + " " + significant(alpha, 10);
 }
 
 // A capsule site from a to b of radius r (m): centre, half-length and the rotation taking z to
@@ -37,10 +36,10 @@ std::string capsule_site(const std::string& name, Vec3 a, Vec3 b, double r,
     double w = 1 + u.z, x = -u.y, y = u.x;
     if (w < 1e-9) w = 0, x = 1, y = 0;  // u = -z: a half turn about x.
     const double n = std::sqrt(w * w + x * x + y * y);
-    quat = num(w / n) + " " + num(x / n) + " " + num(y / n) + " 0";
+    quat = significant(w / n, 10) + " " + significant(x / n, 10) + " " + significant(y / n, 10) + " 0";
   }
   return "    <site name=\"" + name + "\" type=\"capsule\" pos=\"" + vec(0.5 * (a + b)) +
-         "\" quat=\"" + quat + "\" size=\"" + num(r) + " " + num(std::max(0.5 * len, 1e-6)) +
+         "\" quat=\"" + quat + "\" size=\"" + significant(r, 10) + " " + significant(std::max(0.5 * len, 1e-6), 10) +
          "\" group=\"2\" rgba=\"" + colour + "\"/>\n";
 }
 
@@ -118,19 +117,19 @@ void mjcf_header(std::ostream& x, const Scene& scene, const MjcfLayout& l) {
     << "'. Units: m, kg, s. -->\n"
     << "<mujoco model=\"swarmsim " << xml_attribute(scene.name) << "\">\n"
     << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
-    << "  <option timestep=\"" << num(f.timestep) << "\" integrator=\"Euler\" density=\""
-    << num(l.mujoco_drag ? kAirDensity : 0) << "\" viscosity=\""
-    << num(l.mujoco_drag ? kAirViscosity : 0) << "\" wind=\"" << vec(scene.disturbance.wind) << "\""
+    << "  <option timestep=\"" << significant(f.timestep, 10) << "\" integrator=\"Euler\" density=\""
+    << significant(l.mujoco_drag ? kAirDensity : 0, 10) << "\" viscosity=\""
+    << significant(l.mujoco_drag ? kAirViscosity : 0, 10) << "\" wind=\"" << vec(scene.disturbance.wind) << "\""
     // The model flown has no actuators, springs, dampers, limits, equalities or friction loss:
     // MuJoCo skips those stages.
     << (l.actuators ? std::string("/>\n")
                     : std::string(">\n    <flag passive=\"disable\" actuation=\"disable\" "
                                   "clampctrl=\"disable\" limit=\"disable\" equality=\"disable\" "
                                   "frictionloss=\"disable\"/>\n  </option>\n"))
-    << "  <statistic extent=\"" << num(extent) << "\" center=\"" << vec(0.5 * (l.amin + l.amax))
+    << "  <statistic extent=\"" << significant(extent, 10) << "\" center=\"" << vec(0.5 * (l.amin + l.amax))
     << "\"/>\n"
     << "  <visual>\n"
-    << "    <map znear=\"" << num(0.05 / extent) << "\" zfar=\"" << num(4 * span / extent + 10)
+    << "    <map znear=\"" << significant(0.05 / extent, 10) << "\" zfar=\"" << significant(4 * span / extent + 10, 10)
     << "\"/>\n"
     << "    <global offwidth=\"1920\" offheight=\"1080\"/>\n"
     << "  </visual>\n"
@@ -148,7 +147,7 @@ void mjcf_header(std::ostream& x, const Scene& scene, const MjcfLayout& l) {
 void mjcf_ground_and_edges(std::ostream& x, const MjcfLayout& l) {
   const Vec3 lo = l.lo, hi = l.hi, mid = l.mid, size = l.size;
   x << "    <geom name=\"ground\" type=\"plane\" pos=\"" << vec({mid.x, mid.y, lo.z})
-    << "\" size=\"" << num(0.5 * size.x) << " " << num(0.5 * size.y) << " 1\" material=\"ground\""
+    << "\" size=\"" << significant(0.5 * size.x, 10) << " " << significant(0.5 * size.y, 10) << " 1\" material=\"ground\""
     << " contype=\"" << kWorldContype << "\" conaffinity=\"" << kWorldConaffinity << "\"/>\n";
   int e = 0;
   for (int a = 0; a < 3 && l.plan_markers; ++a) {
@@ -169,7 +168,7 @@ void mjcf_obstacles(std::ostream& x, const Scene& scene) {
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     const Obstacle& o = scene.obstacles[k];
     x << "    <geom name=\"" << obstacle_name(k) << "\" type=\"sphere\" pos=\"" << vec(o.center)
-      << "\" size=\"" << num(o.radius) << "\" material=\"obstacle\" contype=\"" << kWorldContype
+      << "\" size=\"" << significant(o.radius, 10) << "\" material=\"obstacle\" contype=\"" << kWorldContype
       << "\" conaffinity=\"" << kWorldConaffinity << "\"/>\n";
   }
 }
@@ -182,12 +181,12 @@ void mjcf_plan_markers(std::ostream& x, const Scene& scene, const std::vector<Pa
     const int d = static_cast<int>(i);
     const std::string n = std::to_string(number_of(i));
     x << "    <site name=\"" << goal_name(i) << "\" type=\"sphere\" pos=\"" << vec(scene.drones[i].goal)
-      << "\" size=\"" << num(l.goal_radius) << "\" group=\"2\" rgba=\"" << rgba(d, 0.5) << "\"/>\n";
+      << "\" size=\"" << significant(l.goal_radius, 10) << "\" group=\"2\" rgba=\"" << rgba(d, 0.5) << "\"/>\n";
     if (i >= paths.size() || !l.plan_markers) continue;
     const Path& p = paths[i];
     for (std::size_t j = 0; j < p.size(); ++j)
       x << "    <site name=\"wp" << n << "_" << number_of(j) << "\" type=\"sphere\" pos=\"" << vec(p[j])
-        << "\" size=\"" << num(l.wp_radius) << "\" group=\"2\" rgba=\"" << rgba(d, 0.8) << "\"/>\n";
+        << "\" size=\"" << significant(l.wp_radius, 10) << "\" group=\"2\" rgba=\"" << rgba(d, 0.8) << "\"/>\n";
     for (std::size_t j = 0; j + 1 < p.size(); ++j)
       x << capsule_site("leg" + n + "_" + std::to_string(number_of(j)), p[j], p[j + 1],
                         l.leg_radius, rgba(d, 0.5));

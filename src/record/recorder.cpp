@@ -3,18 +3,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "common/number_format.h"
 #include "common/stopwatch.h"
-#include "record/overlay_text.h"
 
 namespace swarmsim {
 namespace {
-
-// A number without trailing zeros ("30", "2.5").
-std::string compact(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 
 // Trail points are kept every 0.2 % of the flying space's width (32 m at 16 km).
 double trail_spacing(const FlyingSpace& space) {
@@ -180,7 +173,7 @@ FrameText Recorder::frame_text(double sim_time, CameraChoice camera, bool poster
   t.values = fixed(sim_time, 1) + " s" + (poster ? " (end of flight)\n" : "\n");
   if (!poster) {
     t.labels += "time-lapse\n";
-    t.values += compact(speedup) + "x (" + compact(speedup) + " s simulated per video second)\n";
+    t.values += significant(speedup, 6) + "x (" + significant(speedup, 6) + " s simulated per video second)\n";
   }
   t.labels += "camera";
   t.values += camera.kind == CameraKind::kOverview ? "overview"

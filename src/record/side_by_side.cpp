@@ -5,8 +5,8 @@
 #include <cstring>
 #include <memory>
 
+#include "common/number_format.h"
 #include "common/stopwatch.h"
-#include "record/overlay_text.h"
 #include "record/trails.h"
 #include "record/video_encoder.h"
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/number_format.h"
 #include "common/rng.h"
 
 namespace swarmsim {
@@ -22,22 +23,10 @@ constexpr int kPlacementTries = 200;  // Draws per obstacle (or per start) withi
 double round_cm(double v) { return std::round(v * 100) / 100; }
 Vec3 round_cm(Vec3 v) { return {round_cm(v.x), round_cm(v.y), round_cm(v.z)}; }
 
-// A number as written: at most two decimals, trailing zeros dropped ("160", "64.5").
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s == "-0" ? "0" : s;
-}
-std::string vec(Vec3 v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
-
-template <class... A>
-std::string format(const char* f, A... a) {
-  std::string out(std::snprintf(nullptr, 0, f, a...), '\0');
-  std::snprintf(out.data(), out.size() + 1, f, a...);
-  return out;
+// A point as written: each coordinate with at most two decimals, trailing zeros dropped
+// ("[160, 64.5, 0]"; src/common/number_format.h).
+std::string vec(Vec3 v) {
+  return "[" + trimmed_fixed(v.x, 2) + ", " + trimmed_fixed(v.y, 2) + ", " + trimmed_fixed(v.z, 2) + "]";
 }
 
 // The flying space [lo, hi] and the inset of starts and goals from its faces.
@@ -85,9 +74,9 @@ double safety_distance_for(double spacing, const Space& sp) {
 void require_spacing(double spacing, const std::string& what) {
   if (!(spacing >= kMinSpacing))
     throw InputError(kCli, "--drones",
-                     what + format(" would be %s m apart, below the %s m minimum (fewer drones or "
-                                   "a larger --space)", num(round_cm(spacing)).c_str(),
-                                   num(kMinSpacing).c_str()));
+                     what + format_text(" would be %s m apart, below the %s m minimum (fewer drones or "
+                                   "a larger --space)", trimmed_fixed(round_cm(spacing), 2).c_str(),
+                                   trimmed_fixed(kMinSpacing, 2).c_str()));
 }
 
 // Mean radius of m spheres covering `fraction` of a plan area (m^2), or filling `fraction` of a
@@ -168,7 +157,7 @@ Outcome lanes(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layou
   const int n = o.drones;
   layout.spacing = lane_spacing(n, sp);
   require_spacing(layout.spacing, std::to_string(n) + " lanes over " +
-                                      num(sp.size.y - 2 * sp.edge.y) + " m of width");
+                                      trimmed_fixed(sp.size.y - 2 * sp.edge.y, 2) + " m of width");
   layout.safety_distance = safety_distance_for(layout.spacing, sp);
   const double z = round_cm(sp.lo.z + 0.4 * sp.size.z);
   const std::vector<double> lane = lane_drones(n, z, rng, sp, layout);
@@ -178,17 +167,17 @@ Outcome lanes(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layou
   const double area = (x1 - x0) * (sp.size.y - 2 * sp.edge.y);
   const double mean = mean_radius_2d(0.15, area, o.obstacles, sp);
   layout.description = {
-      format("lanes: %d parallel lanes along +x at z = %s m, %s m apart in y (starts at x = %s m,",
-             n, num(z).c_str(), num(round_cm(layout.spacing)).c_str(),
-             num(sp.lo.x + sp.edge.x).c_str()),
-      format("goals at x = %s m; each end jittered by up to a tenth of the spacing in y).",
-             num(sp.hi.x - sp.edge.x).c_str()),
-      format("Obstacles on or near the lanes: centres in x = %s-%s m, within half a spacing of a "
-             "lane", num(x0).c_str(), num(x1).c_str()),
-      format("in y, at the cruise altitude give or take half the radius; radii %s-%s m (mean %s).",
-             num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
-             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
-             num(round_cm(mean)).c_str())};
+      format_text("lanes: %d parallel lanes along +x at z = %s m, %s m apart in y (starts at x = %s m,",
+             n, trimmed_fixed(z, 2).c_str(), trimmed_fixed(round_cm(layout.spacing), 2).c_str(),
+             trimmed_fixed(sp.lo.x + sp.edge.x, 2).c_str()),
+      format_text("goals at x = %s m; each end jittered by up to a tenth of the spacing in y).",
+             trimmed_fixed(sp.hi.x - sp.edge.x, 2).c_str()),
+      format_text("Obstacles on or near the lanes: centres in x = %s-%s m, within half a spacing of a "
+             "lane", trimmed_fixed(x0, 2).c_str(), trimmed_fixed(x1, 2).c_str()),
+      format_text("in y, at the cruise altitude give or take half the radius; radii %s-%s m (mean %s).",
+             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(mean), 2).c_str())};
   const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
     const int k = static_cast<int>(r.below(n));
     const double radius = draw_radius(r, mean, sp);
@@ -207,17 +196,17 @@ Outcome crossing(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& la
   const double bx = 0.6 * sp.size.x, by = 0.6 * sp.size.y;  // Widths of the flows (m).
   const double sa = na > 1 ? by / (na - 1) : by, sb = nb > 1 ? bx / (nb - 1) : bx;
   layout.spacing = nb > 0 ? std::min(sa, sb) : sa;
-  require_spacing(layout.spacing, format("%d and %d drones over %s and %s m wide flows", na, nb,
-                                         num(by).c_str(), num(bx).c_str()));
+  require_spacing(layout.spacing, format_text("%d and %d drones over %s and %s m wide flows", na, nb,
+                                         trimmed_fixed(by, 2).c_str(), trimmed_fixed(bx, 2).c_str()));
   const double sd = layout.safety_distance = safety_distance_for(layout.spacing, sp);
   const double za = round_cm(sp.lo.z + 0.3 * sp.size.z);
   const double zb = round_cm(za + std::max(2 * sd, 0.1 * sp.size.z));
   if (zb > sp.hi.z - std::max(sp.edge.z, 0.1 * sp.size.z))
     throw InputError(kCli, "--space",
-                     format("%s m high is too low for the crossing's two flight levels (%s and %s "
+                     format_text("%s m high is too low for the crossing's two flight levels (%s and %s "
                             "m, at least 2 sd = %s m apart, the upper one 10 %% below the top)",
-                            num(sp.size.z).c_str(), num(za).c_str(), num(zb).c_str(),
-                            num(2 * sd).c_str()));
+                            trimmed_fixed(sp.size.z, 2).c_str(), trimmed_fixed(za, 2).c_str(), trimmed_fixed(zb, 2).c_str(),
+                            trimmed_fixed(2 * sd, 2).c_str()));
   const double ya0 = sp.lo.y + 0.2 * sp.size.y, xb0 = sp.lo.x + 0.2 * sp.size.x;
   // Drones alternate between the flows, so that neither is planned wholly first.
   for (int i = 0, a = 0, b = 0; i < o.drones; ++i) {
@@ -241,19 +230,19 @@ Outcome crossing(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& la
   const double y0 = sp.lo.y + 0.15 * sp.size.y, y1 = sp.lo.y + 0.85 * sp.size.y;
   const double mean = mean_radius_2d(0.12, (x1 - x0) * (y1 - y0), o.obstacles, sp);
   layout.description = {
-      format("crossing: %d drones along +x at z = %s m (y = %s-%s m, %s m apart) and %d along +y",
-             na, num(za).c_str(), num(ya0).c_str(), num(ya0 + by).c_str(),
-             num(round_cm(sa)).c_str(), nb),
-      format("a flight level higher, at z = %s m (x = %s-%s m, %s m apart): the flows meet "
-             "mid-space,", num(zb).c_str(), num(xb0).c_str(), num(xb0 + bx).c_str(),
-             num(round_cm(sb)).c_str()),
+      format_text("crossing: %d drones along +x at z = %s m (y = %s-%s m, %s m apart) and %d along +y",
+             na, trimmed_fixed(za, 2).c_str(), trimmed_fixed(ya0, 2).c_str(), trimmed_fixed(ya0 + by, 2).c_str(),
+             trimmed_fixed(round_cm(sa), 2).c_str(), nb),
+      format_text("a flight level higher, at z = %s m (x = %s-%s m, %s m apart): the flows meet "
+             "mid-space,", trimmed_fixed(zb, 2).c_str(), trimmed_fixed(xb0, 2).c_str(), trimmed_fixed(xb0 + bx, 2).c_str(),
+             trimmed_fixed(round_cm(sb), 2).c_str()),
       "their straight paths crossing with vertical separation; each end jittered by up to a "
       "tenth",
       "of the spacing across the flow. Obstacles in the middle 70 % of the plan, between the two",
-      format("levels give or take a radius; radii %s-%s m (mean %s).",
-             num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
-             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
-             num(round_cm(mean)).c_str())};
+      format_text("levels give or take a radius; radii %s-%s m (mean %s).",
+             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(mean), 2).c_str())};
   const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
     const double radius = draw_radius(r, mean, sp);
     const Vec3 c{r.uniform(x0, x1), r.uniform(y0, y1), r.uniform(za - radius, zb + radius)};
@@ -278,9 +267,9 @@ Outcome converging(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& 
   const double zc = sp.lo.z + 0.4 * sp.size.z, band = (rings - 1) * s;
   if (zc - band / 2 < sp.lo.z + sp.edge.z || zc + band / 2 > sp.hi.z - sp.edge.z)
     throw InputError(kCli, "--drones",
-                     format("%d converging drones need %d goal rings %s m apart in height, %s m, "
+                     format_text("%d converging drones need %d goal rings %s m apart in height, %s m, "
                             "more than the space's %s m allow (fewer drones or a larger --space)",
-                            n, rings, num(s).c_str(), num(band).c_str(), num(sp.size.z).c_str()));
+                            n, rings, trimmed_fixed(s, 2).c_str(), trimmed_fixed(band, 2).c_str(), trimmed_fixed(sp.size.z, 2).c_str()));
   const Vec3 centre{sp.lo.x + 0.5 * sp.size.x, sp.lo.y + 0.5 * sp.size.y, 0};
   const double offset = rng.uniform(0, 2 * kPi);
   double widest = 0;
@@ -304,22 +293,22 @@ Outcome converging(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& 
   // the rings' altitudes give or take a radius; together they cover 10 % of the disc.
   const double mean = mean_radius_2d(0.1, kPi * start_radius * start_radius, o.obstacles, sp);
   layout.description = {
-      format("converging: %d starts around a circle of radius %s-%s m about the centre (%s, %s),",
-             n, num(round_cm(0.95 * start_radius)).c_str(), num(round_cm(start_radius)).c_str(),
-             num(centre.x).c_str(), num(centre.y).c_str()),
+      format_text("converging: %d starts around a circle of radius %s-%s m about the centre (%s, %s),",
+             n, trimmed_fixed(round_cm(0.95 * start_radius), 2).c_str(), trimmed_fixed(round_cm(start_radius), 2).c_str(),
+             trimmed_fixed(centre.x, 2).c_str(), trimmed_fixed(centre.y, 2).c_str()),
       rings == 1
-          ? format("goals packed in one goal area: a ring of goals %s m apart, radius %s m, at z "
-                   "= %s m; each start at its goal's altitude on", num(s).c_str(),
-                   num(round_cm(widest)).c_str(), num(round_cm(zc)).c_str())
-          : format("goals packed in one goal area: %d rings of goals %s m apart, radius up to %s "
+          ? format_text("goals packed in one goal area: a ring of goals %s m apart, radius %s m, at z "
+                   "= %s m; each start at its goal's altitude on", trimmed_fixed(s, 2).c_str(),
+                   trimmed_fixed(round_cm(widest), 2).c_str(), trimmed_fixed(round_cm(zc), 2).c_str())
+          : format_text("goals packed in one goal area: %d rings of goals %s m apart, radius up to %s "
                    "m, stacked %s m apart in height about z = %s m; each start at its goal's "
-                   "altitude on", rings, num(s).c_str(), num(round_cm(widest)).c_str(),
-                   num(s).c_str(), num(round_cm(zc)).c_str()),
+                   "altitude on", rings, trimmed_fixed(s, 2).c_str(), trimmed_fixed(round_cm(widest), 2).c_str(),
+                   trimmed_fixed(s, 2).c_str(), trimmed_fixed(round_cm(zc), 2).c_str()),
       "its goal's radius (angles jittered by up to a tenth of a ring's step). Obstacles inside",
-      format("the start circle at the rings' altitudes give or take a radius; radii %s-%s m (mean %s).",
-             num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
-             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
-             num(round_cm(mean)).c_str())};
+      format_text("the start circle at the rings' altitudes give or take a radius; radii %s-%s m (mean %s).",
+             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(mean), 2).c_str())};
   const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
     const double radius = draw_radius(r, mean, sp);
     const double rho = 0.95 * start_radius * std::sqrt(r.uniform()), a = r.uniform(0, 2 * kPi);
@@ -341,8 +330,8 @@ Outcome dense(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layou
   // drones' discs, well below where it jams (55 %).
   const double spacing = 0.7 * std::sqrt((y1 - y0) * (z1 - z0) / n);
   layout.spacing = spacing;
-  require_spacing(spacing, format("%d starts scattered over %s x %s m", n, num(y1 - y0).c_str(),
-                                  num(round_cm(z1 - z0)).c_str()));
+  require_spacing(spacing, format_text("%d starts scattered over %s x %s m", n, trimmed_fixed(y1 - y0, 2).c_str(),
+                                  trimmed_fixed(round_cm(z1 - z0), 2).c_str()));
   layout.safety_distance = safety_distance_for(spacing, sp);
   const double xs = sp.lo.x + sp.edge.x, xg = sp.hi.x - sp.edge.x;
   for (int i = 0; i < n; ++i) {
@@ -365,17 +354,17 @@ Outcome dense(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layou
   const double top = sp.lo.z + 0.75 * sp.size.z;
   const double mean = mean_radius_3d(0.06, (x1 - x0) * sp.size.y * (top - sp.lo.z), o.obstacles, sp);
   layout.description = {
-      format("dense: %d starts scattered at random over the west face x = %s m (y = %s-%s m,",
-             n, num(xs).c_str(), num(y0).c_str(), num(y1).c_str()),
-      format("z = %s-%s m; at least %s m apart), each goal opposite at x = %s m (jittered by up to",
-             num(round_cm(z0)).c_str(), num(round_cm(z1)).c_str(), num(round_cm(spacing)).c_str(),
-             num(xg).c_str()),
-      format("a fifth of that in y and z). A random obstacle field in between: centres in x = %s-%s m,",
-             num(x0).c_str(), num(x1).c_str()),
-      format("over the whole width, z = %s-%s m; radii %s-%s m (mean %s).", num(sp.lo.z).c_str(),
-             num(top).c_str(), num(round_cm(std::max(sp.radius_min(), 0.6 * mean))).c_str(),
-             num(round_cm(std::min(sp.radius_max(), 1.4 * mean))).c_str(),
-             num(round_cm(mean)).c_str())};
+      format_text("dense: %d starts scattered at random over the west face x = %s m (y = %s-%s m,",
+             n, trimmed_fixed(xs, 2).c_str(), trimmed_fixed(y0, 2).c_str(), trimmed_fixed(y1, 2).c_str()),
+      format_text("z = %s-%s m; at least %s m apart), each goal opposite at x = %s m (jittered by up to",
+             trimmed_fixed(round_cm(z0), 2).c_str(), trimmed_fixed(round_cm(z1), 2).c_str(), trimmed_fixed(round_cm(spacing), 2).c_str(),
+             trimmed_fixed(xg, 2).c_str()),
+      format_text("a fifth of that in y and z). A random obstacle field in between: centres in x = %s-%s m,",
+             trimmed_fixed(x0, 2).c_str(), trimmed_fixed(x1, 2).c_str()),
+      format_text("over the whole width, z = %s-%s m; radii %s-%s m (mean %s).", trimmed_fixed(sp.lo.z, 2).c_str(),
+             trimmed_fixed(top, 2).c_str(), trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(mean), 2).c_str())};
   const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
     const double radius = draw_radius(r, mean, sp);
     const Vec3 c{r.uniform(x0, x1), r.uniform(sp.lo.y, sp.hi.y), r.uniform(sp.lo.z, top)};
@@ -392,7 +381,7 @@ Outcome urban(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layou
   const int n = o.drones;
   layout.spacing = lane_spacing(n, sp);
   require_spacing(layout.spacing, std::to_string(n) + " lanes over " +
-                                      num(sp.size.y - 2 * sp.edge.y) + " m of width");
+                                      trimmed_fixed(sp.size.y - 2 * sp.edge.y, 2) + " m of width");
   layout.safety_distance = safety_distance_for(layout.spacing, sp);
   const double z = round_cm(sp.lo.z + 0.35 * sp.size.z);
   lane_drones(n, z, rng, sp, layout);
@@ -425,24 +414,24 @@ Outcome urban(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layou
     std::vector<PlacedObstacle> building;
     for (int j = 0; j < count; ++j)
       building.push_back({{round_cm(Vec3{cx, cy, sp.lo.z + rb * (j + 0.5)}), rb},
-                          format("building %d, sphere %d of %d", buildings + 1, j + 1, count)});
+                          format_text("building %d, sphere %d of %d", buildings + 1, j + 1, count)});
     if (!fits(building, layout, sp)) continue;  // Too near a start or goal: leave the lot empty.
     layout.obstacles.insert(layout.obstacles.end(), building.begin(), building.end());
     spheres += count, ++buildings, tallest = std::max(tallest, count);
   }
   layout.description = {
-      format("urban: %d lanes along +x at z = %s m, %s m apart in y, crossing a city (starts at",
-             n, num(z).c_str(), num(round_cm(layout.spacing)).c_str()),
-      format("x = %s m, goals at x = %s m; each end jittered by up to a tenth of the spacing in y).",
-             num(sp.lo.x + sp.edge.x).c_str(), num(sp.hi.x - sp.edge.x).c_str()),
-      format("The city: a %d x %d grid of %s m lots over x = %s-%s m, y = %s-%s m, built on at",
-             nx, ny, num(pitch).c_str(), num(x0).c_str(), num(x1).c_str(), num(y0).c_str(),
-             num(y1).c_str()),
+      format_text("urban: %d lanes along +x at z = %s m, %s m apart in y, crossing a city (starts at",
+             n, trimmed_fixed(z, 2).c_str(), trimmed_fixed(round_cm(layout.spacing), 2).c_str()),
+      format_text("x = %s m, goals at x = %s m; each end jittered by up to a tenth of the spacing in y).",
+             trimmed_fixed(sp.lo.x + sp.edge.x, 2).c_str(), trimmed_fixed(sp.hi.x - sp.edge.x, 2).c_str()),
+      format_text("The city: a %d x %d grid of %s m lots over x = %s-%s m, y = %s-%s m, built on at",
+             nx, ny, trimmed_fixed(pitch, 2).c_str(), trimmed_fixed(x0, 2).c_str(), trimmed_fixed(x1, 2).c_str(), trimmed_fixed(y0, 2).c_str(),
+             trimmed_fixed(y1, 2).c_str()),
       m == 0 ? std::string("random. M counts spheres, not buildings: none here.")
-             : format("random. M counts spheres, not buildings: %d spheres in %d buildings, each a "
+             : format_text("random. M counts spheres, not buildings: %d spheres in %d buildings, each a "
                       "column of 1-%d stacked spheres of radius %s m (centres every radius up from "
                       "half a radius), tops drawn between half and 1.5 times the cruise height "
-                      "above the ground.", spheres, buildings, tallest, num(rb).c_str())};
+                      "above the ground.", spheres, buildings, tallest, trimmed_fixed(rb, 2).c_str())};
   return spheres == m ? Outcome::kPlaced : Outcome::kObstaclesFailed;
 }
 
@@ -468,15 +457,15 @@ std::string broken_guarantee(const Layout& layout, const Space& sp) {
   const SceneMargins m = scene_margins(scene_of(layout, sp));
   const double sd = layout.safety_distance;
   if (m.face_clearance < kFaceMargin)
-    return format("a start or goal lies %s m from a face of the space, under the %s m asked",
-                  num(round_cm(m.face_clearance)).c_str(), num(kFaceMargin).c_str());
+    return format_text("a start or goal lies %s m from a face of the space, under the %s m asked",
+                  trimmed_fixed(round_cm(m.face_clearance), 2).c_str(), trimmed_fixed(kFaceMargin, 2).c_str());
   if (m.obstacle_clearance < 2 * sd)
-    return format("a start or goal lies %s m from an obstacle surface, under 2 sd = %s m",
-                  num(round_cm(m.obstacle_clearance)).c_str(), num(2 * sd).c_str());
+    return format_text("a start or goal lies %s m from an obstacle surface, under 2 sd = %s m",
+                  trimmed_fixed(round_cm(m.obstacle_clearance), 2).c_str(), trimmed_fixed(2 * sd, 2).c_str());
   if (!(m.start_separation > sd) || !(m.goal_separation > sd))
-    return format("two starts or goals lie %s m apart, not more than sd = %s m",
-                  num(round_cm(std::min(m.start_separation, m.goal_separation))).c_str(),
-                  num(sd).c_str());
+    return format_text("two starts or goals lie %s m apart, not more than sd = %s m",
+                  trimmed_fixed(round_cm(std::min(m.start_separation, m.goal_separation)), 2).c_str(),
+                  trimmed_fixed(sd, 2).c_str());
   return "";
 }
 
@@ -501,7 +490,7 @@ std::string comment(const std::string& text) {
 }
 
 std::string margin_text(double v) {
-  return std::isinf(v) ? std::string("none to measure") : num(round_cm(v)) + " m";
+  return std::isinf(v) ? std::string("none to measure") : trimmed_fixed(round_cm(v), 2) + " m";
 }
 
 // The scene file: header comment, space, obstacles, drones, [planner] and [flight].
@@ -509,26 +498,26 @@ std::string compose(const GenerateOptions& o, const Space& sp, const Layout& lay
   const SceneMargins m = scene_margins(scene_of(layout, sp));
   const double sd = layout.safety_distance;
   std::string t;
-  t += comment(format("Generated scene: family %s, %d drone%s, %d obstacle%s, seed %llu, space %s x %s x "
+  t += comment(format_text("Generated scene: family %s, %d drone%s, %d obstacle%s, seed %llu, space %s x %s x "
                       "%s m.", o.family.c_str(), o.drones, o.drones == 1 ? "" : "s", o.obstacles,
                       o.obstacles == 1 ? "" : "s", static_cast<unsigned long long>(o.seed),
-                      num(sp.size.x).c_str(), num(sp.size.y).c_str(), num(sp.size.z).c_str()));
+                      trimmed_fixed(sp.size.x, 2).c_str(), trimmed_fixed(sp.size.y, 2).c_str(), trimmed_fixed(sp.size.z, 2).c_str()));
   t += "# Made by: " + generate_command(o) + " --out FILE\n#\n";
   std::string description;
   for (const std::string& piece : layout.description) description += (description.empty() ? "" : " ") + piece;
   t += comment(description) + "#\n";
-  t += comment(format("Guarantees, checked before writing: every start and goal inside the space, at "
+  t += comment(format_text("Guarantees, checked before writing: every start and goal inside the space, at "
                       "least %s m from its faces (here %s) and at least 2 sd = %s m from every obstacle "
                       "surface (here %s); starts pairwise and goals pairwise more than sd = %s m apart "
                       "(here %s and %s); obstacle surfaces at least %s m apart%s. Units: metres. The "
                       "same command gives the same bytes.",
-                      num(kFaceMargin).c_str(), margin_text(m.face_clearance).c_str(),
-                      num(2 * sd).c_str(), margin_text(m.obstacle_clearance).c_str(),
-                      num(sd).c_str(), margin_text(m.start_separation).c_str(),
-                      margin_text(m.goal_separation).c_str(), num(kObstacleGap).c_str(),
+                      trimmed_fixed(kFaceMargin, 2).c_str(), margin_text(m.face_clearance).c_str(),
+                      trimmed_fixed(2 * sd, 2).c_str(), margin_text(m.obstacle_clearance).c_str(),
+                      trimmed_fixed(sd, 2).c_str(), margin_text(m.start_separation).c_str(),
+                      margin_text(m.goal_separation).c_str(), trimmed_fixed(kObstacleGap, 2).c_str(),
                       o.family == "urban" ? " (between buildings)" : ""));
   t += "\n";
-  t += format("name = \"%s-n%d-m%d-s%llu\"\n\n", o.family.c_str(), o.drones, o.obstacles,
+  t += format_text("name = \"%s-n%d-m%d-s%llu\"\n\n", o.family.c_str(), o.drones, o.obstacles,
               static_cast<unsigned long long>(o.seed));
   t += "[space]\nlower = " + vec(sp.lo) + "\nupper = " + vec(sp.hi) + "\n\n";
 
@@ -537,10 +526,10 @@ std::string compose(const GenerateOptions& o, const Space& sp, const Layout& lay
     head.resize(std::max<std::size_t>(head.size() + 1, 35), ' ');
     return head + "# " + note + "\n";
   };
-  if (!layout.obstacles.empty()) t += format("# Obstacles: %zu spheres.\n", layout.obstacles.size());
+  if (!layout.obstacles.empty()) t += format_text("# Obstacles: %zu spheres.\n", layout.obstacles.size());
   for (const PlacedObstacle& ob : layout.obstacles)
     t += padded("[[obstacle]]", ob.note) + "center = " + vec(ob.sphere.center) +
-         "\nradius = " + num(ob.sphere.radius) + "\n";
+         "\nradius = " + trimmed_fixed(ob.sphere.radius, 2) + "\n";
   if (!layout.obstacles.empty()) t += "\n";
   t += "# Drones, planned one after another in this order.\n";
   for (const PlacedDrone& d : layout.drones)
@@ -552,14 +541,14 @@ std::string compose(const GenerateOptions& o, const Space& sp, const Layout& lay
     longest = std::max(longest, distance(d.drone.start, d.drone.goal));
   const FlightSettings flight;
   t += "\n[planner]\n";
-  t += format("safety_distance = %-8s# sd of eq. 10 (m): a quarter of the nominal spacing of %s m,\n",
-              num(sd).c_str(), num(round_cm(layout.spacing)).c_str());
-  t += format("                          # whole metres, at least %s m, at most 5 %% of the horizontal extent\n",
-              num(kMinSafetyDistance).c_str());
+  t += format_text("safety_distance = %-8s# sd of eq. 10 (m): a quarter of the nominal spacing of %s m,\n",
+              trimmed_fixed(sd, 2).c_str(), trimmed_fixed(round_cm(layout.spacing), 2).c_str());
+  t += format_text("                          # whole metres, at least %s m, at most 5 %% of the horizontal extent\n",
+              trimmed_fixed(kMinSafetyDistance, 2).c_str());
   t += "\n[flight]\n";
-  t += format("cruise_speed = %-11s# m/s: the longest straight start-goal line, %s m, takes %s s\n",
-              num(flight.cruise_speed).c_str(), num(round_cm(longest)).c_str(),
-              num(std::round(longest / flight.cruise_speed)).c_str());
+  t += format_text("cruise_speed = %-11s# m/s: the longest straight start-goal line, %s m, takes %s s\n",
+              trimmed_fixed(flight.cruise_speed, 2).c_str(), trimmed_fixed(round_cm(longest), 2).c_str(),
+              trimmed_fixed(std::round(longest / flight.cruise_speed), 2).c_str());
   return t;
 }
 
@@ -569,8 +558,8 @@ Space space_of(const GenerateOptions& o) {
   for (int a = 0; a < 3; ++a)
     if (!(std::isfinite(sp.size[a]) && sp.size[a] >= 100 && sp.size[a] <= 100000))
       throw InputError(kCli, "--space",
-                       "must be X,Y,Z: three sizes in [100, 100000] m, got " + num(sp.size.x) +
-                           "," + num(sp.size.y) + "," + num(sp.size.z));
+                       "must be X,Y,Z: three sizes in [100, 100000] m, got " + trimmed_fixed(sp.size.x, 2) +
+                           "," + trimmed_fixed(sp.size.y, 2) + "," + trimmed_fixed(sp.size.z, 2));
   sp.size = round_cm(sp.size);
   sp.lo = {0, 0, 0};
   sp.hi = sp.size;
@@ -591,10 +580,10 @@ const std::vector<std::string>& scene_family_names() {
 
 std::string generate_command(const GenerateOptions& o) {
   const Vec3 size = o.space ? *o.space : kDefaultSpace;
-  return format("swarmsim scene generate --family %s --drones %d --obstacles %d --seed %llu "
+  return format_text("swarmsim scene generate --family %s --drones %d --obstacles %d --seed %llu "
                 "--space %s,%s,%s",
                 o.family.c_str(), o.drones, o.obstacles, static_cast<unsigned long long>(o.seed),
-                num(size.x).c_str(), num(size.y).c_str(), num(size.z).c_str());
+                trimmed_fixed(size.x, 2).c_str(), trimmed_fixed(size.y, 2).c_str(), trimmed_fixed(size.z, 2).c_str());
 }
 
 std::string generate_scene_toml(const GenerateOptions& o) {
@@ -608,10 +597,10 @@ std::string generate_scene_toml(const GenerateOptions& o) {
     throw InputError(kCli, "--family", "unknown family '" + o.family + "' (one of " + names + ")");
   }
   if (o.drones < 1 || o.drones > kMaxGeneratedDrones)
-    throw InputError(kCli, "--drones", format("must be in [1, %d], got %d", kMaxGeneratedDrones, o.drones));
+    throw InputError(kCli, "--drones", format_text("must be in [1, %d], got %d", kMaxGeneratedDrones, o.drones));
   if (o.obstacles < 0 || o.obstacles > kMaxGeneratedObstacles)
     throw InputError(kCli, "--obstacles",
-                     format("must be in [0, %d], got %d", kMaxGeneratedObstacles, o.obstacles));
+                     format_text("must be in [0, %d], got %d", kMaxGeneratedObstacles, o.obstacles));
   const Space sp = space_of(o);
 
   // 2 - Layouts drawn from the seeded stream until one keeps every guarantee.
@@ -626,18 +615,18 @@ std::string generate_scene_toml(const GenerateOptions& o) {
     broken = broken_guarantee(layout, sp);
     if (broken.empty()) break;
   }
-  const std::string tries = format("in %d tries", kLayoutAttempts);
+  const std::string tries = format_text("in %d tries", kLayoutAttempts);
   if (outcome == Outcome::kDronesFailed)
     throw InputError(kCli, "--drones",
-                     format("the %s family could not place %d starts at least %s m apart ", family->name,
-                            o.drones, num(round_cm(layout.spacing)).c_str()) +
+                     format_text("the %s family could not place %d starts at least %s m apart ", family->name,
+                            o.drones, trimmed_fixed(round_cm(layout.spacing), 2).c_str()) +
                          tries + " (fewer drones or a larger --space)");
   if (outcome == Outcome::kObstaclesFailed)
     throw InputError(kCli, "--obstacles",
-                     format("the %s family could not place %d obstacle spheres with surfaces at "
+                     format_text("the %s family could not place %d obstacle spheres with surfaces at "
                             "least %s m apart and 2 sd = %s m from every start and goal ",
-                            family->name, o.obstacles, num(kObstacleGap).c_str(),
-                            num(2 * layout.safety_distance).c_str()) +
+                            family->name, o.obstacles, trimmed_fixed(kObstacleGap, 2).c_str(),
+                            trimmed_fixed(2 * layout.safety_distance, 2).c_str()) +
                          tries + " (fewer obstacles or a larger --space)");
   if (!broken.empty())
     throw InputError(kCli, "--space", "the " + std::string(family->name) + " family: " + broken +
