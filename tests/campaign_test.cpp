@@ -542,6 +542,10 @@ TEST(CampaignCli, BadInputIsOneLineExitTwoNothingWritten) {
   huge.replace(huge.find("seeds = [3, 4]"), 14, "seeds = [1, 50000]");
   huge.replace(huge.find("seeds = [1, 3]"), 14, "seeds = [1, 100000]");
   check(huge, out, "at most 1000000 a campaign");
+  // A directory named as a scene file is said to be one (it once read as an empty scene).
+  fs::create_directories(dir + "/a_dir");
+  check("[[scenes]]\nfiles = [\"a_dir\"]\n[[planner]]\nname = \"pso\"\n[jobs]\nseeds = [1, 1]\n", out,
+        "field 'scenes[1].files': scene " + dir + "/a_dir: is a directory, not a scene file");
   EXPECT_FALSE(fs::exists(dir + "/out"));
   write_text(dir + "/file", "x");
   check(t, "--out " + dir + "/file/sub", "--out");

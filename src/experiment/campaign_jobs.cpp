@@ -2,13 +2,12 @@
 #include "experiment/campaign_jobs.h"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
 #include "common/error.h"
 #include "common/numbering.h"
+#include "common/text_file.h"
 #include "fly/flight.h"
 #include "planners/registry.h"
 #include "scene/generate.h"
@@ -23,14 +22,16 @@ namespace fs = std::filesystem;
 CampaignScene scene_from_file(const CampaignSpec& spec, const std::string& field, const std::string& f) {
   const fs::path base = fs::path(spec.source).parent_path();
   const fs::path p = fs::path(f).is_absolute() ? fs::path(f) : base / f;
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(spec.source, field + ".files", "cannot open scene file " + p.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read as every command reads a scene: a directory or a file that cannot be opened is said so
+  // in one line, after the campaign file and the field that names it.
   CampaignScene c;
+  try {
+    c.text = read_input_file(p.string(), "scene");
+  } catch (const InputError& e) {
+    throw InputError(spec.source, field + ".files", std::string("scene ") + e.what());
+  }
   c.family = "file";
   c.origin = f;
-  c.text = ss.str();
   try {
     c.id = file_safe(parse_scene(c.text, p.string()).name);
   } catch (const InputError& e) {
