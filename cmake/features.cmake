@@ -1,6 +1,6 @@
 # The optional features and the run-time programs the commands and tests use, each reported at
 # configure time in one line: on, or off with the Debian package that turns it on (all of them
-# are in scripts/debian-packages.txt, which scripts/deps.sh installs). A missing package is said
+# are on the list in scripts/deps.sh, which installs them). A missing package is said
 # here, not discovered by a failing test.
 
 # swarmsim_feature(LABEL ON PACKAGES...): "swarmsim: LABEL: on", or "off (apt-get install ...)".

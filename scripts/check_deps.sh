@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The dependency guard: fails when a command the build, the tests or the scripts run, or a file
-# CMake found, comes from a Debian package that scripts/debian-packages.txt neither lists nor
-# pulls in, so a package installed by hand on one machine cannot hide a gap in scripts/deps.sh.
+# CMake found, comes from a Debian package that scripts/deps.sh's list neither names nor pulls
+# in, so a package installed by hand on one machine cannot hide a gap in scripts/deps.sh.
 #
 #   scripts/check_deps.sh [--packages FILE] [--build DIR]
 #
-# --packages  the package list to check against (default scripts/debian-packages.txt)
+# --packages  a package list to check against, one a line, '#' comments (default: the list of
+#             scripts/deps.sh, `scripts/deps.sh --list`)
 # --build     a configured build directory: every absolute path in its CMakeCache.txt (the
 #             libraries, headers, package configs and programs CMake found, CMake's own toolchain
 #             entries aside) must come from an allowed package
@@ -17,17 +18,24 @@
 # packages named, 2 on bad usage.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-list="$root/scripts/debian-packages.txt"
+list=""
 build=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --packages) list="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "check_deps: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[ -f "$list" ] || { echo "check_deps: $list: no such file" >&2; exit 2; }
+if [ -z "$list" ]; then
+  label="scripts/deps.sh"
+  list_text=$("$root/scripts/deps.sh" --list)
+else
+  [ -f "$list" ] || { echo "check_deps: $list: no such file" >&2; exit 2; }
+  label=$(basename "$list")
+  list_text=$(cat "$list")
+fi
 if [ -n "$build" ] && [ ! -f "$build/CMakeCache.txt" ]; then
   echo "check_deps: $build/CMakeCache.txt: no such file (configure the build first)" >&2; exit 2
 fi
@@ -64,7 +72,7 @@ if [ -n "$build" ]; then
 fi
 
 # 3 - The allowed packages: the list, its dependency closure, and Debian's required set.
-mapfile -t listed < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' "$list")
+mapfile -t listed < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' <<<"$list_text")
 allowed=$(dpkg-query -W -f='${Package}\t${db:Status-Status}\t${Essential}\t${Priority}\t${Provides}\t${Pre-Depends}, ${Depends}, ${Recommends}\n' |
   awk -F'\t' -v listed="${listed[*]}" '
     function bare(s) { sub(/\(.*/, "", s); sub(/:.*/, "", s); gsub(/[ \t]/, "", s); return s }
@@ -151,7 +159,7 @@ for i in "${!paths[@]}"; do
   done
   if [ -z "$good" ]; then
     first=$(echo $owners | cut -d' ' -f1)
-    problems+=("${origin[$i]} is ${paths[$i]}, from package '$first', which $(basename "$list") neither lists nor pulls in")
+    problems+=("${origin[$i]} is ${paths[$i]}, from package '$first', which $label neither lists nor pulls in")
     missing+=("$first")
   fi
 done
@@ -159,8 +167,8 @@ done
 if [ ${#problems[@]} -gt 0 ]; then
   printf 'check_deps: %s\n' "${problems[@]}" >&2
   if [ ${#missing[@]} -gt 0 ]; then
-    echo "check_deps: missing from $(basename "$list"): $(printf '%s\n' "${missing[@]}" | sort -u | tr '\n' ' ')" >&2
+    echo "check_deps: missing from $label: $(printf '%s\n' "${missing[@]}" | sort -u | tr '\n' ' ')" >&2
   fi
   exit 1
 fi
-echo "check_deps: ${#commands[@]} commands and $(( ${#paths[@]} - ${#commands[@]} )) CMake finds, all from packages $(basename "$list") lists or pulls in"
+echo "check_deps: ${#commands[@]} commands and $(( ${#paths[@]} - ${#commands[@]} )) CMake finds, all from packages $label lists or pulls in"

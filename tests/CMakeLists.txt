@@ -49,7 +49,7 @@ swarmsim_test(campaign_golden_test campaign_golden_test.cpp)
 target_compile_definitions(campaign_test PRIVATE SWARMSIM_TEST_MPI=$<BOOL:${SWARMSIM_WITH_MPI}>
                                                  SWARMSIM_TEST_MPIRUN=$<BOOL:${SWARMSIM_MPIRUN}>)
 
-# The dependency guard fails when a package is missing from scripts/debian-packages.txt.
+# The dependency guard fails when a package is missing from scripts/deps.sh's list.
 add_test(NAME DepsGuard.FailsWhenAPackageIsMissing
          COMMAND ${PROJECT_SOURCE_DIR}/tests/deps_guard_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 swarmsim_test(cli_input_test cli_input_test.cpp)

@@ -5,8 +5,9 @@
 set -uo pipefail
 src="$1"; build="$2"
 guard="$src/scripts/check_deps.sh"
-list="$src/scripts/debian-packages.txt"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+list="$work/packages.txt"
+"$src/scripts/deps.sh" --list >"$list"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
@@ -26,8 +27,10 @@ without() {
   echo "$out"
 }
 
-# 1 - The project's list passes.
-out=$("$guard" --packages "$list" --build "$build" 2>&1) || fail "the project's list: $out"
+# 1 - The project's list passes, read from deps.sh itself and from its printed copy.
+out=$("$guard" --build "$build" 2>&1) || fail "the project's list: $out"
+echo "project list: $out"
+out=$("$guard" --packages "$list" --build "$build" 2>&1) || fail "the project's list, printed: $out"
 echo "project list: $out"
 
 # 2 - Open MPI taken out, as the list once was: mpirun (an alternatives link to openmpi-bin's
