@@ -82,26 +82,40 @@ void apply_wrench(mjData* d, const Airframe& a, const BodyState& body, const Eig
   for (int k = 0; k < 3; ++k) q[k] = force[k], q[3 + k] = torque_body[k];
 }
 
+namespace {
+
+// One drone's tracker step: the wind at it (advanced by one step), what its sensors tell, its
+// governed reference and the tracker's rotor thrusts for it. Advances the drone's wind, pace
+// and tracker state.
+struct TrackerStep {
+  BodyState truth, sensed;
+  Vec3 wind;                  // (m/s)
+  ReferenceState reference;   // As governed.
+  Eigen::Vector4d rotors;     // (N)
+};
+TrackerStep tracker_step(const FlightInput& in, FlightState& s, int i) {
+  const double dt = s.physics.dt, gravity = s.physics.gravity;
+  FlightDrones& dr = s.drones;
+  Disturbances& dist = *s.disturbance.model;
+  const Airframe& a = dr.airframes[i];
+  TrackerStep t;
+  t.truth = body_state(s.physics.d, a);
+  t.wind = dist.advance_wind(i, t.truth.position, t.truth.velocity, dt);
+  t.sensed = dist.sensed(i, t.truth, s.disturbance.specific_force[i], gravity);
+  t.reference = governed_reference(dr.references[i].state(), t.sensed, in.settings.corridor, &dr.pace[i]);
+  t.rotors = track(t.sensed, gravity, a, dr.gains[i], t.reference, dt, dr.tracker_states[i]);
+  return t;
+}
+
+}  // namespace
+
 // Reads physics.d, contacts.frozen, drones.references; writes drones (pace, tracker states),
 // disturbance, d->qfrc_applied (or d->ctrl).
 void control_drones(const FlightInput& in, FlightState& s) {
-  mjData* d = s.physics.d;
-  const double dt = s.physics.dt, gravity = s.physics.gravity;
-  FlightDrones& dr = s.drones;
-  FlightDisturbance& fd = s.disturbance;
-  Disturbances& dist = *fd.model;
   for (int i = 0; i < in.drones; ++i) {
     if (s.contacts.frozen[i]) continue;  // hold_frozen() keeps it at rest with no force.
-    const Airframe& a = dr.airframes[i];
-    // The wind at the drone, and what its sensors tell the tracker.
-    const BodyState truth = body_state(d, a);
-    const Vec3 wind = dist.advance_wind(i, truth.position, truth.velocity, dt);
-    const BodyState& body = dist.sensed(i, truth, fd.specific_force[i], gravity);
-    // The governed reference, and the tracker's rotor thrusts for it (N).
-    const ReferenceState governed =
-        governed_reference(dr.references[i].state(), body, in.settings.corridor, &dr.pace[i]);
-    const Eigen::Vector4d u = track(body, gravity, a, dr.gains[i], governed, dt, dr.tracker_states[i]);
-    apply_rotors(in, s, i, truth, wind, u);
+    const TrackerStep t = tracker_step(in, s, i);
+    apply_rotors(in, s, i, t.truth, t.wind, t.rotors);
   }
 }
 
@@ -110,33 +124,25 @@ void control_drones(const FlightInput& in, FlightState& s) {
 // applies the rotor thrusts it leaves (clipped to the rotor's range, a non-finite one at its
 // minimum).
 void control_drones_external(const FlightInput& in, FlightState& s) {
-  mjData* d = s.physics.d;
-  const double dt = s.physics.dt, gravity = s.physics.gravity;
-  FlightDrones& dr = s.drones;
-  FlightDisturbance& fd = s.disturbance;
-  Disturbances& dist = *fd.model;
   const int n = in.drones;
   ExternalControlStep& x = s.external.step;
   std::vector<Vec3>& winds = s.external.winds;
-  x.time = d->time;
+  x.time = s.physics.d->time;
   x.truth.resize(n), x.sensed.resize(n), x.reference.resize(n), x.rotors.resize(n), winds.resize(n);
   x.frozen.assign(n, 0);
   // 1 - What each drone knows and what the tracker would do.
   for (int i = 0; i < n; ++i) {
     x.frozen[i] = s.contacts.frozen[i];
     if (x.frozen[i]) continue;
-    const Airframe& a = dr.airframes[i];
-    x.truth[i] = body_state(d, a);
-    winds[i] = dist.advance_wind(i, x.truth[i].position, x.truth[i].velocity, dt);
-    x.sensed[i] = dist.sensed(i, x.truth[i], fd.specific_force[i], gravity);
-    x.reference[i] = governed_reference(dr.references[i].state(), x.sensed[i], in.settings.corridor, &dr.pace[i]);
-    x.rotors[i] = track(x.sensed[i], gravity, a, dr.gains[i], x.reference[i], dt, dr.tracker_states[i]);
+    const TrackerStep t = tracker_step(in, s, i);
+    x.truth[i] = t.truth, x.sensed[i] = t.sensed, winds[i] = t.wind;
+    x.reference[i] = t.reference, x.rotors[i] = t.rotors;
   }
   // 2 - The controller's say, then its rotor thrusts applied.
   in.options.external_control(x);
   for (int i = 0; i < n; ++i) {
     if (x.frozen[i]) continue;
-    const Airframe& a = dr.airframes[i];
+    const Airframe& a = s.drones.airframes[i];
     Eigen::Vector4d u = x.rotors[i];
     for (int r = 0; r < 4; ++r)
       u[r] = std::isfinite(u[r]) ? std::clamp(u[r], a.thrust_min, a.thrust_max) : a.thrust_min;
