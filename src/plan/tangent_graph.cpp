@@ -110,8 +110,10 @@ class Graph {
 struct SearchResult {
   std::vector<int> nodes;
   std::set<int> obstacles;                 // Obstacles that blocked an edge popped.
-  std::vector<std::pair<int, int>> priors;  // (prior segment, edge's first node) met, in order.
-  std::vector<std::pair<int, int>> prior_edges;  // Their edges (from, to).
+  struct PriorHit {
+    int segment, from, to;  // The prior segment, and the edge (nodes) it blocked.
+  };
+  std::vector<PriorHit> priors;  // Each prior segment met, first time, in order.
 };
 
 // Lazy A* over the complete graph of `nodes`: an edge is checked when its entry is popped, and
@@ -139,7 +141,7 @@ SearchResult lazy_astar(const FreeSpace& free, const std::vector<Vec3>& nodes) {
       const Blocker b = free.first_blocker(nodes[e.parent], nodes[e.node]);
       if (b.kind == Blocker::Kind::kObstacle) r.obstacles.insert(b.index);
       if (b.kind == Blocker::Kind::kPrior && priors_seen.insert(b.index).second)
-        r.priors.push_back({b.index, e.parent}), r.prior_edges.push_back({e.parent, e.node});
+        r.priors.push_back({b.index, e.parent, e.node});
       if (b.kind != Blocker::Kind::kNone) continue;
     }
     closed[e.node] = 1;
@@ -188,11 +190,10 @@ Path graph_path(const FreeSpace& free, Vec3 start, Vec3 goal) {
     bool grew = false;
     for (int i : r.obstacles) grew |= add_obstacle(i);
     for (std::size_t k = 0; k < r.priors.size() && k < 4; ++k) {
-      const auto [seg, from] = r.priors[k];
-      const auto [a, b] = r.prior_edges[k];
-      if (!priors_in_graph.insert({seg, a}).second) continue;
-      const auto& [p, q] = free.prior_segments()[seg];
-      graph.add_prior(p, q, graph.nodes()[a], graph.nodes()[b]);
+      const SearchResult::PriorHit& hit = r.priors[k];
+      if (!priors_in_graph.insert({hit.segment, hit.from}).second) continue;
+      const auto& [p, q] = free.prior_segments()[hit.segment];
+      graph.add_prior(p, q, graph.nodes()[hit.from], graph.nodes()[hit.to]);
       grew = true;
     }
     if (!grew) break;
@@ -271,6 +272,18 @@ Path free_path(const FreeSpace& free, Vec3 start, Vec3 goal) {
 
 double path_length(const Path& path) { return length(path); }
 
+namespace {
+
+// The drone's path against the obstacles alone, or its straight segment when there is none: what
+// a drone gets that has no free path among the others (the certificate then names why).
+Path path_ignoring_others(const FreeSpace& obstacles_only, Vec3 start, Vec3 goal) {
+  Path p = free_path(obstacles_only, start, goal);
+  if (p.empty()) p = {start, goal};
+  return p;
+}
+
+}  // namespace
+
 Path tangent_path(const Scene& scene, int drone, const std::vector<Path>& prior, long long* checks) {
   const FreeSpace free(scene, prior);
   const Path p = free_path(free, scene.drones[drone].start, scene.drones[drone].goal);
@@ -284,13 +297,16 @@ OptimizeResult TangentGraph::optimize(const Problem&, Rng&) const {
 
 DronePlan TangentGraph::plan_drone(const Scene& scene, int drone, const std::vector<Path>& prior,
                                    Rng&) const {
-  long long checks = 0, more = 0;
+  long long checks = 0;
   DronePlan dp;
   dp.path = tangent_path(scene, drone, prior, &checks);
-  if (dp.path.empty()) dp.path = tangent_path(scene, drone, {}, &more);
-  if (dp.path.empty()) dp.path = {scene.drones[drone].start, scene.drones[drone].goal};
+  if (dp.path.empty()) {
+    const FreeSpace obstacles_only(scene, {});
+    dp.path = path_ignoring_others(obstacles_only, scene.drones[drone].start, scene.drones[drone].goal);
+    checks += obstacles_only.checks();
+  }
   dp.cost = path_cost(scene, drone, dp.path, prior);
-  dp.evaluations = checks + more;
+  dp.evaluations = checks;
   dp.curve = {dp.cost.total};
   return dp;
 }
@@ -321,15 +337,19 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
     if (p.empty()) {
       // No free path among the earlier drones: find the earliest one in the way of the drone's
       // path against the obstacles alone (or of its start and goal), move the drone ahead of it.
-      Path alone = free_path(obstacles_only, start, goal);
-      if (alone.empty()) alone = {start, goal};
-      int blocker_pos = -1;
-      for (int q = 0; q < pos && blocker_pos < 0; ++q) {
-        const FreeSpace one(scene, {paths[order[q]]});
-        for (std::size_t j = 0; j + 1 < alone.size() && blocker_pos < 0; ++j)
-          if (one.first_blocker(alone[j], alone[j + 1]).kind == Blocker::Kind::kPrior) blocker_pos = q;
-      }
+      Path alone = path_ignoring_others(obstacles_only, start, goal);
       checks[k] += free.checks() - c0 + obstacles_only.checks() - a0;
+      // The swarm's free space holds the earlier drones' segments in order, so the first prior
+      // segment that blocks a leg is of the earliest drone in its way.
+      int blocker_pos = -1;
+      for (std::size_t j = 0; j + 1 < alone.size(); ++j) {
+        const Blocker b = free.first_blocker(alone[j], alone[j + 1]);
+        if (b.kind != Blocker::Kind::kPrior) continue;
+        const int q = static_cast<int>(std::upper_bound(segments_before.begin(), segments_before.begin() + pos + 1,
+                                                        static_cast<std::size_t>(b.index)) -
+                                       segments_before.begin()) - 1;
+        if (blocker_pos < 0 || q < blocker_pos) blocker_pos = q;
+      }
       seconds[k] += std::chrono::duration<double>(Clock::now() - t0).count();
       if (blocker_pos >= 0 && revisions < 2 * n) {
         ++revisions;
