@@ -125,9 +125,7 @@ Scene scene_to_fly(const Scene& given, bool no_drag, const std::string& turbulen
   Scene scene = given;
   validate_scene(scene);
   if (no_drag) scene.flight.drag = false;
-  if (!turbulence.empty() && !set_turbulence_level(turbulence, scene.disturbance))
-    throw InputError("command line", "--turbulence",
-                     "must be none, light, moderate or severe, got '" + turbulence + "'");
+  if (!turbulence.empty()) apply_turbulence_level(turbulence, scene.disturbance);
   check_airframe_can_fly(scene);
   return scene;
 }

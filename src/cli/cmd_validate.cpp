@@ -27,17 +27,6 @@ namespace {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 
-}  // namespace
-
-// The turbulence level named on the command line, applied to the scene's [disturbance].
-void apply_turbulence_level(const std::string& level, DisturbanceSettings& d) {
-  if (!set_turbulence_level(level, d))
-    throw InputError("command line", "--turbulence",
-                     "must be none, light, moderate or severe, got '" + level + "'");
-}
-
-namespace {
-
 namespace fs = std::filesystem;
 
 // Without --paths: plan with the scene's planner seed and write the plan to OUT/paths.json;

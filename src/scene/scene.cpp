@@ -2,6 +2,8 @@
 // its settings' values.
 #include "scene/scene.h"
 
+#include "common/error.h"
+
 namespace swarmsim {
 
 Scene translated(const Scene& scene, Vec3 shift) {
@@ -24,6 +26,12 @@ bool set_turbulence_level(const std::string& level, DisturbanceSettings& d) {
   d.turbulence = level;
   d.turbulence_w20 = w20;
   return true;
+}
+
+void apply_turbulence_level(const std::string& level, DisturbanceSettings& d) {
+  if (!set_turbulence_level(level, d))
+    throw InputError("command line", "--turbulence",
+                     "must be none, light, moderate or severe, got '" + level + "'");
 }
 
 const char* to_string(BoundaryHandling b) {

@@ -122,6 +122,9 @@ Scene translated(const Scene& scene, Vec3 shift);
 // Sets d's turbulence to a named level of the specification ("none", "light", "moderate",
 // "severe": W20 0, 15, 30, 45 kt, MIL-HDBK-1797). Returns false (d unchanged) for another name.
 bool set_turbulence_level(const std::string& level, DisturbanceSettings& d);
+// set_turbulence_level for a level named on the command line (--turbulence): another name is an
+// InputError saying which names there are (the CLI's and the Python module's message).
+void apply_turbulence_level(const std::string& level, DisturbanceSettings& d);
 
 const char* to_string(BoundaryHandling b);
 const char* to_string(CostModel c);
