@@ -58,19 +58,35 @@ TEST(WorkerPool, ResultsAreInJobOrderWhateverTheThreadCount) {
 }
 
 TEST(WorkerPool, AJobsExceptionReachesTheCallerAndStopsHandingOut) {
+  // Jobs 0-4 return at once, job 5 throws, and every later job waits until the caller has seen
+  // job 5's exception (the failed hook), so how the threads are scheduled changes nothing: a job
+  // is handed out only when one comes back, jobs 0-4 coming back hand out at most jobs 4-8 beyond
+  // the first `threads`, and after the exception none. With one thread exactly jobs 0-5 run; with
+  // four at most 6 + 4 - 1 (the first four plus one for each of jobs 0-4).
   for (int threads : {1, 4}) {
     std::atomic<int> ran{0};
+    std::atomic<bool> seen{false};
+    RunEachHooks hooks;
+    hooks.failed = [&](int job) {
+      EXPECT_EQ(job, 5);
+      seen.store(true);
+    };
     try {
-      run_each(1000, threads, [&](int job) {
-        ++ran;
-        if (job == 5) throw std::runtime_error("job 5 failed");
-      });
+      run_each(
+          1000, threads,
+          [&](int job) {
+            ++ran;
+            if (job == 5) throw std::runtime_error("job 5 failed");
+            while (job > 5 && !seen.load()) std::this_thread::yield();
+          },
+          hooks);
       ADD_FAILURE() << "no exception with " << threads << " threads";
     } catch (const std::runtime_error& e) {
       EXPECT_STREQ(e.what(), "job 5 failed");
     }
-    // At most the jobs already handed out when job 5 came back ran after it.
-    EXPECT_LE(ran.load(), 6 + threads) << threads << " threads";
+    EXPECT_TRUE(seen.load()) << threads << " threads";
+    EXPECT_GE(ran.load(), 6) << threads << " threads";
+    EXPECT_LE(ran.load(), 6 + threads - 1) << threads << " threads";
   }
 }
 

@@ -85,6 +85,7 @@ int run_each(int count, int threads, const std::function<void(int job)>& run,
       --out;
       if (f.error) {
         if (!error) error = f.error;
+        if (hooks.failed) hooks.failed(f.job);
       } else {
         ++finished;
         if (hooks.finished) hooks.finished(f.job);

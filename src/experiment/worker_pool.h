@@ -55,6 +55,7 @@ class WorkerPool {
 struct RunEachHooks {
   const std::atomic<bool>* stop = nullptr;  // When true, no further job is handed out.
   std::function<void(int job)> finished;    // After each job that finished (not threw).
+  std::function<void(int job)> failed;      // After each job that threw; none is handed out later.
   std::function<void()> tick;               // Every `tick_seconds` (s) while jobs run.
   double tick_seconds = 0.25;
 };
