@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -77,6 +78,59 @@ void BM_MjStepPaperModel(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_MjStepPaperModel)->ArgName("actuated")->Arg(0)->Arg(1);
+
+// ---- The tracker step ------------------------------------------------------------------------
+// One call of track() (position loop, attitude, mixer) on 4096 seeded states of the template
+// airframe, taken in turn. hostile = 0: as in nominal flight, the body within 1 degree of the
+// thrust axis asked, position errors to 0.2 m, velocity errors to 0.2 m/s, rates to 0.1 rad/s,
+// reference accelerations to 0.5 m/s^2 (the mixer's exact path);
+// hostile = 1: attitudes from level to upside down, errors to 20 m and 10 m/s, rates to 5 rad/s,
+// so most ask more torque than the rotors give (the mixer's scaled path), accelerations to
+// 4 m/s^2. References move at up to 15 m/s. Compare with us_per_drone_step of BM_SwarmScaling: the whole
+// step of a drone.
+void BM_TrackerStep(benchmark::State& state) {
+  const double h = state.range(0) ? 1.0 : 0.0;
+  const Airframe a = read_airframe(quadrotor_template_model(), -1);
+  const TrackerGains g = tracker_gains(a, FlightSettings{});
+  constexpr int kStates = 4096;
+  std::vector<BodyState> bodies(kStates);
+  std::vector<ReferenceState> refs(kStates);
+  std::uint64_t x = 20261220;
+  auto uniform = [&x](double lo, double hi) {  // xorshift64*
+    x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+    return lo + (hi - lo) * static_cast<double>((x * 2685821657736338717ULL) >> 11) * 0x1.0p-53;
+  };
+  for (int k = 0; k < kStates; ++k) {
+    const double e = h ? 20 : 0.2, ev = h ? 10 : 0.2, w = h ? 5 : 0.1, acc = h ? 4 : 0.5;
+    BodyState& b = bodies[k];
+    ReferenceState& r = refs[k];
+    r.position = {0, 0, 100};
+    r.velocity = {uniform(-15, 15), 0, 0};
+    r.acceleration = {uniform(-acc, acc), uniform(-acc, acc), 0};
+    b.position = Eigen::Vector3d(uniform(-e, e), uniform(-e, e), 100 + uniform(-e, e));
+    b.velocity = Eigen::Vector3d(r.velocity.x + uniform(-ev, ev), uniform(-ev, ev), uniform(-ev, ev));
+    b.omega = Eigen::Vector3d(uniform(-w, w), uniform(-w, w), uniform(-w, w));
+    // Nominal: the body within 1 degree of the thrust axis the position loop asks for; hostile:
+    // any tilt up to upside down.
+    const Eigen::Vector3d asked =
+        Eigen::Vector3d(r.acceleration.x, r.acceleration.y, 9.81) - g.kp * (b.position - Eigen::Vector3d(0, 0, 100)) -
+        g.kd * (b.velocity - Eigen::Vector3d(r.velocity.x, 0, 0));
+    const Eigen::Matrix3d toward = h ? Eigen::Matrix3d::Identity()
+                                     : Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), asked)
+                                           .toRotationMatrix();
+    const Eigen::Vector3d axis = Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), 0).normalized();
+    const double tilt = h ? uniform(0, M_PI) : uniform(0, M_PI / 180);
+    b.R = toward * Eigen::AngleAxisd(tilt, axis).toRotationMatrix();
+  }
+  int k = 0;
+  for (auto _ : state) {
+    TrackerState ts;  // Fresh: the integral would otherwise grow over the calls.
+    benchmark::DoNotOptimize(track(bodies[k], 9.81, a, g, refs[k], 0.005, ts));
+    k = (k + 1) % kStates;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TrackerStep)->ArgName("hostile")->Arg(0)->Arg(1);
 
 // ---- Swarm scaling ------------------------------------------------------------------------
 // n drones in lanes 50 m apart (y = 100 + 50 i), each flying the same 2.9 km path at 100 m:

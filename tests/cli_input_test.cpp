@@ -92,6 +92,20 @@ TEST(CliInput, NoTimeLimitIsRefusedAndLeavingItOutIsTheDefault) {
   EXPECT_FALSE(fs::exists(dir + "/f"));
 }
 
+TEST(CliInput, NoDragWithTurbulenceOrWindIsRefusedNotIgnored) {
+  // Turbulence and wind act only through the drag model; --no-drag after them would leave them
+  // silently without effect.
+  const std::string dir = temp_dir("cli_no_drag");
+  expect_refused("fly " + source_path("scenes/paper.toml") + " --no-drag --turbulence light --out " +
+                     dir + "/f",
+                 "field 'disturbance.turbulence': acts on the drones only through the drag model");
+  write_text(dir + "/windy.toml", read_text(source_path("scenes/paper.toml")) +
+                                      "\n[disturbance]\nwind = [4, 0, 0]\n");
+  expect_refused("fly " + dir + "/windy.toml --no-drag --out " + dir + "/f",
+                 "windy.toml: field 'disturbance.wind': acts on the drones only through the drag");
+  EXPECT_FALSE(fs::exists(dir + "/f"));
+}
+
 TEST(CliInput, AnUnknownPlannerInCompareNamesAlgos) {
   const std::string dir = temp_dir("cli_algos");
   expect_refused("compare " + source_path("scenes/paper.toml") + " --algos isca,nope --out " + dir + "/c",

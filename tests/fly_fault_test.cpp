@@ -42,13 +42,14 @@ TEST(FlyFaultTest, AbsurdGainIsRejectedAsBadInputByDefault) {
 
 TEST(FlyFaultTest, DivergingFlightStopsWithIncompleteLogAndExitFour) {
   const std::string dir = testing::temp_dir("fault_diverge");
-  // Rotor commands are clamped, so no gain alone can make the physics blow up; a 1 s step with
-  // an absurd attitude gain does: the drone tumbles and falls onto the ground, whose contact
-  // (time constant 0.02 s) the step cannot resolve, and MuJoCo reports a bad acceleration in
-  // the step of the first touch, before any crash rule can disarm the drone. (With a 5000 rad/s
-  // gain it tumbles onto the ground gently enough and comes to rest.)
+  // Rotor commands are clamped and the body rate set-point capped, so no gain alone makes the
+  // physics blow up (attitude bandwidths of 50-5000 rad/s, position bandwidths of 10-1000 rad/s
+  // and steps of 0.3-1 s all tumble the drone onto the ground and end in a verdict). A 1 s step
+  // in 10 m/s of crosswind does: the drone tumbles in the wind, and the drag wrench, applied
+  // explicitly once a second, grows step by step until MuJoCo reports a bad acceleration (5 s).
   testing::write_text(dir + "/s.toml",
-                      scene("attitude_bandwidth = 50.0\ntimestep = 1.0\ncheck_gains = false\n"));
+                      scene("attitude_bandwidth = 50.0\ntimestep = 1.0\ncheck_gains = false\n"
+                            "[disturbance]\nwind = [0, 10, 0]\n"));
   testing::write_text(dir + "/p.json", kPaths);
   fs::create_directories(dir + "/o");
   testing::write_text(dir + "/o/flight.csv", "stale file of an earlier run\n");

@@ -219,6 +219,11 @@ void check_reference(const Path& p, const ReferenceLimits& built, Violations& ba
                      std::to_string(k));
     if (normal > l.max_accel * (1 + 1e-6) + 1e-9)
       return bad.add(who + ": centripetal acceleration " + std::to_string(normal));
+    // Both together: what the tracker is asked for, and what the airframe rule budgets.
+    if (norm(a) > l.max_accel * (1 + 1e-6) + 1e-9)
+      return bad.add(who + ": acceleration " + std::to_string(norm(a)) + " (tangential " +
+                     std::to_string(tangential) + ", centripetal " + std::to_string(normal) +
+                     ") at step " + std::to_string(k));
     if (std::fabs(v - v_prev) > l.max_accel * kDt * (1 + 1e-6) + 1e-12)
       return bad.add(who + ": speed change " + std::to_string(v - v_prev) + " in one step");
     const double off = polyline_distance(s.position, p);

@@ -138,6 +138,10 @@ TEST(SceneRobustnessTest, NegativeSizes) {
                   "flight.max_descent_rate");
   expect_rejected(testing::small_scene() + "[flight]\nmax_climb_rate = 0\n", "flight.max_climb_rate");
   expect_rejected(testing::small_scene() + "[flight]\ntilt_limit_deg = 200\n", "flight.tilt_limit_deg");
+  expect_rejected(testing::small_scene() + "[flight]\nmax_tilt_rate_deg = 10\n",
+                  "flight.max_tilt_rate_deg");
+  expect_rejected(testing::small_scene() + "[flight]\nmax_tilt_rate_deg = 2000\n",
+                  "flight.max_tilt_rate_deg");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [100, 0, 0]\n", "disturbance.wind");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [1, 0]\n", "disturbance.wind");
   // The wind's old place names its new one.
@@ -175,6 +179,12 @@ TEST(SceneRobustnessTest, DisturbanceSettingsAreChecked) {
                   "disturbance.gust.rate");
   expect_rejected(base + "[disturbance.gust]\namplitude = 5\nrate = 0.1\nlength = 0\n",
                   "disturbance.gust.length");
+  // The air acts through the drag model: with it off, wind, turbulence and gusts are refused.
+  const std::string still = testing::small_scene() + "[flight]\ndrag = false\n[disturbance]\n";
+  expect_rejected(still + "wind = [3, 0, 0]\n", "disturbance.wind");
+  expect_rejected(still + "turbulence = \"light\"\n", "disturbance.turbulence");
+  expect_rejected(still + "[disturbance.gust]\namplitude = 5\ntimes = [1]\n",
+                  "disturbance.gust.amplitude");
   // A valid section reads back as written.
   const Scene s = parse_scene(base + "turbulence = \"moderate\"\nmotor_time_constant = 0.03\n"
                                      "air_density = \"isa\"\nground_altitude = 400\nseed = 9\n"

@@ -10,6 +10,8 @@
 #include "fly/atmosphere.h"
 #include "fly/tracker.h"
 #include "model/mjcf.h"
+#include "scene/scene_validation.h"
+#include "scene/scene_validation.h"
 
 namespace swarmsim {
 
@@ -57,6 +59,7 @@ void check_thrust_at_height(const Scene& scene, double z, const char* where) {
 }
 
 void check_airframe_can_fly(const Scene& scene) {
+  check_air_needs_drag(scene);  // --no-drag and --turbulence come after the scene's own checks.
   const FlightSettings& fs = scene.flight;
   const mjModel* tm = quadrotor_template_model();
   const Airframe a = read_airframe(tm, -1);

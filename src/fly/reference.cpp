@@ -122,11 +122,15 @@ Reference::Reference(const Path& waypoints, const ReferenceLimits& limits) : lim
 
 void Reference::set_end_speeds() {
   // The end speed of each piece lets every later piece keep its limit and stop where it must.
+  // An arc is never braked on: at its speed limit its centripetal acceleration alone is a_max,
+  // so braking there would ask for more than a_max in all. Its limit becomes its end speed, and
+  // the braking is done on the legs before it.
   const double a_max = limits_.max_accel;
   double v_next = 0;  // Speed allowed at the start of the following piece (m/s).
   for (std::size_t k = pieces_.size(); k-- > 0;) {
     Piece& q = pieces_[k];
     q.v_end = q.stop ? 0.0 : std::min(q.v_max, v_next);
+    if (q.arc) q.v_max = q.v_end;
     v_next = std::min(q.v_max, std::sqrt(q.v_end * q.v_end + 2 * a_max * q.length));
   }
 }
@@ -166,7 +170,15 @@ double Reference::next_speed(double dt) const {
     for (std::size_t k = piece_; k < pieces_.size(); ++k) {
       const Piece& q = pieces_[k];
       const double end = start_[k] + q.length, rest = end - s0;
-      if (k == piece_ || start_[k] <= s1) c_min = std::min(c_min, q.v_max), ++reach;
+      if (k == piece_ || start_[k] <= s1) {
+        c_min = std::min(c_min, q.v_max), ++reach;
+        // On an arc the speed-up shares a_max with the centripetal acceleration, which is at
+        // most v_u^2 / r for any speed the step can end at (v_u): |a| <= a_max.
+        if (q.arc) {
+          const double v_u = std::min(v_top, q.v_max), a_n = v_u * v_u / q.radius;
+          c_min = std::min(c_min, v_old + dt * std::sqrt(std::max(0.0, a * a - a_n * a_n)));
+        }
+      }
       if (rest > horizon) break;
       if (end >= s1 || q.stop) {
         const double c = q.v_end * q.v_end + 2 * a * std::max(0.0, rest) - a * dt * v_old;
@@ -241,7 +253,15 @@ const ReferenceState& Reference::advance(double dt) {
     geometry(piece_, sigma_, state_.position, tangent, curvature);
   }
   state_.velocity = speed_ * tangent;
-  state_.acceleration = ((speed_ - v_old) / dt) * tangent + (speed_ * speed_) * curvature;
+  // Tangential: the speed's change over the step. On an arc the speed never falls (arcs are not
+  // braked on), so a fall there is the braking of the leg before it, passed within this step:
+  // the arc's own is its speed-up, within what a_max leaves beside the centripetal part.
+  double a_t = (speed_ - v_old) / dt;
+  if (!moved_on && pieces_[piece_].arc) {
+    const double a_n = speed_ * speed_ / pieces_[piece_].radius;
+    a_t = std::clamp(a_t, 0.0, std::sqrt(std::max(0.0, a * a - a_n * a_n)));
+  }
+  state_.acceleration = a_t * tangent + (speed_ * speed_) * curvature;
   if (state_.done) state_.velocity = state_.acceleration = {};
   return state_;
 }

@@ -205,6 +205,10 @@ TrackerGains tracker_gains(const Airframe& a, const FlightSettings& s, double mo
   const double wy = wa / 5;  // (rad/s)
   g.kr.z() = a.inertia.z() * wy * wy;
   g.kw.z() = a.inertia.z() * 2 * wy;
+  // The cascade with the same linear law: rate loop kw = 2 J w, attitude P w / 2 (the closed
+  // loop s^2 + 2 w s + w^2, critically damped at w).
+  g.attitude_p = Eigen::Vector3d(wa / 2, wa / 2, wy / 2);
+  g.max_tilt_rate = s.max_tilt_rate_deg * M_PI / 180;
   return g;
 }
 
@@ -291,6 +295,31 @@ BodyState body_state(const mjData* d, const Airframe& a) {
   return b;
 }
 
+Eigen::Vector3d attitude_rate_setpoint(const Eigen::Matrix3d& R, const Eigen::Vector3d& b3d,
+                                       const Eigen::Vector3d& b1d, const TrackerGains& g) {
+  // Tilt: the shortest rotation taking the body z axis to b3d (the reduced attitude), as a
+  // rotation vector. Upside down exactly, any horizontal axis serves: the body x axis.
+  const Eigen::Vector3d b3 = R.col(2);
+  const double c = std::clamp(b3.dot(b3d), -1.0, 1.0);
+  const double tilt = std::acos(c);  // (rad), in [0, pi]
+  Eigen::Vector3d axis = b3.cross(b3d);
+  const double sin_tilt = axis.norm();
+  if (sin_tilt > 1e-9)
+    axis /= sin_tilt;
+  else
+    axis = c < 0 ? Eigen::Vector3d(R.col(0)) : Eigen::Vector3d::Zero();
+  // Yaw: what is left about b3d once tilted, the angle from the tilted body x axis to b1d.
+  const Eigen::Vector3d b1 = Eigen::AngleAxisd(tilt, axis) * Eigen::Vector3d(R.col(0));
+  const double yaw = std::atan2(b1.cross(b1d).dot(b3d), b1.dot(b1d));  // (rad)
+  // Rate set-points: P on the tilt (its direction kept, its size capped), then yaw on the body
+  // z axis, capped on its own. Roll and pitch share one gain, so the tilt axis is kept.
+  const Eigen::Vector3d tilt_body = R.transpose() * (axis * tilt);  // (rad), z part ~0
+  Eigen::Vector3d rates(g.attitude_p.x() * tilt_body.x(), g.attitude_p.y() * tilt_body.y(), 0);
+  rates = clipped(rates, g.max_tilt_rate);
+  rates.z() = std::clamp(g.attitude_p.z() * yaw, -g.max_yaw_rate, g.max_yaw_rate);
+  return rates;
+}
+
 Eigen::Vector4d track(const BodyState& body, double gravity, const Airframe& a,
                       const TrackerGains& g, const ReferenceState& ref, double dt,
                       TrackerState& state) {
@@ -329,20 +358,19 @@ Eigen::Vector4d track(const BodyState& body, double gravity, const Airframe& a,
 
   // 4 - Desired attitude: body z along the force, body x as near world x as it allows (b3 is
   // within max_tilt < 90 degrees of vertical, so never along world x).
-  const Eigen::Vector3d b3 = force.normalized();
-  const Eigen::Vector3d b2 = b3.cross(Eigen::Vector3d::UnitX()).normalized();
-  const Eigen::Vector3d b1 = b2.cross(b3);
-  Eigen::Matrix3d Rd;
-  Rd << b1, b2, b3;
+  const Eigen::Vector3d b3d = force.normalized();
+  const Eigen::Vector3d b2d = b3d.cross(Eigen::Vector3d::UnitX()).normalized();
+  const Eigen::Vector3d b1d = b2d.cross(b3d);
 
-  // 5 - Attitude PD on SO(3): e_R = vee(Rd^T R - R^T Rd) / 2, torque -k_R e_R - k_w w + w x J w.
-  const Eigen::Matrix3d E = 0.5 * (Rd.transpose() * R - R.transpose() * Rd);
-  const Eigen::Vector3d e_R(E(2, 1), E(0, 2), E(1, 0));
+  // 5 - Attitude rate set-point, tilt first, then the rate loop.
+  const Eigen::Vector3d rates = attitude_rate_setpoint(R, b3d, b1d, g);
   const Eigen::Vector3d Jw = a.inertia.cwiseProduct(omega);
-  const Eigen::Vector3d tau = -g.kr.cwiseProduct(e_R) - g.kw.cwiseProduct(omega) + omega.cross(Jw);
+  const Eigen::Vector3d tau = g.kw.cwiseProduct(rates - omega) + omega.cross(Jw);
 
-  // 6 - Thrust along the body axis as it is now, then the mixer.
-  const double f = force.dot(R.col(2));
+  // 6 - Thrust along the body axis as it is now, never below the armed floor (a drone turned
+  // away from the force, even upside down, keeps the rotors' torque to turn back), then the
+  // mixer.
+  const double f = std::max(force.dot(R.col(2)), g.min_collective * a.mass * gravity);
   MixReport mix;
   const Eigen::Vector4d u = mix_rotors(a, f, tau, &mix, kAirmodeRaise * a.mass * gravity);
   state.saturated = limited || mix.attitude_scale < 1 || mix.collective_limited;

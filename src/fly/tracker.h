@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 
 #include "fly/reference.h"
@@ -49,7 +50,16 @@ struct TrackerGains {
   // Bound on k_i times the integral (m/s^2): above the 5.65 m/s^2 of drag at 15 m/s cruise
   // (docs/flight.md), with room for wind.
   double max_integral_accel = 8;
-  Eigen::Vector3d kr, kw;       // Attitude loop (N m/rad, N m s/rad).
+  // Attitude: a cascade, rate set-point w_sp = attitude_p * error (tilt first, then yaw), each
+  // capped, then the rate loop tau = kw (w_sp - w) + w x J w. Its linear law is the PD
+  // tau = kr e - kw w with kr = kw * attitude_p (N m/rad, N m s/rad, 1/s).
+  Eigen::Vector3d kr, kw, attitude_p;
+  double max_tilt_rate = 220 * M_PI / 180;  // Cap of the roll and pitch rate set-point (rad/s):
+                                            // [flight] max_tilt_rate_deg.
+  double max_yaw_rate = 200 * M_PI / 180;   // Cap of the yaw rate set-point (rad/s).
+  // Least collective while armed, as a part of the weight: a drone turned away from the force
+  // asked (the force's projection on its axis small or negative) keeps rotor torque to turn back.
+  double min_collective = 0.25;
   double max_tilt = 0.9;        // Largest commanded tilt of the thrust axis (rad), ~52 deg.
   double tan_max_tilt = std::tan(0.9);
   double max_position_error = 20;  // Position error used is clipped to this (m).
@@ -92,6 +102,14 @@ struct BodyState {
   Eigen::Matrix3d R;                   // Body -> world rotation.
 };
 BodyState body_state(const mjData* d, const Airframe& airframe);
+
+// The attitude rate set-point (rad/s, body frame) that turns body rotation R towards body z axis
+// b3d and then body x axis b1d (unit, b1d orthogonal to b3d): the tilt (the shortest rotation of
+// the body z axis onto b3d, of any size up to upside down) times attitude_p, capped at
+// max_tilt_rate as a whole; the yaw left once tilted times attitude_p.z(), capped at
+// max_yaw_rate.
+Eigen::Vector3d attitude_rate_setpoint(const Eigen::Matrix3d& R, const Eigen::Vector3d& b3d,
+                                       const Eigen::Vector3d& b1d, const TrackerGains& gains);
 
 // The drone's four rotor thrusts (N, each within [thrust_min, thrust_max]) for the reference; dt
 // is the time since the last update (s), gravity the acceleration of gravity (m/s^2, > 0).

@@ -35,6 +35,9 @@ struct FlightSettings {
   double max_accel = 4.0;        // Reference acceleration bound, along and across (m/s^2).
   double position_bandwidth = 2.0;   // Position loop: its three poles at -this (rad/s).
   double attitude_bandwidth = 25.0;  // Natural frequency of the attitude loop (rad/s), damping 1.
+  // Cap of the tracker's roll and pitch rate set-point (degrees/s; PX4's default), in
+  // [30, 1000]. The attitude loop turns the body no faster (docs/flight.md, "Attitude").
+  double max_tilt_rate_deg = 220.0;
   bool check_gains = true;       // Reject gains outside the stable ranges (false only for
                                  // fault-injection tests of a diverging flight).
   double max_time = 0;           // Simulated time limit (s); 0 = from the paths (docs/flight.md).

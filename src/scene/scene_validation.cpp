@@ -57,6 +57,9 @@ void validate_scene(const Scene& s) {
   if (fl.check_gains && !(fl.attitude_bandwidth * fl.timestep <= 0.5))
     throw InputError(f, "flight.attitude_bandwidth",
                      "times flight.timestep must be at most 0.5 (stable explicit stepping)");
+  if (!(fl.max_tilt_rate_deg > 0 && std::isfinite(fl.max_tilt_rate_deg)) ||
+      (fl.check_gains && !(fl.max_tilt_rate_deg >= 30 && fl.max_tilt_rate_deg <= 1000)))
+    throw InputError(f, "flight.max_tilt_rate_deg", "must be in [30, 1000] degrees/s");
   if (!(fl.max_time >= 0)) throw InputError(f, "flight.max_time", "must be >= 0 (0 = automatic)");
   if (!(fl.corridor > 0 && std::isfinite(fl.corridor)))
     throw InputError(f, "flight.corridor", "must be > 0 m and finite");
@@ -77,6 +80,20 @@ void validate_scene(const Scene& s) {
                      "must be at most one sample per physics step (1 / flight.timestep)");
   if (!(fl.tilt_limit_deg > 0 && fl.tilt_limit_deg <= 180))
     throw InputError(f, "flight.tilt_limit_deg", "must be in (0, 180] degrees");
+  check_air_needs_drag(s);
+}
+
+void check_air_needs_drag(const Scene& s) {
+  if (s.flight.drag) return;
+  const DisturbanceSettings& ds = s.disturbance;
+  const char* field = norm(ds.wind) > 0          ? "disturbance.wind"
+                      : ds.turbulence_w20 > 0     ? "disturbance.turbulence"
+                      : ds.gust.amplitude > 0     ? "disturbance.gust.amplitude"
+                                                  : nullptr;
+  if (field)
+    throw InputError(s.source, field,
+                     "acts on the drones only through the drag model, which is off "
+                     "(flight.drag = false or --no-drag): turn drag on or leave it out");
 }
 
 }  // namespace swarmsim

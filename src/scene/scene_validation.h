@@ -9,4 +9,9 @@ namespace swarmsim {
 // obstacle, D >= 3, N >= 2, T >= 1, finite numbers). Throws InputError.
 void validate_scene(const Scene& scene);
 
+// The wind, turbulence and gusts act on a drone only through the drag model: with it off
+// (flight.drag = false, or --no-drag after the scene was read) they would do nothing, so they
+// are refused, naming the first one set. Throws InputError.
+void check_air_needs_drag(const Scene& scene);
+
 }  // namespace swarmsim
