@@ -396,9 +396,10 @@ TEST(DisturbanceTest, TwentyMsMotorLagFliesACornerAndAReversal) {
 // airframe's own drag model (MuJoCo's ellipsoid, fly/fluid_drag.h) has the added-mass (Munk)
 // pitching moment (rho m_a v) x v, which at 15 m/s reaches rho V^2 (m_z - m_x) / 2 =
 // 1.204 * 225 * (0.009862 - 0.001583) / 2 = 1.121 N m at 45 degrees of angle of attack and turns
-// the rotor disc broadside to the flow. The PD on SO(3) gives at most k_R |e_R| <= k_R: 0.848 N m
-// cannot hold 1.121 N m at any attitude error, so the drone pitches past its commanded 52
-// degrees and flips at about 13 m/s on the first leg (t = 3.5 s), even on a straight line. With
+// the rotor disc broadside to the flow. Holding still, the attitude cascade gives k_R e for an
+// error e in its linear zone and at most k_w x 220 deg/s = 2 J w_a x 3.84 rad/s = 1.11 N m
+// beyond it (the PD on SO(3) before it, at most k_R = 0.848 N m): neither holds 1.121 N m, so
+// the drone pitches past its commanded 52 degrees and flips at about 13 m/s on the first leg (t = 3.5 s), even on a straight line. With
 // drag off the same flight passes (below); with drag on it passes for tau <= 0.03 s (w_a = 9.36,
 // k_R = 2.16 N m/rad) and flips for tau = 0.04 s (w_a = 7.21, k_R = 1.28 N m/rad) as well.
 TEST(DisturbanceTest, FiftyMsMotorLagFliesACornerAndAReversal) {

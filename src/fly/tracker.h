@@ -2,14 +2,18 @@
 // quadrotor UAV on SE(3)", CDC 2010):
 //   position PD with velocity and acceleration feed-forward, plus a bounded integral trim for
 //   steady forces (drag, attitude bias) -> desired thrust vector
-//   -> desired attitude (thrust axis along it, yaw held at 0) -> attitude PD on SO(3)
-//   -> body torques -> 4-rotor mixer: the collective is never raised above what was asked, and is
+//   -> desired attitude (thrust axis along it, yaw held at 0) -> attitude cascade, tilt first:
+//   a rate set-point from the tilt (capped) and the yaw left after it (capped on its own), then a
+//   rate loop -> body torques; the collective never below a quarter of the weight while armed
+//   -> 4-rotor mixer: the collective is never raised above what was asked, and is
 //   lowered when that keeps the roll and pitch torque; roll and pitch are scaled down together
 //   (the torque keeps its direction) only when nothing else fits; yaw gets what is left.
 // Gains from bandwidths: the position loop's three poles all at -w_p, (s + w_p)^3, so
 // k_d = 3 w_p (1/s), k_p = 3 w_p^2 (1/s^2), k_i = w_p^3 (1/s^3); the attitude loop critically
-// damped at w_a, k_R = J w_a^2 (N m/rad), k_w = 2 J w_a (N m s/rad) for roll and pitch, and at
-// w_a / 5 for yaw (the rotors' drag moments give yaw little authority).
+// damped at w_a: rate gain k_w = 2 J w_a (N m s/rad) and attitude gain w_a / 2 (1/s), whose
+// linear law is the PD on SO(3) with k_R = J w_a^2 (N m/rad), for roll and pitch, and at w_a / 5
+// for yaw (the rotors' drag moments give yaw little authority). docs/flight.md derives the
+// rate cap, overshoot and tilt bounds.
 #pragma once
 
 #include <cmath>
