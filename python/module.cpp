@@ -148,10 +148,11 @@ struct PyFlight {
 PyFlight run_fly(const Scene& given, const py::list& waypoints, py::object disturbance_seed,
                  double max_time, bool no_drag, const std::string& turbulence,
                  const std::string& algorithm, py::object plan_seed, const std::string& paths_file,
-                 const std::string& video, const std::string& poster, const std::string& camera,
+                 const std::vector<double>& departures, const std::string& video, const std::string& poster, const std::string& camera,
                  double timelapse, int width, int height, int fps) {
   const Scene scene = scene_to_fly(given, no_drag, turbulence);
   FlightOptions options = flight_options(scene, disturbance_seed, max_time);
+  options.departures = departures;
   const std::vector<Path> paths = to_paths(waypoints);
   RecordOptions record;
   record.video = video, record.poster = poster;
@@ -197,7 +198,8 @@ PyFlight run_fly(const Scene& given, const py::list& waypoints, py::object distu
 // Validation trials as numpy arrays: trial x drone.
 py::dict run_validate(const Scene& given, const py::list& waypoints, int trials,
                       std::uint64_t seed, int threads, const std::string& turbulence,
-                      bool no_drag, const std::string& paths_file) {
+                      bool no_drag, const std::string& paths_file,
+                      const std::vector<double>& departures) {
   const Scene scene = scene_to_fly(given, no_drag, turbulence);
   if (trials < 1 || trials > 1000000)
     throw InputError("command line", "--trials", "must be an integer in [1, 1000000]");
@@ -206,6 +208,7 @@ py::dict run_validate(const Scene& given, const py::list& waypoints, int trials,
   const std::vector<Path> paths = to_paths(waypoints);
   ValidationOptions options;
   options.trials = trials, options.seed = seed, options.threads = threads;
+  options.departures = departures;
   // The trials run on a thread of their own while this one (Python's, which alone sees
   // signals) checks for Ctrl-C every 50 ms; on one, the running flights stop at their next step.
   std::atomic<bool> cancel{false};
@@ -262,13 +265,14 @@ py::dict run_validate(const Scene& given, const py::list& waypoints, int trials,
 class PySim {
  public:
   PySim(const Scene& given, const py::list& waypoints, bool no_drag, const std::string& turbulence,
-        double max_time)
+        double max_time, const std::vector<double>& departures)
       : scene_(scene_to_fly(given, no_drag, turbulence)), paths_(to_paths(waypoints)),
-        max_time_(max_time) {}
+        max_time_(max_time), departures_(departures) {}
 
   // Starts a new flight with disturbance seed `seed` (None: the scene's); true while it runs.
   bool reset(py::object seed) {
     FlightOptions options = flight_options(scene_, seed, max_time_);
+    options.departures = departures_;
     flight_.reset();  // Ends the previous one.
     flight_ = std::make_unique<SteppedFlight>(scene_, paths_, options);
     py::gil_scoped_release release;
@@ -442,6 +446,7 @@ class PySim {
   Scene scene_;
   std::vector<Path> paths_;
   double max_time_;
+  std::vector<double> departures_;  // The plan's schedule (s a drone; empty: all at 0).
   PlanSource source_;
   std::unique_ptr<SteppedFlight> flight_;
 };
@@ -662,7 +667,8 @@ void bind_plan(py::module_& m) {
     py::list l;
     for (const Path& p : paths) l.append(points_array(p));
     return py::make_tuple(l, info.algorithm,
-                          info.has_seed ? py::object(py::int_(info.seed)) : py::object(py::none()));
+                          info.has_seed ? py::object(py::int_(info.seed)) : py::object(py::none()),
+                          info.departures);
   });
 }
 
@@ -683,19 +689,21 @@ void bind_flight(py::module_& m) {
 
   m.def("fly", &run_fly, py::arg("scene"), py::arg("waypoints"), py::arg("disturbance_seed"),
         py::arg("max_time"), py::arg("no_drag"), py::arg("turbulence"), py::arg("algorithm"),
-        py::arg("plan_seed"), py::arg("paths_file"), py::arg("video"), py::arg("poster"),
+        py::arg("plan_seed"), py::arg("paths_file"), py::arg("departures"), py::arg("video"),
+        py::arg("poster"),
         py::arg("camera"), py::arg("timelapse"), py::arg("width"), py::arg("height"),
         py::arg("fps"));
   m.def("validate", &run_validate, py::arg("scene"), py::arg("waypoints"), py::arg("trials"),
         py::arg("seed"), py::arg("threads"), py::arg("turbulence"), py::arg("no_drag"),
-        py::arg("paths_file"));
+        py::arg("paths_file"), py::arg("departures"));
   m.def("trial_seed", &trial_seed);
 }
 
 // Sim: a flight stepped by a controller of one's own.
 void bind_sim(py::module_& m) {
   py::class_<PySim>(m, "SimCore")
-      .def(py::init<const Scene&, const py::list&, bool, const std::string&, double>())
+      .def(py::init<const Scene&, const py::list&, bool, const std::string&, double,
+                    const std::vector<double>&>())
       .def("reset", &PySim::reset)
       .def("step", &PySim::step)
       .def("observation", &PySim::observation)

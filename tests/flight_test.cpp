@@ -24,6 +24,40 @@ goal = [600, 500, 100]
 )" + testing::planner_table() + extra, "one.toml");
 }
 
+TEST(FlightTest, ADroneWaitsAtItsStartUntilItsDeparture) {
+  // The same leg flown with departure 0 and 20 s: the late drone hovers on its start until 20 s
+  // (it is at rest there, so nothing moves it), then flies what the early one flew, 20 s later:
+  // arrival 20 s later to within a step, the time limit 20 s later (docs/flight.md).
+  const Scene s = one_drone();
+  const std::vector<Path> leg = {{s.drones[0].start, s.drones[0].goal}};
+  const FlightResult early = fly(s, leg, {});
+  FlightOptions late_options;
+  late_options.departures = {20};
+  const FlightResult late = fly(s, leg, late_options);
+  ASSERT_TRUE(early.error.empty() && late.error.empty()) << early.error << late.error;
+  const DroneSummary &a = early.summary.drones[0], &b = late.summary.drones[0];
+  ASSERT_TRUE(a.reached_goal && b.reached_goal);
+  EXPECT_EQ(a.departure, 0);
+  EXPECT_EQ(b.departure, 20);
+  EXPECT_NEAR(b.arrival_time, a.arrival_time + 20, s.flight.timestep + 1e-9);
+  EXPECT_NEAR(b.max_tracking, a.max_tracking, 1e-3);
+  EXPECT_TRUE(late.summary.pass) << late.summary.reasons.size();
+  int waiting = 0;
+  for (const LogRow& row : late.log) {
+    if (row.time >= 20 - 1e-6) break;
+    ++waiting;
+    EXPECT_LT(distance(row.position, s.drones[0].start), 0.01) << "t = " << row.time;
+    EXPECT_LT(distance(row.reference, s.drones[0].start), 1e-12) << "t = " << row.time;
+  }
+  EXPECT_EQ(waiting, 200);  // Rows every 0.1 s from 0 to 19.9 s.
+  // A schedule that does not fit, or a negative departure, is refused.
+  FlightOptions bad;
+  bad.departures = {1, 2};
+  EXPECT_THROW(fly(s, leg, bad), InputError);
+  bad.departures = {-1};
+  EXPECT_THROW(fly(s, leg, bad), InputError);
+}
+
 TEST(FlightTest, HoverHoldsAltitudeForTenSeconds) {
   const Scene s = one_drone();
   FlightOptions o;

@@ -73,6 +73,22 @@ TEST(PathsIoTest, Rejections) {
                "field 'waypoints': appears twice");
 }
 
+TEST(PathsIoTest, DeparturesAreReadAndDefaultToZero) {
+  PathsFileInfo info;
+  parse_paths(kGood, "paths.json", two_drone_scene(), &info);
+  EXPECT_EQ(info.departures, (std::vector<double>{0, 0}));
+  parse_paths(with(R"({"waypoints": [[100, 100, 100])", R"({"departure": 12.5, "waypoints": [[100, 100, 100])"),
+              "paths.json", two_drone_scene(), &info);
+  EXPECT_EQ(info.departures, (std::vector<double>{0, 12.5}));
+  const std::string head = R"({"waypoints": [[100, 100, 100])";
+  expect_error(with(head, R"({"departure": -1, "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].departure': must be in [0, 1e7] s");
+  expect_error(with(head, R"({"departure": 2e7, "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].departure': must be in [0, 1e7] s");
+  expect_error(with(head, R"({"departure": "soon", "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].departure': must be a number of seconds");
+}
+
 TEST(PathsIoTest, SeedAndAlgorithmReadInEveryForm) {
   // This version's form: a "0x..." string; decimal text; and the plain integer, 0-based "drone"
   // and "success" of earlier files (read the same: paths by the array's order).

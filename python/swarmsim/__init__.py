@@ -238,7 +238,7 @@ class Plan:
     """
 
     def __init__(self, text, waypoints, curves=None, seconds=None, convergence_csv=None,
-                 source=None):
+                 source=None, departures=None):
         self._json = text
         d = json.loads(text)
         self.source = source
@@ -249,6 +249,9 @@ class Plan:
         self.cost_model = d.get("cost_model")
         drones = d.get("drones", [])
         self.waypoints = [np.array(w, dtype=float) for w in waypoints]
+        # The schedule: each drone's departure (s), paths.json's "departure" (0 when absent).
+        self.departures = (np.zeros(len(self.waypoints)) if departures is None
+                           else np.array(departures, dtype=float))
         feas = [dr.get("feasibility", {}) for dr in drones]
         self.feasibility = feas
         self.certified = np.array([bool(dr.get("certified", f.get("certified", False)))
@@ -298,8 +301,8 @@ class Plan:
                     text = f.read()
             except OSError as e:
                 raise ValueError("%s: cannot read: %s" % (source, e.strerror)) from None
-        waypoints, _, _ = _core.parse_paths(text, source, scene._data)
-        return cls(text, waypoints, source=source)
+        waypoints, _, _, departures = _core.parse_paths(text, source, scene._data)
+        return cls(text, waypoints, source=source, departures=departures)
 
     def __len__(self):
         return len(self.waypoints)
@@ -332,6 +335,11 @@ def _waypoints(scene, plan_or_paths):
         p = Plan.from_json(plan_or_paths, scene)
         return p, p.waypoints
     return None, [np.asarray(w, float) for w in plan_or_paths]
+
+
+def _departures(p):
+    """The schedule a Plan carries (its drones' departures, s); none for bare waypoints."""
+    return [] if p is None else [float(t) for t in p.departures]
 
 
 def _plan_source(p):
@@ -449,7 +457,7 @@ def fly(scene, plan, disturbance_seed=None, max_time=None, no_drag=False, turbul
                                                         turbulence)
     algorithm, plan_seed, paths_file = _plan_source(p)
     result = _core.fly(scene._data, waypoints, seed, max_time, no_drag, turbulence, algorithm,
-                       plan_seed, paths_file, os.fspath(video) if video else "",
+                       plan_seed, paths_file, _departures(p), os.fspath(video) if video else "",
                        os.fspath(poster) if poster else "", camera, float(timelapse), int(width),
                        int(height), int(fps))
     return Flight(result)
@@ -518,7 +526,7 @@ def validate(scene, plan, trials=100, seed=None, threads=0, turbulence=None, no_
             raise ValueError("command line: field '%s': must be an integer, got '%s'" % (what, v))
     paths_file = (p.source or "") if p is not None and p.source not in (None, "<string>") else ""
     d = _core.validate(scene._data, waypoints, int(trials), _seed(seed, "--seed"), int(threads),
-                       turbulence or "", bool(no_drag), paths_file)
+                       turbulence or "", bool(no_drag), paths_file, _departures(p))
     return Validation(d)
 
 

@@ -157,6 +157,7 @@ int run_fly(int argc, char** argv) {
   if (!planned_here) {
     source.paths_file = args.get("--paths", "");
     paths = read_paths(source.paths_file, scene, &from);
+    options.departures = from.departures;
     source.algorithm = from.algorithm, source.has_seed = from.has_seed, source.seed = from.seed;
   }
   const RecordOptions record = fly_record_options(args, scene);

@@ -132,7 +132,11 @@ int run_validate(int argc, char** argv) {
   const auto algorithm = make_algorithm(algo_name, scene.planner);
   std::vector<Path> paths;
   std::string paths_file = args.get("--paths", "");
-  if (!planned_here) paths = read_paths(paths_file, scene);
+  if (!planned_here) {
+    PathsFileInfo from;
+    paths = read_paths(paths_file, scene, &from);
+    options.departures = from.departures;
+  }
   ensure_output_dir(out);
 
   // 2 - Without --paths: plan with the scene's planner seed.

@@ -98,6 +98,7 @@ namespace {
 std::vector<TrialRecord> run_flights(const Scene& scene, int count,
                                      const std::function<const std::vector<Path>&(int)>& paths_of,
                                      const std::function<std::uint64_t(int)>& seed_of,
+                                     const std::vector<double>& departures,
                                      const mjModel* model, int threads, int profile_bins,
                                      const std::function<void(int, int, int)>& on_progress,
                                      const std::atomic<bool>* cancel) {
@@ -106,6 +107,7 @@ std::vector<TrialRecord> run_flights(const Scene& scene, int count,
   auto run = [&](int k) {
     FlightOptions fo;
     fo.disturbance_seed = seed_of(k);
+    fo.departures = departures;
     fo.keep_log = false;
     fo.keep_mjcf = false;
     fo.model = model;
@@ -160,7 +162,8 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<TrialRecord> records = run_flights(
       scene, options.trials, [&](int) -> const std::vector<Path>& { return paths; },
-      [&](int k) { return trial_seed(options.seed, k); }, model.get(), run.threads,
+      [&](int k) { return trial_seed(options.seed, k); }, options.departures, model.get(),
+      run.threads,
       options.profile_bins, options.on_progress, options.cancel);
   run.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -179,8 +182,8 @@ std::vector<TrialRecord> fly_plans(const Scene& scene, const std::vector<std::ve
   const int count = static_cast<int>(plans.size());
   return run_flights(
       scene, count, [&](int k) -> const std::vector<Path>& { return plans[k]; },
-      [&](int k) { return seeds[k]; }, nullptr, worker_count(threads, count), 0, on_progress,
-      cancel);
+      [&](int k) { return seeds[k]; }, {}, nullptr, worker_count(threads, count), 0,
+      on_progress, cancel);
 }
 
 std::string trials_csv(const ValidationRun& run) {

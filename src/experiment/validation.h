@@ -31,6 +31,7 @@ struct ValidationOptions {
   std::uint64_t seed = 1;      // Base seed S.
   int threads = 0;             // Worker threads, 0 = every core.
   int profile_bins = 100;      // Bins of path length for the cross-track envelope.
+  std::vector<double> departures;  // The plan's schedule (s a drone; empty: all at 0).
   // Called after each finished trial, from the thread that called validate_plan.
   std::function<void(int done, int total, int failed)> on_progress;
   // When set and true: no new trial starts, running ones stop; the finished ones are kept.

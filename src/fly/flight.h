@@ -52,6 +52,10 @@ struct ExternalControlStep;  // fly/external_control.h
 struct FlightOptions {
   double log_interval = 0.1;  // Simulated time between flight.csv rows (s), >= one step.
   double max_time = 0;        // Simulated time limit (s); 0 = from the paths (docs/flight.md).
+  // The schedule: each drone's departure (s, finite, >= 0; paths.json's "departure"). A drone's
+  // reference holds its start until then, so it hovers there. Empty: every drone at 0.
+  std::vector<double> departures;
+  double departure(int drone) const { return departures.empty() ? 0.0 : departures[drone]; }
   double frame_interval = 0;  // Simulated seconds between frames, 0 = none.
   // Fly MuJoCo's per-rotor model (four site motors a drone and MuJoCo's ellipsoid drag, the
   // MjcfKind::kFlownActuated model) instead of the O(n) wrench model; for checking one against

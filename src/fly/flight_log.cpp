@@ -62,6 +62,7 @@ nlohmann::ordered_json drone_json(const DroneSummary& d, std::size_t i) {
   dj["uncertified_because"] = d.certified ? nlohmann::ordered_json(nullptr)
                                           : nlohmann::ordered_json(d.uncertified_because);
   dj["reached_goal"] = d.reached_goal;
+  dj["departure"] = us(d.departure);
   dj["arrival_time"] = d.reached_goal ? nlohmann::ordered_json(us(d.arrival_time)) : nullptr;
   dj["closest_goal_distance"] = d.closest_goal_distance;
   dj["final_goal_distance"] = d.final_goal_distance;

@@ -51,6 +51,7 @@ struct ContactEvent {
 struct DroneSummary {
   bool reached_goal = false;   // Within goal_tolerance of the goal once its reference had come
                                // there, and still at the end of the flight.
+  double departure = 0;        // Its scheduled departure (s): it waited at its start until then.
   double arrival_time = -1;    // First time within goal_tolerance (s), -1 if never.
   double closest_goal_distance = 0;  // Closest approach to the goal (m).
   double final_goal_distance = 0;    // Distance to the goal at the end of the flight (m).

@@ -128,8 +128,12 @@ bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   sense_specific_forces(in, s);
   if (o.on_progress && st.step % 2000 == 0) o.on_progress(d->time, s.clock.max_time);
   if (!check_state(in, s, st.step * s.physics.dt)) return false;
-  for (int i = 0; i < in.drones; ++i)
-    s.drones.references[i].advance(s.drones.pace[i] * s.physics.dt);
+  // The references run on the schedule's clock: from each drone's departure, the part of the
+  // step after it.
+  for (int i = 0; i < in.drones; ++i) {
+    const double moving = std::min(s.physics.dt, d->time - o.departure(i));
+    if (moving > 0) s.drones.references[i].advance(s.drones.pace[i] * moving);
+  }
   record_contacts(s);
   update_crashes(in, s);
   st.logged_last = st.step % s.clock.log_every == 0;

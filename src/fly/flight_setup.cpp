@@ -38,6 +38,15 @@ void check_paths(const FlightInput& in) {
         throw InputError(scene.source, "drone " + std::to_string(number_of(i)) + " waypoints",
                          "must be finite");
   }
+  const std::vector<double>& dep = in.options.departures;
+  if (!dep.empty() && static_cast<int>(dep.size()) != in.drones)
+    throw InputError("options", "departures", "gives " + std::to_string(dep.size()) +
+                                                  " departures, the scene has " +
+                                                  std::to_string(in.drones) + " drones");
+  for (std::size_t i = 0; i < dep.size(); ++i)
+    if (!(dep[i] >= 0 && dep[i] <= 1e7))
+      throw InputError("options", "drone " + std::to_string(number_of(i)) + " departure",
+                       "must be in [0, 1e7] s");
 }
 
 }  // namespace
@@ -114,20 +123,22 @@ void set_up_drones(const FlightInput& in, FlightState& s) {
 }
 
 // Reads in, physics.dt, drones.references; writes clock.
-// Unless given: the slowest reference, a quarter more for the governor to wait on a drone held
-// back, as much more as a headwind of the mean wind's speed slows it, plus a minute to arrive
-// and settle.
+// Unless given: the latest of each drone's departure plus its reference's duration, a quarter
+// more for the governor to wait on a drone held back and as much more as a headwind of the mean
+// wind's speed slows it, plus a minute to arrive and settle.
 void set_time_limit(const FlightInput& in, FlightState& s) {
   const FlightSettings& fs = in.settings;
   const double dt = s.physics.dt;
   FlightClock& clock = s.clock;
   clock.max_time = in.options.max_time > 0 ? in.options.max_time : fs.max_time;
   if (!(clock.max_time > 0)) {
-    double longest = 0;
-    for (const Reference& r : s.drones.references) longest = std::max(longest, r.duration(dt));
     const double v = fs.cruise_speed, w = norm(in.scene.disturbance.wind);
     const double headwind = w > 0 ? v / std::max(v - w, 0.2 * v) : 1.0;
-    clock.max_time = 1.25 * longest * headwind + 60;
+    double latest = 0;
+    for (int i = 0; i < in.drones; ++i)
+      latest = std::max(latest, in.options.departure(i) +
+                                    1.25 * s.drones.references[i].duration(dt) * headwind);
+    clock.max_time = latest + 60;
   }
   clock.max_steps = static_cast<long long>(std::ceil(clock.max_time / dt - 1e-9));
   clock.log_every = std::max(1LL, std::llround(in.options.log_interval / dt));
@@ -193,6 +204,7 @@ void set_up_summary(const FlightInput& in, FlightState& s) {
     d.min_clearance = d.min_separation = d.min_ground_clearance = kInfinity;
     d.certified = feasibility[i].certified;
     d.uncertified_because = feasibility[i].why;
+    d.departure = in.options.departure(i);
     sum.all_certified &= d.certified;
     for (std::size_t j = 0; j + 1 < in.paths[i].size(); ++j)
       d.planned_length += distance(in.paths[i][j], in.paths[i][j + 1]);

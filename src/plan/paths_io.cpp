@@ -148,6 +148,15 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
       fail(f + "[" + std::to_string(p.size() - 1) + "]",
            "must equal " + who + "'s goal in the scene");
     paths.push_back(std::move(p));
+    double departure = 0;
+    if (drones[d].contains("departure")) {
+      const auto& dj = drones[d]["departure"];
+      const std::string fd = "drone[" + std::to_string(number_of(d)) + "].departure";
+      if (!dj.is_number()) fail(fd, "must be a number of seconds");
+      departure = dj.get<double>();
+      if (!(departure >= 0 && departure <= 1e7)) fail(fd, "must be in [0, 1e7] s");
+    }
+    found.departures.push_back(departure);
   }
   if (info) *info = found;
   return paths;

@@ -3,7 +3,7 @@
 //  "certified_drones",
 //  "drones": [{"drone": 1, "certified", "waypoints": [[x, y, z], ...],
 //              "cost": {"pl", "oc", "mc", "total"}, "evaluations", "paper_fv_below_threshold",
-//              "feasibility": {...}}]}
+//              "feasibility": {...}, "departure" (optional, s)}]}
 // Drones are numbered from 1 in the scene file's order; the seed is a "0x..." string
 // (src/common/numbering.h). Files of earlier versions (numeric seed, 0-based "drone", "success"
 // for the paper's criterion) read the same: the reader takes the paths from the array's order.
@@ -26,6 +26,9 @@ std::string convergence_csv(const SwarmPlan& plan);
 // What a paths file says beside its paths (for the flight's record of what it flew).
 struct PathsFileInfo {
   std::string algorithm;         // "algorithm", empty when absent.
+  // Each drone's "departure" (s after the flight's start, in [0, 1e7]; 0 when absent): its
+  // reference waits at the start until then (docs/formats.md, the schedule).
+  std::vector<double> departures;
   bool has_seed = false;         // "seed" present: a "0x..." or decimal string, or (earlier
   std::uint64_t seed = 0;        // files) a non-negative integer.
 };

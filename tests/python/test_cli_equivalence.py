@@ -110,6 +110,31 @@ def test_flight_equals_cli_flight_csv_byte_for_byte(cli_plan, tmp_path, extra):
     assert flight.summary["plan"]["seed"] == "0x7"
 
 
+def test_a_schedule_is_flown_as_the_cli_flies_it(cli_plan, tmp_path):
+    # paths.json with drone 2 departing at 5 s: the module reads the schedule and flies it as
+    # `swarmsim fly --paths` does, to the byte.
+    with open(cli_plan / "paths.json", encoding="utf-8") as f:
+        d = json.load(f)
+    d["drones"][1]["departure"] = 5.0
+    paths = tmp_path / "timed.json"
+    paths.write_text(json.dumps(d), encoding="utf-8")
+    out = tmp_path / "fly"
+    cli("fly", PAPER, "--paths", paths, "--max-time", "30", "--out", out)
+    scene = swarmsim.Scene(PAPER)
+    plan = swarmsim.Plan.from_json(paths, scene)
+    assert list(plan.departures) == [0, 5, 0, 0, 0]
+    flight = swarmsim.fly(scene, plan, max_time=30)
+    with open(out / "flight.csv", encoding="utf-8") as f:
+        assert flight.csv() == f.read()
+    assert [dr["departure"] for dr in flight.summary["drones"]] == [0, 5, 0, 0, 0]
+    # Until 5 s drone 2's reference holds its start.
+    rows = _read_csv(out / "flight.csv")
+    start = scene.starts[1]
+    for r in rows:
+        if r["drone"] == "2" and float(r["time"]) < 5 - 1e-6:
+            assert max(abs(float(r["ref_" + a]) - start[k]) for k, a in enumerate("xyz")) < 1e-3
+
+
 def test_generated_scene_equals_cli(tmp_path):
     out = tmp_path / "crossing.toml"
     cli("scene", "generate", "--family", "crossing", "--drones", "12", "--obstacles", "5",
