@@ -106,6 +106,25 @@ TEST(CliInput, NoDragWithTurbulenceOrWindIsRefusedNotIgnored) {
   EXPECT_FALSE(fs::exists(dir + "/f"));
 }
 
+TEST(CliInput, ANegativeDepartureIsRefusedWithNothingWritten) {
+  // The schedule of paths.json: a departure before the flight's start is one line naming the
+  // drone and the field, for fly and validate alike, and no output folder appears.
+  const std::string dir = temp_dir("cli_departure");
+  const std::string scene = source_path("scenes/paper.toml");
+  ASSERT_EQ(run_swarmsim("plan " + scene + " --algo pso --population 10 --iterations 2 --out " +
+                         dir + "/plan").exit_code, 0);
+  std::string paths = read_text(dir + "/plan/paths.json");
+  const std::size_t at = paths.find("\"waypoints\"", paths.find("\"drone\": 3"));
+  ASSERT_NE(at, std::string::npos);
+  paths.insert(at, "\"departure\": -5, ");
+  write_text(dir + "/timed.json", paths);
+  for (const std::string cmd : {"fly", "validate"}) {
+    expect_refused(cmd + " " + scene + " --paths " + dir + "/timed.json --out " + dir + "/" + cmd,
+                   "timed.json: field 'drone[3].departure': must be in [0, 1e7] s");
+    EXPECT_FALSE(fs::exists(dir + "/" + cmd)) << cmd;
+  }
+}
+
 TEST(CliInput, AnUnknownPlannerInCompareNamesAlgos) {
   const std::string dir = temp_dir("cli_algos");
   expect_refused("compare " + source_path("scenes/paper.toml") + " --algos isca,nope --out " + dir + "/c",
