@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Re-fly the certified drones of past headline campaigns that tilted beyond a threshold.
 
 For every certified drone whose max_tilt_deg exceeded --threshold (default 55) in any of the
