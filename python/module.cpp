@@ -148,8 +148,9 @@ struct PyFlight {
 PyFlight run_fly(const Scene& given, const py::list& waypoints, py::object disturbance_seed,
                  double max_time, bool no_drag, const std::string& turbulence,
                  const std::string& algorithm, py::object plan_seed, const std::string& paths_file,
-                 const std::vector<double>& departures, const std::string& video, const std::string& poster, const std::string& camera,
-                 double timelapse, int width, int height, int fps) {
+                 const std::vector<double>& departures, const std::string& video,
+                 const std::string& poster, const std::string& camera, double timelapse,
+                 int width, int height, int fps) {
   const Scene scene = scene_to_fly(given, no_drag, turbulence);
   FlightOptions options = flight_options(scene, disturbance_seed, max_time);
   options.departures = departures;

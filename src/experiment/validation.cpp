@@ -163,8 +163,7 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
   std::vector<TrialRecord> records = run_flights(
       scene, options.trials, [&](int) -> const std::vector<Path>& { return paths; },
       [&](int k) { return trial_seed(options.seed, k); }, options.departures, model.get(),
-      run.threads,
-      options.profile_bins, options.on_progress, options.cancel);
+      run.threads, options.profile_bins, options.on_progress, options.cancel);
   run.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (TrialRecord& t : records)

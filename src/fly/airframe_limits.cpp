@@ -11,7 +11,6 @@
 #include "fly/tracker.h"
 #include "model/mjcf.h"
 #include "scene/scene_validation.h"
-#include "scene/scene_validation.h"
 
 namespace swarmsim {
 

@@ -9,6 +9,7 @@
 #include "common/numbering.h"
 #include "fly/airframe_limits.h"
 #include "plan/feasibility.h"
+#include "plan/paths_io.h"
 
 namespace swarmsim {
 namespace {
@@ -44,7 +45,7 @@ void check_paths(const FlightInput& in) {
                                                   " departures, the scene has " +
                                                   std::to_string(in.drones) + " drones");
   for (std::size_t i = 0; i < dep.size(); ++i)
-    if (!(dep[i] >= 0 && dep[i] <= 1e7))
+    if (!(dep[i] >= 0 && dep[i] <= kMaxDeparture))
       throw InputError("options", "drone " + std::to_string(number_of(i)) + " departure",
                        "must be in [0, 1e7] s");
 }

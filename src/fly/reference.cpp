@@ -32,6 +32,13 @@ void tangent_z_range(const Vec3& t, const Vec3& n, double theta, double& zmax, d
   }
 }
 
+// On an arc of radius r at speed v, what a_max leaves for the tangential part beside the
+// centripetal v^2 / r (m/s^2), so that the two together keep within a_max.
+double tangential_room(double a_max, double v, double r) {
+  const double a_n = v * v / r;
+  return std::sqrt(std::max(0.0, a_max * a_max - a_n * a_n));
+}
+
 }  // namespace
 
 ReferenceLimits reference_limits(const FlightSettings& s) {
@@ -174,10 +181,8 @@ double Reference::next_speed(double dt) const {
         c_min = std::min(c_min, q.v_max), ++reach;
         // On an arc the speed-up shares a_max with the centripetal acceleration, which is at
         // most v_u^2 / r for any speed the step can end at (v_u): |a| <= a_max.
-        if (q.arc) {
-          const double v_u = std::min(v_top, q.v_max), a_n = v_u * v_u / q.radius;
-          c_min = std::min(c_min, v_old + dt * std::sqrt(std::max(0.0, a * a - a_n * a_n)));
-        }
+        if (q.arc)
+          c_min = std::min(c_min, v_old + dt * tangential_room(a, std::min(v_top, q.v_max), q.radius));
       }
       if (rest > horizon) break;
       if (end >= s1 || q.stop) {
@@ -257,10 +262,8 @@ const ReferenceState& Reference::advance(double dt) {
   // braked on), so a fall there is the braking of the leg before it, passed within this step:
   // the arc's own is its speed-up, within what a_max leaves beside the centripetal part.
   double a_t = (speed_ - v_old) / dt;
-  if (!moved_on && pieces_[piece_].arc) {
-    const double a_n = speed_ * speed_ / pieces_[piece_].radius;
-    a_t = std::clamp(a_t, 0.0, std::sqrt(std::max(0.0, a * a - a_n * a_n)));
-  }
+  if (!moved_on && pieces_[piece_].arc)
+    a_t = std::clamp(a_t, 0.0, tangential_room(a, speed_, pieces_[piece_].radius));
   state_.acceleration = a_t * tangent + (speed_ * speed_) * curvature;
   if (state_.done) state_.velocity = state_.acceleration = {};
   return state_;

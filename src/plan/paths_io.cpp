@@ -154,7 +154,7 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
       const std::string fd = "drone[" + std::to_string(number_of(d)) + "].departure";
       if (!dj.is_number()) fail(fd, "must be a number of seconds");
       departure = dj.get<double>();
-      if (!(departure >= 0 && departure <= 1e7)) fail(fd, "must be in [0, 1e7] s");
+      if (!(departure >= 0 && departure <= kMaxDeparture)) fail(fd, "must be in [0, 1e7] s");
     }
     found.departures.push_back(departure);
   }

@@ -24,9 +24,12 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene);
 std::string convergence_csv(const SwarmPlan& plan);
 
 // What a paths file says beside its paths (for the flight's record of what it flew).
+// Largest departure a schedule may give a drone (s).
+constexpr double kMaxDeparture = 1e7;
+
 struct PathsFileInfo {
   std::string algorithm;         // "algorithm", empty when absent.
-  // Each drone's "departure" (s after the flight's start, in [0, 1e7]; 0 when absent): its
+  // Each drone's "departure" (s after the flight's start, in [0, kMaxDeparture]; 0 when absent): its
   // reference waits at the start until then (docs/formats.md, the schedule).
   std::vector<double> departures;
   bool has_seed = false;         // "seed" present: a "0x..." or decimal string, or (earlier
