@@ -503,7 +503,8 @@ void bind_settings(py::module_& m) {
       .def_readwrite("max_climb_rate", &FlightSettings::max_climb_rate)
       .def_readwrite("max_descent_rate", &FlightSettings::max_descent_rate)
       .def_readwrite("tilt_limit_deg", &FlightSettings::tilt_limit_deg)
-      .def_readwrite("max_tilt_rate_deg", &FlightSettings::max_tilt_rate_deg);
+      .def_readwrite("max_tilt_rate_deg", &FlightSettings::max_tilt_rate_deg)
+      .def_readwrite("reference_smoothing", &FlightSettings::reference_smoothing);
 
   py::class_<DisturbanceSettings>(m, "DisturbanceSettings")
       .def_property_readonly("wind", [](const DisturbanceSettings& d) { return vec3_array(d.wind); })

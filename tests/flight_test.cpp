@@ -95,9 +95,10 @@ TEST(FlightTest, StraightLegStaysWithinDerivedCrossTrackBound) {
   for (const LogRow& row : r.log) EXPECT_LE(row.cross_track, bound);
   EXPECT_TRUE(d.reached_goal);
   EXPECT_LE(distance(r.log.back().position, s.drones[0].goal), s.flight.goal_tolerance);
-  // The reference takes 500 / 15 + 15 / 4 = 37.08 s; the drone is within 5 m a little earlier.
+  // The C1 law takes 500 / 15 + 15 / 4 = 37.08 s and the smoothing window T - dt = 0.495 s more;
+  // arrival counts from then (the drone is within 5 m of the goal earlier).
   EXPECT_GT(d.arrival_time, 33.0);
-  EXPECT_LT(d.arrival_time, 37.5);
+  EXPECT_LT(d.arrival_time, 37.08 + s.flight.reference_smoothing + 0.01);
   EXPECT_NEAR(d.flown_length, 500, 2.0);
   EXPECT_TRUE(r.summary.pass) << r.summary.reasons.size();
 }

@@ -44,6 +44,8 @@ TEST(ReferenceTest, DefaultsAreTheScenesHalfCorridor) {
   EXPECT_EQ(l.max_offset, 4);
   EXPECT_EQ(l.cruise_speed, f.cruise_speed);
   EXPECT_EQ(l.max_descent_rate, f.max_descent_rate);
+  EXPECT_EQ(l.smoothing, 0.5);
+  EXPECT_EQ(l.step, f.timestep);
 }
 
 TEST(ReferenceTest, StraightLegIsATrapezoid) {
@@ -157,6 +159,63 @@ TEST(ReferenceTest, VerticalLegsKeepClimbAndDescentRates) {
   EXPECT_NEAR(run_to_end(slope, 6 * std::sqrt(2.0)), 6 * std::sqrt(2.0), 1e-9);
 }
 
+TEST(ReferenceTest, SmoothingRampsTheAccelerationOverTheWindow) {
+  // 500 m, T = 0.5 s = 100 steps. The C1 law asks a_max from the first step, so the average of
+  // the first k samples is a_max k / 100: a linear ramp, jerk a_max / T = 8 m/s^3, continuous.
+  // It comes to rest exactly on the end N - 1 steps after the C1 law (the C1 law's first sample at
+  // rest and the N - 1 after it fill the window).
+  ReferenceLimits l = limits();
+  const Reference c1({{0, 0, 0}, {500, 0, 0}}, l);
+  l.smoothing = 0.5, l.step = kDt;
+  Reference run({{0, 0, 0}, {500, 0, 0}}, l);
+  EXPECT_NEAR(run.smoothing_window(), 0.5, 1e-12);
+  for (int k = 1; k <= 100; ++k) {
+    const ReferenceState& s = run.advance(kDt);
+    ASSERT_NEAR(s.acceleration.x, 4.0 * k / 100, 1e-9) << "step " << k;
+  }
+  EXPECT_NEAR(run.duration(kDt), c1.duration(kDt) - kDt, 1e-9);  // From here: T - dt has gone by.
+  Reference full({{0, 0, 0}, {500, 0, 0}}, l);
+  EXPECT_NEAR(full.duration(kDt), c1.duration(kDt) + 0.5 - kDt, 1e-9);
+  run_to_end(full, 15);
+  EXPECT_EQ(full.state().position, (Vec3{500, 0, 0}));
+  EXPECT_EQ(norm(full.state().velocity), 0);
+}
+
+TEST(ReferenceTest, SmoothedRightAngleKeepsTheOffsetWithTheFilletsShrunk) {
+  // The window's offset a_max T^2 / 8 = 4 * 0.25 / 8 = 0.125 m comes off the fillets' 2.5 m:
+  // their sag is 2.375 m, and the smoothed reference stays within 2.5 m of the polyline, cutting
+  // the corner by a little more than the fillet alone.
+  const Path p = {{0, 0, 0}, {1000, 0, 0}, {1000, 1000, 0}};
+  ReferenceLimits l = limits(2.5);
+  l.smoothing = 0.5, l.step = kDt;
+  Reference run(p, l);
+  EXPECT_NEAR(run.max_corner_offset(), 2.375, 1e-9);
+  EXPECT_NEAR(run.offset_bound(), 2.5, 1e-9);
+  double worst = 0, da = 0;
+  Vec3 a_prev{};
+  while (!run.state().done) {
+    const ReferenceState& s = run.advance(kDt);
+    worst = std::max(worst, polyline_distance(s.position, p));
+    da = std::max(da, distance(s.acceleration, a_prev));
+    a_prev = s.acceleration;
+  }
+  EXPECT_LE(worst, 2.5);
+  EXPECT_GT(worst, 2.375);
+  // Entering the arc the C1 law's acceleration jumps by a_max; averaged, by a_max / 100 a step.
+  EXPECT_LE(da, 2 * 4.0 / 100 + 1e-9);
+}
+
+TEST(ReferenceTest, SmoothingWindowShrinksToKeepHalfTheOffset) {
+  // max_offset 0.05 m, a_max 4: T <= sqrt(4 * 0.05 / 4) = 0.2236 s, so 44 steps (0.22 s) of the
+  // 1 s asked, and the fillets keep at least half of the offset.
+  ReferenceLimits l = limits(0.05);
+  l.smoothing = 1, l.step = kDt;
+  const Reference r({{0, 0, 0}, {100, 0, 0}, {100, 100, 0}}, l);
+  EXPECT_NEAR(r.smoothing_window(), 0.22, 1e-12);
+  EXPECT_LE(smoothing_offset(4, r.smoothing_window()), 0.025);
+  EXPECT_NEAR(r.max_corner_offset(), 0.05 - 4 * 0.22 * 0.22 / 8, 1e-9);
+}
+
 TEST(ReferenceTest, RepeatedPointsAreOnePoint) {
   const Reference a({{0, 0, 0}, {0, 0, 0}, {300, 0, 0}, {300, 0, 0}, {300, 400, 0}}, limits());
   const Reference b({{0, 0, 0}, {300, 0, 0}, {300, 400, 0}}, limits());
@@ -188,8 +247,11 @@ void check_reference(const Path& p, const ReferenceLimits& built, Violations& ba
                      const std::string& who, const ReferenceLimits* judged = nullptr) {
   const ReferenceLimits& l = judged ? *judged : built;
   Reference r(p, built);
-  Vec3 prev = r.state().position;
+  Vec3 prev = r.state().position, a_prev{};
   double v_prev = 0;
+  // Smoothed, the acceleration is continuous: a step changes it by at most 2 a_max / N.
+  const double window = r.smoothing_window();
+  const double da_max = window > 0 ? 2 * l.max_accel * kDt / window : 1e300;
   if (distance(prev, p.front()) > 1e-12) bad.add(who + ": does not start on the first point");
   const long limit = 50000000;
   long k = 0;
@@ -224,8 +286,16 @@ void check_reference(const Path& p, const ReferenceLimits& built, Violations& ba
       return bad.add(who + ": acceleration " + std::to_string(norm(a)) + " (tangential " +
                      std::to_string(tangential) + ", centripetal " + std::to_string(normal) +
                      ") at step " + std::to_string(k));
-    if (std::fabs(v - v_prev) > l.max_accel * kDt * (1 + 1e-6) + 1e-12)
+    // Smoothed, the speed changes by the average of the C1 law's velocity changes over the
+    // window; a step of the C1 law that passes a whole tiny piece turns its velocity by a little
+    // more than a_max dt (0.3 % at most over these trials), so the smoothed law gets 1 %.
+    const double dv_tol = window > 0 ? 1e-2 : 1e-6;
+    if (std::fabs(v - v_prev) > l.max_accel * kDt * (1 + dv_tol) + 1e-12)
       return bad.add(who + ": speed change " + std::to_string(v - v_prev) + " in one step");
+    if (distance(a, a_prev) > da_max * (1 + 1e-9) + 1e-12)
+      return bad.add(who + ": acceleration jumps by " + std::to_string(distance(a, a_prev)) +
+                     " m/s^2 at step " + std::to_string(k));
+    a_prev = a;
     const double off = polyline_distance(s.position, p);
     if (off > l.max_offset * (1 + 1e-9) + 1e-9)
       return bad.add(who + ": " + std::to_string(off) + " m off the polyline");
@@ -253,10 +323,11 @@ TEST(ReferencePropertyTest, ThousandsOfHostilePolylines) {
     const Path p = testing::hostile_polyline(rng, box, kind, huge ? 4 : 10);
     ReferenceLimits l = limits(rng.uniform() < 0.2 ? rng.uniform(0.01, 0.5) : rng.uniform(0.5, 10));
     if (trial % 3 == 0) l.cruise_speed = rng.uniform(1, 25), l.max_accel = rng.uniform(0.5, 8);
+    if (trial % 2 == 1) l.smoothing = rng.uniform(0.02, 2), l.step = kDt;  // half smoothed
     check_reference(p, l, bad, "trial " + std::to_string(trial) + " (" + testing::kind_name(kind) + ")");
     ++tested;
   }
-  EXPECT_EQ(bad.count, 0) << bad.first;
+  EXPECT_EQ(bad.count, 0) << bad.first << " (" << bad.count << " violations)";
   EXPECT_EQ(tested, 4000);
 }
 

@@ -142,6 +142,10 @@ TEST(SceneRobustnessTest, NegativeSizes) {
                   "flight.max_tilt_rate_deg");
   expect_rejected(testing::small_scene() + "[flight]\nmax_tilt_rate_deg = 2000\n",
                   "flight.max_tilt_rate_deg");
+  expect_rejected(testing::small_scene() + "[flight]\nreference_smoothing = -0.1\n",
+                  "flight.reference_smoothing");
+  expect_rejected(testing::small_scene() + "[flight]\nreference_smoothing = 6\n",
+                  "flight.reference_smoothing");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [100, 0, 0]\n", "disturbance.wind");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [1, 0]\n", "disturbance.wind");
   // The wind's old place names its new one.

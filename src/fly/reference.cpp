@@ -48,6 +48,8 @@ ReferenceLimits reference_limits(const FlightSettings& s) {
   l.max_climb_rate = s.max_climb_rate;
   l.max_descent_rate = s.max_descent_rate;
   l.max_offset = 0.5 * s.corridor;
+  l.smoothing = s.reference_smoothing;
+  l.step = s.timestep;
   return l;
 }
 
@@ -56,13 +58,22 @@ Reference::Reference(const Path& waypoints, const ReferenceLimits& limits) : lim
   Path p;
   for (const Vec3& w : waypoints)
     if (p.empty() || distance(p.back(), w) > kSamePoint) p.push_back(w);
-  state_.position = p.empty() ? Vec3{} : p.front();
+  origin_ = base_.position = p.empty() ? Vec3{} : p.front();
+  state_ = base_;
   if (p.size() < 2) {
-    state_.done = true;
+    state_.done = base_.done = true;
     return;
   }
   const std::size_t n = p.size();
-  const double a_max = limits_.max_accel, e = limits_.max_offset;
+  const double a_max = limits_.max_accel;
+  // 0 - The smoothing window: at most what keeps its offset within half of max_offset, a whole
+  // number of steps; the fillets get what is left of max_offset.
+  if (limits_.smoothing > 0 && limits_.step > 0) {
+    const double t = std::min(limits_.smoothing, std::sqrt(4 * limits_.max_offset / a_max));
+    window_ = std::max(1, static_cast<int>(std::floor(t / limits_.step + 1e-9)));
+  }
+  if (window_ > 1) ring_.assign(window_, Sample{});
+  const double e = limits_.max_offset - (window_ > 1 ? smoothing_offset(a_max, window_ * limits_.step) : 0.0);
   std::vector<Vec3> dir(n - 1);  // Unit direction of each leg.
   std::vector<double> len(n - 1);
   for (std::size_t j = 0; j + 1 < n; ++j) {
@@ -215,12 +226,45 @@ double Reference::next_speed(double dt) const {
   return v;
 }
 
+double Reference::offset_bound() const {
+  return max_offset_ + (window_ > 1 ? smoothing_offset(limits_.max_accel, window_ * limits_.step) : 0.0);
+}
+
 const ReferenceState& Reference::advance(double dt) {
   if (state_.done) {
     state_.velocity = state_.acceleration = {};
     return state_;
   }
   if (!(dt > 0)) return state_;  // Held (the flight's governor): nothing moves.
+  if (!base_.done) advance_law(dt);
+  if (window_ > 1) smooth();
+  else state_ = base_;
+  return state_;
+}
+
+void Reference::smooth() {
+  // The newest sample replaces the oldest in the ring and in the sums. Positions are kept from
+  // the first waypoint, so the sums stay small beside the coordinates.
+  const Sample in{base_.position - origin_, base_.velocity, base_.acceleration};
+  Sample& out = ring_[head_];
+  sum_.position = sum_.position + (in.position - out.position);
+  sum_.velocity = sum_.velocity + (in.velocity - out.velocity);
+  sum_.acceleration = sum_.acceleration + (in.acceleration - out.acceleration);
+  out = in;
+  head_ = (head_ + 1) % ring_.size();
+  // Done once the window holds nothing but the C1 law at rest on the last waypoint: then it is
+  // exactly there.
+  if (base_.done && ++at_rest_ >= window_) {
+    state_ = base_;
+    return;
+  }
+  const double w = 1.0 / window_;
+  state_.position = origin_ + w * sum_.position;
+  state_.velocity = w * sum_.velocity;
+  state_.acceleration = w * sum_.acceleration;
+}
+
+void Reference::advance_law(double dt) {
   const double v_old = speed_, a = limits_.max_accel;
   // 1 - Speed (next_speed).
   speed_ = std::max(0.0, next_speed(dt));
@@ -242,7 +286,7 @@ const ReferenceState& Reference::advance(double dt) {
     speed_ = 0;
     if (piece_ + 1 == pieces_.size()) {
       sigma_ = q.length;
-      state_.done = true;
+      base_.done = true;
     } else {
       ++piece_;
       sigma_ = 0;
@@ -253,20 +297,19 @@ const ReferenceState& Reference::advance(double dt) {
   Vec3 tangent, curvature;
   if (moved_on) {
     // At rest on the vertex: the tangential change is along the leg just ended.
-    geometry(piece_ - 1, pieces_[piece_ - 1].length, state_.position, tangent, curvature);
+    geometry(piece_ - 1, pieces_[piece_ - 1].length, base_.position, tangent, curvature);
   } else {
-    geometry(piece_, sigma_, state_.position, tangent, curvature);
+    geometry(piece_, sigma_, base_.position, tangent, curvature);
   }
-  state_.velocity = speed_ * tangent;
+  base_.velocity = speed_ * tangent;
   // Tangential: the speed's change over the step. On an arc the speed never falls (arcs are not
   // braked on), so a fall there is the braking of the leg before it, passed within this step:
   // the arc's own is its speed-up, within what a_max leaves beside the centripetal part.
   double a_t = (speed_ - v_old) / dt;
   if (!moved_on && pieces_[piece_].arc)
     a_t = std::clamp(a_t, 0.0, tangential_room(a, speed_, pieces_[piece_].radius));
-  state_.acceleration = a_t * tangent + (speed_ * speed_) * curvature;
-  if (state_.done) state_.velocity = state_.acceleration = {};
-  return state_;
+  base_.acceleration = a_t * tangent + (speed_ * speed_) * curvature;
+  if (base_.done) base_.velocity = base_.acceleration = {};
 }
 
 double Reference::duration(double dt) const {

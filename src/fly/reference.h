@@ -12,6 +12,14 @@
 // Speed along each piece is at most the cruise speed, and its vertical part at most the climb or
 // descent rate; it changes by at most a_max (tangential), starts at rest and ends at rest on the
 // last waypoint. Every value is finite for every polyline of finite points.
+//
+// That law is C1: its acceleration jumps where an arc or a braking begins. With a smoothing
+// window T > 0 the reference is the moving average of its last N = T / step samples (position,
+// velocity and acceleration alike), which makes the acceleration continuous (it changes by at
+// most 2 a_max / N a step: jerk <= 2 a_max / T) and keeps every bound above, for an average of
+// vectors within a bound is within it. It lags the C1 law by T / 2 and departs from it by at
+// most a_max T^2 / 8 (docs/flight.md derives it); the fillets keep within max_offset less that,
+// and T is shortened where that would exceed half of max_offset.
 #pragma once
 
 #include <vector>
@@ -28,9 +36,18 @@ struct ReferenceLimits {
   double max_climb_rate = 10;   // Upward part of the velocity (m/s) > 0.
   double max_descent_rate = 6;  // Downward part of the velocity (m/s) > 0.
   double max_offset = 2.5;      // Largest distance from the polyline (m) > 0.
+  double smoothing = 0;         // Moving-average window T (s) >= 0; 0 = the C1 law alone.
+  double step = 0.005;          // Interval between advance() calls the window counts (s) > 0.
 };
 
-// The reference limits of a scene's flight: its speeds and acceleration, and half the corridor.
+// Largest distance of the smoothed reference from the C1 law for a window of T s (m):
+// a_max T^2 / 8, whatever the spacing of the samples in it.
+inline double smoothing_offset(double max_accel, double window) {
+  return max_accel * window * window / 8;
+}
+
+// The reference limits of a scene's flight: its speeds and acceleration, half the corridor, its
+// smoothing window and its physics step.
 ReferenceLimits reference_limits(const FlightSettings& settings);
 
 // Turns sharper than this (rad) stop on the vertex instead of taking an arc.
@@ -50,14 +67,19 @@ class Reference {
   Reference(const Path& waypoints, const ReferenceLimits& limits);
 
   // Moves the reference on by dt (s; dt <= 0 holds it where it is) and returns its new state.
+  // The smoothing window counts calls that move it: one a physics step (ReferenceLimits::step).
   const ReferenceState& advance(double dt);
   const ReferenceState& state() const { return state_; }
 
   double length() const { return total_; }  // Length of the smoothed path (m).
   // Time the reference takes from start to rest at the end, stepping by dt (s).
   double duration(double dt) const;
-  // Largest distance of the smoothed path from the polyline (m): the fillets' r (1 - cos(θ/2)).
+  // Largest distance of the fillets from the polyline (m): their r (1 - cos(θ/2)).
   double max_corner_offset() const { return max_offset_; }
+  // The moving-average window in use (s; 0 = none) and the bound on the reference's distance from
+  // the polyline it keeps: the fillets' offset plus smoothing_offset() of the window (m).
+  double smoothing_window() const { return window_ * limits_.step * (window_ > 1); }
+  double offset_bound() const;
   int stops() const { return stops_; }  // Vertices where the reference comes to rest.
   const ReferenceLimits& limits() const { return limits_; }
 
@@ -79,6 +101,14 @@ class Reference {
   double next_speed(double dt) const;
   // Position, unit tangent and curvature vector (1/m) at offset sigma into piece k.
   void geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent, Vec3& curvature) const;
+  // The C1 law's step: base_ moved on by dt > 0.
+  void advance_law(double dt);
+  // The moving average: base_ into the window, state_ out of it.
+  void smooth();
+
+  struct Sample {
+    Vec3 position, velocity, acceleration;  // Position from the first waypoint (m).
+  };
 
   ReferenceLimits limits_;
   std::vector<Piece> pieces_;
@@ -88,7 +118,16 @@ class Reference {
   std::size_t piece_ = 0;   // Current piece.
   double sigma_ = 0;        // Offset into it (m).
   double speed_ = 0;        // (m/s)
-  ReferenceState state_;
+  ReferenceState base_;     // The C1 law.
+  ReferenceState state_;    // What advance() returns: base_, or its moving average.
+  // The window: N samples (window_ > 1 when smoothing), the oldest at ring_[head_], their sums,
+  // and how many were pushed since the C1 law came to rest.
+  int window_ = 1;
+  std::vector<Sample> ring_;
+  std::size_t head_ = 0;
+  Sample sum_;
+  int at_rest_ = 0;
+  Vec3 origin_;
 };
 
 }  // namespace swarmsim

@@ -33,6 +33,9 @@ struct FlightSettings {
   bool added_mass_moment = false;
   double timestep = 0.005;       // Physics step and tracker update interval (s), in [1, 10] ms.
   double max_accel = 4.0;        // Reference acceleration bound, along and across (m/s^2).
+  // Moving-average window of the reference (s), in [0, 5]: its acceleration continuous and its
+  // jerk at most 2 max_accel / this; 0 = the C1 law alone (docs/flight.md, "Reference").
+  double reference_smoothing = 0.5;
   double position_bandwidth = 2.0;   // Position loop: its three poles at -this (rad/s).
   double attitude_bandwidth = 25.0;  // Natural frequency of the attitude loop (rad/s), damping 1.
   // Cap of the tracker's roll and pitch rate set-point (degrees/s; PX4's default), in

@@ -31,6 +31,7 @@ void read_flight(TableReader& r, FlightSettings& f) {
   f.check_gains = r.boolean_or("check_gains", f.check_gains);
   f.attitude_bandwidth = r.number_or("attitude_bandwidth", f.attitude_bandwidth);
   f.max_tilt_rate_deg = r.number_or("max_tilt_rate_deg", f.max_tilt_rate_deg);
+  f.reference_smoothing = r.number_or("reference_smoothing", f.reference_smoothing);
   f.max_time = r.number_or("max_time", f.max_time);
   f.corridor = r.number_or("corridor", f.corridor);
   f.max_climb_rate = r.number_or("max_climb_rate", f.max_climb_rate);

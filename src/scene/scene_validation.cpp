@@ -60,6 +60,8 @@ void validate_scene(const Scene& s) {
   if (!(fl.max_tilt_rate_deg > 0 && std::isfinite(fl.max_tilt_rate_deg)) ||
       (fl.check_gains && !(fl.max_tilt_rate_deg >= 30 && fl.max_tilt_rate_deg <= 1000)))
     throw InputError(f, "flight.max_tilt_rate_deg", "must be in [30, 1000] degrees/s");
+  if (!(fl.reference_smoothing >= 0 && fl.reference_smoothing <= 5))
+    throw InputError(f, "flight.reference_smoothing", "must be in [0, 5] s (0 = no smoothing)");
   if (!(fl.max_time >= 0)) throw InputError(f, "flight.max_time", "must be >= 0 (0 = automatic)");
   if (!(fl.corridor > 0 && std::isfinite(fl.corridor)))
     throw InputError(f, "flight.corridor", "must be > 0 m and finite");
