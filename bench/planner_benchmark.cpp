@@ -5,7 +5,10 @@
 #include <benchmark/benchmark.h>
 
 #include "common/rng.h"
+#include "plan/schedule.h"
 #include "plan/swarm_planner.h"
+#include "scene/generate.h"
+#include "scene/scene_reader.h"
 #include "planners/registry.h"
 
 namespace swarmsim {
@@ -91,6 +94,35 @@ void BM_TangentLanes(benchmark::State& state, bool obstacles) {
 }
 BENCHMARK_CAPTURE(BM_TangentLanes, straight, false)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TangentLanes, obstacles, true)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// Deconfliction of n drones on straight paths in the generated crossing family with both flows
+// at one level (`scene generate --family crossing --levels 1 --drones n --obstacles 0`, space
+// max(2000, 20 n) m a side): every +y drone crosses every +x lane. Counters: the drones delayed,
+// total delay and makespan against the undelayed one (s), the drones certified.
+void BM_DeconflictCrossing(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  GenerateOptions g;
+  g.family = "crossing", g.levels = 1, g.drones = n, g.obstacles = 0;
+  const double side = std::max(2000.0, 20.0 * n);
+  g.space = Vec3{side, side, 400};
+  const Scene s = parse_scene(generate_scene_toml(g), "crossing.toml");
+  std::vector<Path> paths;
+  for (const Drone& d : s.drones) paths.push_back({d.start, d.goal});
+  ScheduleReport r;
+  for (auto _ : state) {
+    r = deconflict(s, paths, {});
+    benchmark::DoNotOptimize(r.makespan);
+  }
+  int delayed = 0;
+  for (const DroneSchedule& d : r.drones) delayed += d.delay > 0;
+  state.counters["delayed"] = delayed;
+  state.counters["certified"] = r.certified;
+  state.counters["unresolved"] = r.unresolved;
+  state.counters["total_delay_s"] = r.total_delay;
+  state.counters["makespan_s"] = r.makespan;
+  state.counters["undelayed_s"] = r.undelayed_makespan;
+}
+BENCHMARK(BM_DeconflictCrossing)->Arg(30)->Arg(100)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace swarmsim

@@ -27,8 +27,10 @@ add_library(swarmsim_core
   plan/particle_swarm.cpp
   plan/paths_io.cpp
   plan/random_search.cpp
+  plan/reference.cpp
   plan/recommended.cpp
   plan/shortcut.cpp
+  plan/schedule.cpp
   plan/sine_cosine.cpp
   plan/swarm_planner.cpp
   plan/tangent_graph.cpp
@@ -179,7 +181,6 @@ add_library(swarmsim_fly
   fly/flight_verdict.cpp
   fly/fluid_drag.cpp
   fly/metrics.cpp
-  fly/reference.cpp
   fly/tracker.cpp
   fly/turbulence.cpp
 )

@@ -345,9 +345,9 @@ TEST(CampaignFile, RefusedBeforeAnyJobIsBuilt) {
   const std::string seed = error_of(with(t, "population = 10", "population = 10\nseed = 5"));
   EXPECT_NE(seed.find("field 'planner[2].seed'"), std::string::npos) << seed;
   EXPECT_NE(seed.find("would be ignored"), std::string::npos) << seed;
-  EXPECT_NE(error_of(with(t, "drones = [1, 2]", "drones = [0]")).find("field 'scenes[1].drones': must be in [1, 100], got 0"),
+  EXPECT_NE(error_of(with(t, "drones = [1, 2]", "drones = [0]")).find("field 'scenes[1].drones': must be in [1, 1000], got 0"),
             std::string::npos);
-  EXPECT_NE(error_of(with(t, "drones = [1, 2]", "drones = [1000]")).find("must be in [1, 100], got 1000"),
+  EXPECT_NE(error_of(with(t, "drones = [1, 2]", "drones = [1001]")).find("must be in [1, 1000], got 1001"),
             std::string::npos);
   EXPECT_NE(error_of(with(t, "obstacles = 2", "obstacles = 500")).find("field 'scenes[1].obstacles': must be in [0, 400], got 500"),
             std::string::npos);

@@ -7,7 +7,7 @@
 
 #include "common/rng.h"
 #include "fly/metrics.h"
-#include "fly/reference.h"
+#include "plan/reference.h"
 #include "fly/tracker.h"
 #include "hostile_paths.h"
 #include "model/mjcf.h"

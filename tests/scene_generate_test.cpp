@@ -221,7 +221,7 @@ TEST(SceneGenerateTest, ImpossibleNumbersThrowNamingTheOption) {
   }
   EXPECT_THROW(generate_scene_toml(options("forest", 10, 10)), InputError);
   EXPECT_THROW(generate_scene_toml(options("lanes", 0, 10)), InputError);
-  EXPECT_THROW(generate_scene_toml(options("lanes", 101, 10)), InputError);
+  EXPECT_THROW(generate_scene_toml(options("lanes", 1001, 10)), InputError);
   EXPECT_THROW(generate_scene_toml(options("lanes", 10, 401)), InputError);
 }
 
@@ -267,8 +267,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_family", "--family forest --out DIR/out.toml", "'--family': unknown family 'forest'"},
         BadCase{"no_family", "--drones 3 --out DIR/out.toml", "'--family': is required"},
         BadCase{"no_out", "--family lanes", "'--out': is required"},
-        BadCase{"zero_drones", "--family lanes --drones 0 --out DIR/out.toml", "'--drones': must be in [1, 100]"},
-        BadCase{"many_drones", "--family lanes --drones 101 --out DIR/out.toml", "'--drones'"},
+        BadCase{"zero_drones", "--family lanes --drones 0 --out DIR/out.toml", "'--drones': must be in [1, 1000]"},
+        BadCase{"many_drones", "--family lanes --drones 1001 --out DIR/out.toml", "'--drones'"},
         BadCase{"negative_obstacles", "--family dense --obstacles -1 --out DIR/out.toml", "'--obstacles'"},
         BadCase{"many_obstacles", "--family dense --obstacles 401 --out DIR/out.toml", "'--obstacles': must be in [0, 400]"},
         BadCase{"space_two_values", "--family lanes --space 2000,2000 --out DIR/out.toml", "'--space'"},

@@ -146,6 +146,8 @@ TEST(SceneRobustnessTest, NegativeSizes) {
                   "flight.reference_smoothing");
   expect_rejected(testing::small_scene() + "[flight]\nreference_smoothing = 6\n",
                   "flight.reference_smoothing");
+  expect_rejected(testing::small_scene("deconfliction = \"sometimes\"\n"), "deconfliction");
+  expect_rejected(testing::small_scene("max_delay = -1\n"), "planner.max_delay");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [100, 0, 0]\n", "disturbance.wind");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [1, 0]\n", "disturbance.wind");
   // The wind's old place names its new one.

@@ -68,7 +68,7 @@ RecordOptions fly_record_options(const Args& args, const Scene& scene) {
 // write the plan to OUT/paths.json; returns the paths and records their source.
 std::vector<Path> plan_to_fly(const Args& args, const Scene& scene, const std::string& algo_name,
                               const Algorithm& algorithm, const std::string& out,
-                              PlanSource& source) {
+                              PlanSource& source, std::vector<double>& departures) {
   const std::uint64_t seed = seed_of(args, scene);
   const auto [population, iterations] = population_and_iterations(algo_name, scene.planner);
   std::printf("swarmsim fly: planning scene %s with %s, seed %s, N = %d, T = %d\n",
@@ -78,6 +78,7 @@ std::vector<Path> plan_to_fly(const Args& args, const Scene& scene, const std::s
   source.paths_file = (fs::path(out) / "paths.json").string();
   source.algorithm = algo_name, source.has_seed = true, source.seed = seed;
   write_file_atomic(source.paths_file, paths_json(plan, scene));
+  departures = plan.departures;
   return plan.paths();
 }
 
@@ -166,7 +167,7 @@ int run_fly(int argc, char** argv) {
 
   // 2 - Without --paths: plan first; with them: say where they come from.
   if (planned_here) {
-    paths = plan_to_fly(args, scene, algo_name, *algorithm, out, source);
+    paths = plan_to_fly(args, scene, algo_name, *algorithm, out, source, options.departures);
   } else {
     std::printf("swarmsim fly: paths %s (algorithm %s, seed %s)\n", source.paths_file.c_str(),
                 source.algorithm.empty() ? "not named" : source.algorithm.c_str(),

@@ -1,4 +1,5 @@
 // swarmsim plan SCENE [--algo NAME] [--seed S] [--out DIR]
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -76,9 +77,23 @@ int run_plan(int argc, char** argv) {
   std::printf("  certified %d of %zu; paper's criterion FV < %g: %d of %zu\n", certified,
               feas.size(), p.failure_threshold, below, plan.drones.size());
   const CertificateRules rules = certificate_rules(scene);
+  char apart[160];
+  if (plan.scheduled)
+    std::snprintf(apart, sizeof apart, "scheduled positions >= %.1f m apart at every instant",
+                  plan.schedule.rules.separation);
+  else
+    std::snprintf(apart, sizeof apart, "paths >= %.1f m apart", rules.separation);
   std::printf("  certificate: segments >= %.2f m from obstacles, >= %.2f m above the ground, inside "
-              "the space, paths >= %.1f m apart%s\n",
-              rules.obstacle_margin, rules.ground_margin, rules.separation, uncertified.c_str());
+              "the space, %s%s\n",
+              rules.obstacle_margin, rules.ground_margin, apart, uncertified.c_str());
+  if (plan.scheduled) {
+    const ScheduleReport& r = plan.schedule;
+    std::printf("  schedule (deconfliction \"time\"): %d delayed, total delay %.2f s, largest %.2f s; "
+                "makespan %.2f s (%.2f s undelayed); %d unresolved\n",
+                static_cast<int>(std::count_if(r.drones.begin(), r.drones.end(),
+                                               [](const DroneSchedule& d) { return d.delay > 0; })),
+                r.total_delay, r.max_delay, r.makespan, r.undelayed_makespan, r.unresolved);
+  }
   std::printf("  formation FV %.5f, %lld evaluations, wall time %.3f s\n", formation,
               plan.evaluations(), plan.seconds);
 

@@ -32,10 +32,11 @@ Vec3 parse_space(const std::string& text) {
 int run_generate(int argc, char** argv) {
   const std::vector<OptionSpec> specs = {
       {"--family", true, family_list() + " (required)"},
-      {"--drones", true, "N, 1-100 (default 10)"},
+      {"--drones", true, "N, 1-1000 (default 10)"},
       {"--obstacles", true, "M obstacle spheres, 0-400 (default 10; urban: spheres, not buildings)"},
       {"--seed", true, "seed of the generator (default 1); the same seed gives the same file"},
       {"--space", true, "X,Y,Z: size of the flying space from the origin (m, default 2000,2000,400)"},
+      {"--levels", true, "crossing: 2 flight levels (default) or 1, the flows crossing at one level"},
       {"--out", true, "the scene file to write (required)"},
       {"--help", false, "this text"}};
   const Args args(argc, argv, 3, specs);
@@ -62,6 +63,7 @@ int run_generate(int argc, char** argv) {
   options.obstacles = static_cast<int>(args.get_int("--obstacles", 10, 0, kMaxGeneratedObstacles));
   options.seed = args.get_seed("--seed", 1);
   if (args.has("--space")) options.space = parse_space(args.get("--space", ""));
+  options.levels = static_cast<int>(args.get_int("--levels", 2, 1, 2));
   const std::string out = args.get("--out", "");
   namespace fs = std::filesystem;
   if (out.empty()) throw InputError(kCli, "--out", "must name a file, got ''");

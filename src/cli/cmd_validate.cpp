@@ -33,13 +33,14 @@ namespace fs = std::filesystem;
 // returns the paths and names their file in paths_file.
 std::vector<Path> plan_to_validate(const Scene& scene, const std::string& algo_name,
                                    const Algorithm& algorithm, const std::string& out,
-                                   std::string& paths_file) {
+                                   std::string& paths_file, std::vector<double>& departures) {
   const std::uint64_t seed = scene.planner.seed;
   std::printf("swarmsim validate: planning scene %s with %s, seed %s\n", scene.name.c_str(),
               algo_name.c_str(), seed_text(seed).c_str());
   const SwarmPlan plan = plan_swarm(scene, algorithm, seed);
   paths_file = (fs::path(out) / "paths.json").string();
   write_file_atomic(paths_file, paths_json(plan, scene));
+  departures = plan.departures;
   return plan.paths();
 }
 
@@ -140,7 +141,7 @@ int run_validate(int argc, char** argv) {
   ensure_output_dir(out);
 
   // 2 - Without --paths: plan with the scene's planner seed.
-  if (planned_here) paths = plan_to_validate(scene, algo_name, *algorithm, out, paths_file);
+  if (planned_here) paths = plan_to_validate(scene, algo_name, *algorithm, out, paths_file, options.departures);
 
   // 3 - The trials; 4 - their outputs.
   const ValidationRun run = run_trials(scene, paths, options);

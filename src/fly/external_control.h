@@ -30,7 +30,7 @@
 
 #include "fly/external_step.h"
 #include "fly/flight.h"
-#include "fly/reference.h"
+#include "plan/reference.h"
 #include "fly/tracker.h"
 #include "scene/scene.h"
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "fly/reference.h"
+#include "plan/reference.h"
 #include "fly/tracker.h"
 
 namespace swarmsim {

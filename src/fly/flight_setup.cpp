@@ -10,6 +10,7 @@
 #include "fly/airframe_limits.h"
 #include "plan/feasibility.h"
 #include "plan/paths_io.h"
+#include "plan/schedule.h"
 
 namespace swarmsim {
 namespace {
@@ -195,7 +196,10 @@ void set_up_summary(const FlightInput& in, FlightState& s) {
   lim.space_upper = in.scene.upper + Vec3{fs.corridor, fs.corridor, fs.corridor};
   s.monitor.cos_tilt_limit = std::cos(fs.tilt_limit_deg * M_PI / 180);
   // The certificate of the paths flown, and every drone's statistics at their start.
-  const std::vector<DroneFeasibility> feasibility = check_feasibility(in.scene, in.paths);
+  // Under deconfliction "time" its separation rule is the schedule's (plan/schedule.h).
+  std::vector<DroneFeasibility> feasibility = check_feasibility(in.scene, in.paths);
+  if (in.scene.planner.deconfliction == Deconfliction::kTime)
+    use_schedule(feasibility, check_schedule(in.scene, in.paths, in.options.departures));
   sum.certificate = certificate_rules(in.scene);
   sum.all_certified = true;
   sum.drones.resize(n);

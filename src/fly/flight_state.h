@@ -25,7 +25,7 @@
 #include "fly/flight.h"
 #include "fly/fluid_drag.h"
 #include "fly/metrics.h"
-#include "fly/reference.h"
+#include "plan/reference.h"
 #include "fly/tracker.h"
 #include "model/mjcf.h"
 

@@ -22,7 +22,7 @@
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 
-#include "fly/reference.h"
+#include "plan/reference.h"
 #include "scene/scene.h"
 
 namespace swarmsim {

@@ -24,6 +24,20 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
   int certified = 0;
   for (const DroneFeasibility& f : plan.feasibility) certified += f.certified;
   j["certified_drones"] = certified;
+  if (plan.scheduled) {
+    // The schedule (docs/schedule.md): its rule and what deconfliction cost.
+    const ScheduleReport& r = plan.schedule;
+    j["schedule"] = {{"deconfliction", "time"},
+                     {"separation", r.rules.separation},
+                     {"allowance", r.rules.allowance},
+                     {"knot", r.rules.knot},
+                     {"certified_drones", r.certified},
+                     {"unresolved_drones", r.unresolved},
+                     {"makespan", r.makespan},
+                     {"undelayed_makespan", r.undelayed_makespan},
+                     {"total_delay", r.total_delay},
+                     {"max_delay", r.max_delay}};
+  }
   j["drones"] = nlohmann::ordered_json::array();
   for (std::size_t d = 0; d < plan.drones.size(); ++d) {
     const DronePlan& dp = plan.drones[d];
@@ -56,6 +70,16 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
                          {"outside_space", f.outside_space},
                          {"min_separation", finite_or_null(f.min_separation)},
                          {"closest_drone", number_or_null(f.separation_drone)}};
+    if (plan.scheduled) {
+      const DroneSchedule& s = plan.schedule.drones.at(d);
+      dj["departure"] = s.departure;
+      dj["schedule"] = {{"delay", s.delay},
+                        {"arrival", s.arrival},
+                        {"certified", s.certified},
+                        {"min_separation", s.min_separation},
+                        {"closest_drone", number_or_null(s.neighbour)},
+                        {"time", s.time}};
+    }
     j["drones"].push_back(dj);
   }
   return j.dump(2) + "\n";

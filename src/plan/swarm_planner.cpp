@@ -34,6 +34,24 @@ DronePlan Algorithm::plan_drone(const Scene& scene, int drone, const std::vector
   return dp;
 }
 
+namespace {
+
+// The certificate of a complete plan; under deconfliction "time" the departures first
+// (deconflict(), timed into plan.seconds) and the 4-D rule for the separation.
+void certify_plan(const Scene& scene, SwarmPlan& plan) {
+  const std::vector<Path> paths = plan.paths();
+  plan.feasibility = check_feasibility(scene, paths);
+  if (scene.planner.deconfliction != Deconfliction::kTime) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  plan.schedule = deconflict(scene, paths, {});
+  plan.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  plan.scheduled = true;
+  for (const DroneSchedule& d : plan.schedule.drones) plan.departures.push_back(d.departure);
+  use_schedule(plan.feasibility, plan.schedule);
+}
+
+}  // namespace
+
 SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64_t seed,
                      const PlanProgress& progress) {
   using Clock = std::chrono::steady_clock;
@@ -47,7 +65,7 @@ SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64
   if (const auto* formation = dynamic_cast<const FormationPlanner*>(&algorithm)) {
     plan.drones = formation->plan_formation(scene, rng, progress);
     plan.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    plan.feasibility = check_feasibility(scene, plan.paths());
+    certify_plan(scene, plan);
     return plan;
   }
   for (int d = 0; d < static_cast<int>(scene.drones.size()); ++d) {
@@ -59,7 +77,7 @@ SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64
     if (progress) progress(d, plan.drones.back());
   }
   plan.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  plan.feasibility = check_feasibility(scene, prior);
+  certify_plan(scene, plan);
   return plan;
 }
 

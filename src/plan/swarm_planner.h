@@ -10,6 +10,7 @@
 #include "plan/algorithm.h"
 #include "plan/cost.h"
 #include "plan/feasibility.h"
+#include "plan/schedule.h"
 #include "scene/scene.h"
 
 namespace swarmsim {
@@ -47,6 +48,12 @@ struct SwarmPlan {
   // Per drone: segments against the obstacles and the formation's other paths (certified or
   // not), checked once when the formation is complete.
   std::vector<DroneFeasibility> feasibility;
+  // Under [planner] deconfliction = "time": each drone's departure (s) and the schedule's 4-D
+  // certificate, which then stands for the certificate's separation rule in `feasibility`.
+  // Empty and unset under "space".
+  std::vector<double> departures;
+  bool scheduled = false;
+  ScheduleReport schedule;
 
   long long evaluations() const;
   std::vector<Path> paths() const;

@@ -200,7 +200,7 @@ Outcome crossing(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& la
                                          trimmed_fixed(by, 2).c_str(), trimmed_fixed(bx, 2).c_str()));
   const double sd = layout.safety_distance = safety_distance_for(layout.spacing, sp);
   const double za = round_cm(sp.lo.z + 0.3 * sp.size.z);
-  const double zb = round_cm(za + std::max(2 * sd, 0.1 * sp.size.z));
+  const double zb = o.levels == 1 ? za : round_cm(za + std::max(2 * sd, 0.1 * sp.size.z));
   if (zb > sp.hi.z - std::max(sp.edge.z, 0.1 * sp.size.z))
     throw InputError(kCli, "--space",
                      format_text("%s m high is too low for the crossing's two flight levels (%s and %s "
@@ -233,11 +233,14 @@ Outcome crossing(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& la
       format_text("crossing: %d drones along +x at z = %s m (y = %s-%s m, %s m apart) and %d along +y",
              na, trimmed_fixed(za, 2).c_str(), trimmed_fixed(ya0, 2).c_str(), trimmed_fixed(ya0 + by, 2).c_str(),
              trimmed_fixed(round_cm(sa), 2).c_str(), nb),
-      format_text("a flight level higher, at z = %s m (x = %s-%s m, %s m apart): the flows meet "
-             "mid-space,", trimmed_fixed(zb, 2).c_str(), trimmed_fixed(xb0, 2).c_str(), trimmed_fixed(xb0 + bx, 2).c_str(),
+      format_text("%s, at z = %s m (x = %s-%s m, %s m apart): the flows meet "
+             "mid-space,", o.levels == 1 ? "at the same level" : "a flight level higher",
+             trimmed_fixed(zb, 2).c_str(), trimmed_fixed(xb0, 2).c_str(), trimmed_fixed(xb0 + bx, 2).c_str(),
              trimmed_fixed(round_cm(sb), 2).c_str()),
-      "their straight paths crossing with vertical separation; each end jittered by up to a "
-      "tenth",
+      o.levels == 1 ? "their straight paths crossing at one level (to be separated in time); each "
+                      "end jittered by up to a tenth"
+                    : "their straight paths crossing with vertical separation; each end jittered "
+                      "by up to a tenth",
       "of the spacing across the flow. Obstacles in the middle 70 % of the plan, between the two",
       format_text("levels give or take a radius; radii %s-%s m (mean %s).",
              trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
@@ -583,7 +586,8 @@ std::string generate_command(const GenerateOptions& o) {
   return format_text("swarmsim scene generate --family %s --drones %d --obstacles %d --seed %llu "
                 "--space %s,%s,%s",
                 o.family.c_str(), o.drones, o.obstacles, static_cast<unsigned long long>(o.seed),
-                trimmed_fixed(size.x, 2).c_str(), trimmed_fixed(size.y, 2).c_str(), trimmed_fixed(size.z, 2).c_str());
+                trimmed_fixed(size.x, 2).c_str(), trimmed_fixed(size.y, 2).c_str(), trimmed_fixed(size.z, 2).c_str()) +
+         (o.levels == 1 ? " --levels 1" : "");
 }
 
 std::string generate_scene_toml(const GenerateOptions& o) {
@@ -598,6 +602,10 @@ std::string generate_scene_toml(const GenerateOptions& o) {
   }
   if (o.drones < 1 || o.drones > kMaxGeneratedDrones)
     throw InputError(kCli, "--drones", format_text("must be in [1, %d], got %d", kMaxGeneratedDrones, o.drones));
+  if (o.levels != 1 && o.levels != 2)
+    throw InputError(kCli, "--levels", format_text("must be 1 or 2, got %d", o.levels));
+  if (o.levels == 1 && o.family != "crossing")
+    throw InputError(kCli, "--levels", "applies to the crossing family only");
   if (o.obstacles < 0 || o.obstacles > kMaxGeneratedObstacles)
     throw InputError(kCli, "--obstacles",
                      format_text("must be in [0, %d], got %d", kMaxGeneratedObstacles, o.obstacles));

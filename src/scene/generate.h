@@ -41,7 +41,7 @@ constexpr double kObstacleGap = kMinSafetyDistance;
 constexpr double kMinSpacing = 18;
 
 // Supported numbers (the CLI's ranges).
-constexpr int kMaxGeneratedDrones = 100;
+constexpr int kMaxGeneratedDrones = 1000;
 constexpr int kMaxGeneratedObstacles = 400;
 
 struct GenerateOptions {
@@ -52,6 +52,8 @@ struct GenerateOptions {
   std::uint64_t seed = 1;        // Seed of the project's Rng.
   std::optional<Vec3> space;     // Size of the flying space X, Y, Z (m), lower corner at the
                                  // origin; absent: kDefaultSpace.
+  int levels = 2;                // crossing: its flows on two flight levels, or both on one
+                                 // (their paths then cross, to be separated in time).
 };
 
 // Default flying space (m): a 1900 m crossing at the default 15 m/s cruise takes about 2 min.

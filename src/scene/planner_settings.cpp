@@ -88,6 +88,11 @@ std::vector<PlannerSetting> make_table() {
               nullptr, "its optimiser's population"),
       integer("recommended_iterations", &P::recommended_iterations, closed(2, 1000000), kAny,
               nullptr, "its optimiser's iterations"),
+      // Separation in space and time (docs/schedule.md).
+      other("deconfliction", T::kDeconfliction,
+            "\"space\" (paths apart) or \"time\" (scheduled positions apart: departure delays)"),
+      number("max_delay", &P::max_delay, closed(0, 1e6), "must be in [0, 1e6] s",
+             "longest departure delay deconfliction \"time\" may give a drone (s)"),
   };
 }
 
@@ -123,6 +128,14 @@ void read_setting(TableReader& r, const PlannerSetting& s, PlannerSettings& p) {
       if (c == "paper") p.cost = CostModel::kPaper;
       else if (c == "segment") p.cost = CostModel::kSegment;
       else r.fail(key, "must be \"paper\" or \"segment\", got \"" + c + "\"", r.find(key));
+      break;
+    }
+    case T::kDeconfliction: {
+      const std::string d =
+          r.string_or(key, p.deconfliction == Deconfliction::kTime ? "time" : "space");
+      if (d == "space") p.deconfliction = Deconfliction::kSpace;
+      else if (d == "time") p.deconfliction = Deconfliction::kTime;
+      else r.fail(key, "must be \"space\" or \"time\", got \"" + d + "\"", r.find(key));
       break;
     }
   }

@@ -17,6 +17,12 @@ enum class BoundaryHandling {
   kReflect,  // Mirror it back into the box.
 };
 
+// How the swarm is kept apart (docs/schedule.md).
+enum class Deconfliction {
+  kSpace,  // Paths apart everywhere, whenever the drones pass (the certificate's separation).
+  kTime,   // Scheduled positions apart at every instant: departures delayed where needed.
+};
+
 // Which cost the planner minimises.
 enum class CostModel {
   kPaper,    // Eqs 6-11 as printed: obstacle and member terms on waypoints only.
@@ -59,6 +65,10 @@ struct PlannerSettings {
   // The recommended planner (docs/peers.md): its optimiser's population and iterations.
   int recommended_population = 20;
   int recommended_iterations = 150;
+  // Separation in space (the paper's) or in space and time (departure delays, docs/schedule.md),
+  // and the longest delay the latter may give a drone (s).
+  Deconfliction deconfliction = Deconfliction::kSpace;
+  double max_delay = 600;
 };
 
 // A range of values: [lo, hi], either end open or unbounded.
@@ -79,6 +89,7 @@ struct PlannerSetting {
     kSeed,      // the seed: an integer >= 0.
     kBoundary,  // "clamp" | "reflect".
     kCost,      // "paper" | "segment".
+    kDeconfliction,  // "space" | "time".
   };
   const char* key;
   Type type;

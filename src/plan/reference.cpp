@@ -1,4 +1,4 @@
-#include "fly/reference.h"
+#include "plan/reference.h"
 
 #include <algorithm>
 #include <cmath>

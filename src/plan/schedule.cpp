@@ -1,0 +1,395 @@
+#include "plan/schedule.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <unordered_map>
+
+#include "common/numbering.h"
+#include "plan/feasibility.h"
+
+namespace swarmsim {
+namespace {
+
+constexpr double kKnotSeconds = 0.25;  // Knot interval asked (s); a whole number of steps.
+
+// Closest approach of two points moving linearly from a0 to a1 and from b0 to b1 over the same
+// interval (m), and where in it (fraction in [0, 1]).
+double closest_approach(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1, double* at) {
+  const Vec3 r0 = a0 - b0, d = (a1 - b1) - r0;
+  const double dd = dot(d, d);
+  const double u = dd > 0 ? std::clamp(-dot(r0, d) / dd, 0.0, 1.0) : 0.0;
+  *at = u;
+  return norm(r0 + u * d);
+}
+
+// Space cut into cubes; each holds, sorted by knot interval, the drones whose scheduled position
+// is in it at the start of the interval (moving entries), and the periods drones wait in it
+// (static entries: at the start before departure, at the goal after arrival).
+class SpaceTimeIndex {
+ public:
+  // range: the largest distance a query looks for (m); reach: the farthest a drone moves in one
+  // knot interval (m). A query's cells are those its box, grown by range + reach, overlaps:
+  // at most two per axis with this cell size.
+  SpaceTimeIndex(double range, double reach) : range_(range), reach_(reach),
+                                               cell_(2 * range + 3 * reach) {}
+
+  void add(int drone, const ScheduledTrack& t) {
+    if (static_cast<std::size_t>(drone) >= tracks_.size()) tracks_.resize(drone + 1);
+    tracks_[drone] = &t;
+    std::vector<std::uint64_t> touched;
+    for (long k = t.first; k < t.last(); ++k) {
+      const std::uint64_t c = key(t.at(k));
+      std::vector<Moving>& v = moving_[c];
+      if (v.empty() || v.back().k > k) touched.push_back(c);  // out of order: merge below
+      v.push_back({k, drone});
+    }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (std::uint64_t c : touched) {
+      std::vector<Moving>& v = moving_[c];
+      std::stable_sort(v.begin(), v.end(), [](const Moving& a, const Moving& b) { return a.k < b.k; });
+    }
+    if (t.first > 0) statics_[key(t.q.front())].push_back({0, t.first, drone, t.q.front()});
+    statics_[key(t.q.back())].push_back({t.last(), LONG_MAX, drone, t.q.back()});
+  }
+
+  // Calls f(other, dist, time) for every indexed drone other than `self` that comes within
+  // range of track t in some knot interval, dist a lower bound of their distance there (m, less
+  // `slack`) and time the knot interval's start (s). Stops when f returns true; returns whether
+  // it did.
+  template <class F>
+  bool scan(int self, const ScheduledTrack& t, double slack, double knot, F&& f) const {
+    // The track's moving intervals.
+    for (long k = t.first; k < t.last(); ++k) {
+      const Vec3 a0 = t.at(k), a1 = t.at(k + 1);
+      bool stop = false;
+      for_cells(a0, a1, [&](std::uint64_t c) {
+        if (auto it = moving_.find(c); it != moving_.end()) {
+          const auto [lo, hi] = interval_range(it->second, k, k + 1);
+          for (auto e = lo; e != hi && !stop; ++e) {
+            if (e->drone == self) continue;
+            const ScheduledTrack& o = *tracks_[e->drone];
+            double u;
+            const double d = closest_approach(a0, a1, o.at(k), o.at(k + 1), &u) - slack;
+            if (d < range_) stop = f(e->drone, d, (k + u) * knot);
+          }
+        }
+        if (auto it = statics_.find(c); it != statics_.end() && !stop)
+          for (const Static& s : it->second) {
+            if (s.drone == self || k < s.from || k >= s.to) continue;
+            const double d = point_segment_distance(s.p, a0, a1) - slack;
+            if (d < range_ && (stop = f(s.drone, d, k * knot))) break;
+          }
+        return stop;
+      });
+      if (stop) return true;
+    }
+    // Its waits: at the start before departure, at the goal from arrival on.
+    const struct { Vec3 p; long from, to; } waits[2] = {{t.q.front(), 0, t.first},
+                                                        {t.q.back(), t.last(), LONG_MAX}};
+    for (const auto& w : waits) {
+      if (w.from >= w.to) continue;
+      bool stop = false;
+      for_cells(w.p, w.p, [&](std::uint64_t c) {
+        if (auto it = moving_.find(c); it != moving_.end()) {
+          const auto [lo, hi] = interval_range(it->second, w.from, w.to);
+          for (auto e = lo; e != hi && !stop; ++e) {
+            if (e->drone == self) continue;
+            const ScheduledTrack& o = *tracks_[e->drone];
+            const double d = point_segment_distance(w.p, o.at(e->k), o.at(e->k + 1)) - slack;
+            if (d < range_) stop = f(e->drone, d, e->k * knot);
+          }
+        }
+        if (auto it = statics_.find(c); it != statics_.end() && !stop)
+          for (const Static& s : it->second) {
+            if (s.drone == self || s.to <= w.from || w.to <= s.from) continue;
+            const double d = distance(s.p, w.p);
+            if (d < range_ && (stop = f(s.drone, d, std::max(s.from, w.from) * knot))) break;
+          }
+        return stop;
+      });
+      if (stop) return true;
+    }
+    return false;
+  }
+
+  // The smallest delay j in [0, max_j] knots for which track t delayed by j keeps at least sep
+  // (less slack, as scan() measures it) from every indexed drone, or -1 when none does. Every
+  // encounter forbids the delays that would make it simultaneous, an interval of j: the answer is
+  // the first j no interval covers (a difference array over [0, max_j]).
+  long smallest_free_delay(int self, const ScheduledTrack& t, double sep, double slack,
+                           long max_j, std::vector<int>& diff) const {
+    diff.assign(max_j + 2, 0);
+    long lo = 0, hi = max_j;  // Bounds from the waits.
+    auto forbid = [&](long a, long b) {  // j in [a, b]
+      a = std::max(a, 0L), b = std::min(b, max_j);
+      if (a > b) return;
+      ++diff[a], --diff[b + 1];
+    };
+    const long intervals = static_cast<long>(t.q.size()) - 1;  // Moving intervals of t.
+    // 1 - Its flight: interval m meets another's interval g when first + j + m = g.
+    for (long m = 0; m < intervals; ++m) {
+      const Vec3 a0 = t.q[m], a1 = t.q[m + 1];
+      const long k0 = t.first + m;  // Its global interval undelayed.
+      for_cells(a0, a1, [&](std::uint64_t c) {
+        if (auto it = moving_.find(c); it != moving_.end()) {
+          const auto [b, e] = interval_range(it->second, k0, k0 + max_j + 1);
+          for (auto x = b; x != e; ++x) {
+            if (x->drone == self) continue;
+            const ScheduledTrack& o = *tracks_[x->drone];
+            double u;
+            if (closest_approach(a0, a1, o.at(x->k), o.at(x->k + 1), &u) - slack < sep)
+              forbid(x->k - k0, x->k - k0);
+          }
+        }
+        if (auto it = statics_.find(c); it != statics_.end())
+          for (const Static& st : it->second)
+            if (st.drone != self && point_segment_distance(st.p, a0, a1) - slack < sep)
+              forbid(st.from - k0, st.to == LONG_MAX ? max_j : st.to - 1 - k0);
+        return false;
+      });
+    }
+    // 2 - Its wait at the start, intervals [0, first + j): another there at g forbids j > g - first.
+    // Its stay at the goal, intervals [first + j + M, ...): another there at g forbids
+    // j <= g - first - M.
+    const Vec3 start = t.q.front(), goal = t.q.back();
+    const long end0 = t.first + intervals;
+    for_cells(start, start, [&](std::uint64_t c) {
+      if (auto it = moving_.find(c); it != moving_.end())
+        for (const Moving& x : it->second) {
+          if (x.drone == self) continue;
+          const ScheduledTrack& o = *tracks_[x.drone];
+          if (point_segment_distance(start, o.at(x.k), o.at(x.k + 1)) - slack < sep)
+            hi = std::min(hi, x.k - t.first);
+        }
+      if (auto it = statics_.find(c); it != statics_.end())
+        for (const Static& st : it->second)
+          if (st.drone != self && distance(st.p, start) < sep) hi = std::min(hi, st.from - t.first);
+      return false;
+    });
+    for_cells(goal, goal, [&](std::uint64_t c) {
+      if (auto it = moving_.find(c); it != moving_.end())
+        for (const Moving& x : it->second) {
+          if (x.drone == self) continue;
+          const ScheduledTrack& o = *tracks_[x.drone];
+          if (point_segment_distance(goal, o.at(x.k), o.at(x.k + 1)) - slack < sep)
+            lo = std::max(lo, x.k - end0 + 1);
+        }
+      if (auto it = statics_.find(c); it != statics_.end())
+        for (const Static& st : it->second)
+          if (st.drone != self && distance(st.p, goal) < sep)
+            lo = st.to == LONG_MAX ? max_j + 1 : std::max(lo, st.to - end0);
+      return false;
+    });
+    int covered = 0;
+    for (long j = 0; j <= max_j; ++j) {
+      covered += diff[j];
+      if (j >= lo && j <= hi && covered == 0) return j;
+    }
+    return -1;
+  }
+
+ private:
+  struct Moving {
+    long k;     // Knot interval [k, k + 1].
+    int drone;
+  };
+  struct Static {
+    long from, to;  // Knot intervals [from, to) it waits at p.
+    int drone;
+    Vec3 p;
+  };
+
+  static std::uint64_t pack(long x, long y, long z) {
+    const auto u = [](long v) { return static_cast<std::uint64_t>(v + (1L << 20)) & 0x1FFFFF; };
+    return u(x) | (u(y) << 21) | (u(z) << 42);
+  }
+  long cell_of(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  std::uint64_t key(Vec3 p) const { return pack(cell_of(p.x), cell_of(p.y), cell_of(p.z)); }
+
+  // Every cell the box of a and b, grown by range + reach, overlaps; f returns true to stop.
+  template <class F>
+  void for_cells(Vec3 a, Vec3 b, F&& f) const {
+    const double g = range_ + reach_;
+    long lo[3], hi[3];
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = cell_of(std::min(a[i], b[i]) - g);
+      hi[i] = cell_of(std::max(a[i], b[i]) + g);
+    }
+    for (long x = lo[0]; x <= hi[0]; ++x)
+      for (long y = lo[1]; y <= hi[1]; ++y)
+        for (long z = lo[2]; z <= hi[2]; ++z)
+          if (f(pack(x, y, z))) return;
+  }
+
+  // The entries of a cell with knot interval in [from, to).
+  static std::pair<std::vector<Moving>::const_iterator, std::vector<Moving>::const_iterator>
+  interval_range(const std::vector<Moving>& v, long from, long to) {
+    const auto lo = std::lower_bound(v.begin(), v.end(), from,
+                                     [](const Moving& m, long k) { return m.k < k; });
+    const auto hi = std::lower_bound(lo, v.end(), to, [](const Moving& m, long k) { return m.k < k; });
+    return {lo, hi};
+  }
+
+  double range_, reach_, cell_;
+  std::vector<const ScheduledTrack*> tracks_;
+  std::unordered_map<std::uint64_t, std::vector<Moving>> moving_;
+  std::unordered_map<std::uint64_t, std::vector<Static>> statics_;
+};
+
+std::vector<ScheduledTrack> tracks_of(const Scene& scene, const std::vector<Path>& paths,
+                                      const std::vector<double>& departures,
+                                      const ScheduleRules& rules) {
+  const ReferenceLimits limits = reference_limits(scene.flight);
+  std::vector<ScheduledTrack> tracks;
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    tracks.push_back(scheduled_track(paths[i], i < departures.size() ? departures[i] : 0.0,
+                                     limits, rules));
+  return tracks;
+}
+
+// The report of tracks flown on `departures` (the delays measured from `asked`).
+ScheduleReport report_of(const std::vector<ScheduledTrack>& tracks,
+                         const std::vector<double>& departures, const std::vector<double>& asked,
+                         const std::vector<double>& undelayed_arrivals, const ScheduleRules& rules) {
+  ScheduleReport r;
+  r.rules = rules;
+  const double range = 2 * rules.separation;
+  SpaceTimeIndex index(range, rules.reach);
+  for (std::size_t i = 0; i < tracks.size(); ++i) index.add(static_cast<int>(i), tracks[i]);
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    DroneSchedule& d = r.drones.emplace_back();
+    d.departure = departures[i];
+    d.delay = departures[i] - asked[i];
+    d.arrival = tracks[i].arrival;
+    d.min_separation = range;
+    index.scan(static_cast<int>(i), tracks[i], rules.slack, rules.knot,
+               [&](int other, double dist, double time) {
+                 if (dist < d.min_separation) d.min_separation = dist, d.neighbour = other, d.time = time;
+                 return false;
+               });
+    d.certified = d.min_separation >= rules.separation;
+    if (!d.certified) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "scheduled within %.2f m of drone %d at t = %.2f s (< %.2f m)",
+                    d.min_separation, number_of(d.neighbour), d.time, rules.separation);
+      d.why = buf;
+    }
+    r.certified += d.certified;
+    r.makespan = std::max(r.makespan, d.arrival);
+    r.undelayed_makespan = std::max(r.undelayed_makespan, undelayed_arrivals[i]);
+    r.total_delay += d.delay;
+    r.max_delay = std::max(r.max_delay, d.delay);
+  }
+  return r;
+}
+
+}  // namespace
+
+ScheduleRules schedule_rules(const Scene& scene) {
+  const CertificateRules c = certificate_rules(scene);
+  ScheduleRules r;
+  r.allowance = 0.5 * scene.flight.corridor;
+  r.drone_radius = c.drone_radius;
+  r.separation = std::max(scene.planner.safety_distance, 2 * (r.allowance + r.drone_radius));
+  r.step = scene.flight.timestep;
+  r.knot_steps = std::max(1, static_cast<int>(std::lround(kKnotSeconds / r.step)));
+  r.knot = r.knot_steps * r.step;
+  r.slack = scene.flight.max_accel * r.knot * r.knot / 4;
+  r.reach = scene.flight.cruise_speed * r.knot;
+  return r;
+}
+
+ScheduledTrack ScheduledTrack::delayed(long knots, double knot) const {
+  ScheduledTrack t = *this;
+  t.first += knots;
+  t.arrival += knots * knot;
+  return t;
+}
+
+ScheduledTrack scheduled_track(const Path& path, double departure, const ReferenceLimits& limits,
+                               const ScheduleRules& rules) {
+  ScheduledTrack t;
+  Reference ref(path, limits);
+  const double dt = rules.step;
+  t.first = std::max(0L, static_cast<long>(std::floor(departure / rules.knot)));
+  t.q.push_back(ref.state().position);
+  if (ref.state().done) {
+    t.arrival = std::max(0.0, departure);
+    return t;
+  }
+  // The flight's stepping (fly/flight_loop.cpp): at step n the reference moves by the part of
+  // the step after the departure.
+  long n = t.first * rules.knot_steps;
+  while (true) {
+    for (int s = 0; s < rules.knot_steps; ++s) {
+      ++n;
+      const double moving = std::min(dt, n * dt - departure);
+      if (moving > 0) ref.advance(moving);
+      if (ref.state().done && t.arrival == 0) t.arrival = n * dt;
+    }
+    t.q.push_back(ref.state().position);
+    if (ref.state().done) break;
+  }
+  return t;
+}
+
+ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths,
+                              const std::vector<double>& departures) {
+  const ScheduleRules rules = schedule_rules(scene);
+  std::vector<double> dep(paths.size(), 0.0);
+  for (std::size_t i = 0; i < dep.size() && i < departures.size(); ++i) dep[i] = departures[i];
+  const std::vector<ScheduledTrack> tracks = tracks_of(scene, paths, dep, rules);
+  std::vector<double> arrivals;
+  for (const ScheduledTrack& t : tracks) arrivals.push_back(t.arrival);
+  return report_of(tracks, dep, dep, arrivals, rules);
+}
+
+ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
+                          const std::vector<double>& departures) {
+  const ScheduleRules rules = schedule_rules(scene);
+  std::vector<double> asked(paths.size(), 0.0);
+  for (std::size_t i = 0; i < asked.size() && i < departures.size(); ++i) asked[i] = departures[i];
+  const std::vector<ScheduledTrack> undelayed = tracks_of(scene, paths, asked, rules);
+  const long max_knots = static_cast<long>(std::floor(scene.planner.max_delay / rules.knot + 1e-9));
+  // Conflict: a lower bound of the distance under the separation. Each drone in turn against
+  // those scheduled before it.
+  SpaceTimeIndex index(rules.separation, rules.reach);
+  std::vector<ScheduledTrack> tracks(paths.size());
+  std::vector<double> dep = asked;
+  int unresolved = 0;
+  std::vector<int> diff;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const long j = index.smallest_free_delay(static_cast<int>(i), undelayed[i], rules.separation,
+                                             rules.slack, max_knots, diff);
+    if (j < 0) {
+      tracks[i] = undelayed[i];  // No delay separates it: flown as asked, and reported.
+      ++unresolved;
+    } else {
+      tracks[i] = undelayed[i].delayed(j, rules.knot);
+      dep[i] = asked[i] + j * rules.knot;
+    }
+    index.add(static_cast<int>(i), tracks[i]);
+  }
+  std::vector<double> arrivals;
+  for (const ScheduledTrack& t : undelayed) arrivals.push_back(t.arrival);
+  ScheduleReport r = report_of(tracks, dep, asked, arrivals, rules);
+  r.unresolved = unresolved;
+  return r;
+}
+
+void use_schedule(std::vector<DroneFeasibility>& feasibility, const ScheduleReport& schedule) {
+  for (std::size_t i = 0; i < feasibility.size() && i < schedule.drones.size(); ++i) {
+    DroneFeasibility& f = feasibility[i];
+    const DroneSchedule& d = schedule.drones[i];
+    const bool placed = f.obstacle_crossings == 0 && f.ground_crossings == 0 && f.outside_space == 0;
+    f.certified = placed && d.certified;
+    if (placed) f.why = d.why;
+  }
+}
+
+}  // namespace swarmsim

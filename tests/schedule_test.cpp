@@ -1,0 +1,178 @@
+// The 4-D certificate and the deconfliction (plan/schedule.h): two flows crossing at one level
+// with the delay derived by hand, the certificate's lower bound against the scheduled positions
+// stepped independently at every physics step, a head-on pair no delay separates, and the
+// deconflicted pair flown in physics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fly/flight.h"
+#include "plan/reference.h"
+#include "plan/schedule.h"
+#include "test_util.h"
+
+namespace swarmsim {
+namespace {
+
+// Two straight legs crossing at (500, 500, 100), 500 m from both starts; sd = 20 m.
+Scene crossing() {
+  return testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                            {{{0, 500, 100}, {1000, 500, 100}}, {{500, 0, 100}, {500, 1000, 100}}},
+                            {}, 20.0, "crossing");
+}
+
+std::vector<Path> straight(const Scene& s) {
+  std::vector<Path> p;
+  for (const Drone& d : s.drones) p.push_back({d.start, d.goal});
+  return p;
+}
+
+// The scheduled position of each drone at every physics step, stepped here as the flight loop
+// does (the part of each step after the departure), and their smallest distance (m).
+double dense_min_distance(const Scene& s, const std::vector<Path>& paths,
+                          const std::vector<double>& dep, double* when) {
+  const ReferenceLimits l = reference_limits(s.flight);
+  Reference a(paths[0], l), b(paths[1], l);
+  const double dt = s.flight.timestep;
+  double best = 1e300;
+  for (long n = 1; !(a.state().done && b.state().done) || n < 10; ++n) {
+    const double t = n * dt;
+    if (t - dep[0] > 0) a.advance(std::min(dt, t - dep[0]));
+    if (t - dep[1] > 0) b.advance(std::min(dt, t - dep[1]));
+    const double d = distance(a.state().position, b.state().position);
+    if (d < best) best = d, *when = t;
+  }
+  return best;
+}
+
+TEST(ScheduleTest, SceneFilesChooseTheDeconfliction) {
+  EXPECT_EQ(parse_scene(testing::small_scene(), "s.toml").planner.deconfliction, Deconfliction::kSpace);
+  const Scene t = parse_scene(testing::small_scene("deconfliction = \"time\"\nmax_delay = 30\n"), "t.toml");
+  EXPECT_EQ(t.planner.deconfliction, Deconfliction::kTime);
+  EXPECT_EQ(t.planner.max_delay, 30);
+}
+
+TEST(ScheduleTest, RulesFollowTheCorridorAndTheSafetyDistance) {
+  const Scene s = crossing();
+  const ScheduleRules r = schedule_rules(s);
+  EXPECT_EQ(r.allowance, 2.5);                   // half the 5 m corridor
+  EXPECT_EQ(r.drone_radius, 0.5);                // planner.drone_radius above the hull's 0.413
+  EXPECT_EQ(r.separation, 20);                   // sd above 2 (2.5 + 0.5) = 6
+  EXPECT_EQ(r.knot_steps, 50);                   // 0.25 s of 5 ms steps
+  EXPECT_NEAR(r.slack, 4 * 0.25 * 0.25 / 4, 1e-15);  // a_max h^2 / 4
+}
+
+TEST(ScheduleTest, SimultaneousCrossingIsNotCertifiedAndNamesTheOtherDroneAndTheTime) {
+  // Both reach the crossing together: 3.75 s of speed-up over 28.125 m, 471.875 m at 15 m/s
+  // (31.458 s), and the smoothing's lag (N - 1) dt / 2 = 0.2475 s: t = 35.46 s.
+  const Scene s = crossing();
+  const ScheduleReport r = check_schedule(s, straight(s), {});
+  ASSERT_EQ(r.drones.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const DroneSchedule& d = r.drones[i];
+    EXPECT_FALSE(d.certified);
+    EXPECT_EQ(d.neighbour, 1 - i);
+    EXPECT_LT(d.min_separation, 0.5);
+    EXPECT_NEAR(d.time, 35.46, 0.3);
+    EXPECT_NE(d.why.find("drone " + std::to_string(2 - i)), std::string::npos) << d.why;
+  }
+  EXPECT_EQ(r.certified, 0);
+}
+
+TEST(ScheduleTest, DeconflictionDelaysTheSecondFlowByTheDerivedAmount) {
+  // At cruise through the crossing, B delayed by delta: |A - B| = v sqrt(s^2 + (s - delta)^2),
+  // least v delta / sqrt(2) at s = delta / 2. Apart by S = 20 m less the slack 0.0625 m:
+  // delta >= sqrt(2) 20.0625 / 15 = 1.8915 s, the next knot: 2.0 s.
+  const Scene s = crossing();
+  const std::vector<Path> paths = straight(s);
+  const ScheduleReport r = deconflict(s, paths, {});
+  ASSERT_EQ(r.drones.size(), 2u);
+  EXPECT_EQ(r.drones[0].delay, 0);
+  EXPECT_NEAR(r.drones[1].delay, 2.0, 1e-12);
+  EXPECT_NEAR(r.drones[1].departure, 2.0, 1e-12);
+  EXPECT_EQ(r.certified, 2);
+  EXPECT_EQ(r.unresolved, 0);
+  EXPECT_NEAR(r.total_delay, 2.0, 1e-12);
+  EXPECT_NEAR(r.makespan - r.undelayed_makespan, 2.0, 1e-9);
+  // Reported: v delta / sqrt(2) = 21.213 m less the slack, a lower bound.
+  EXPECT_NEAR(r.drones[1].min_separation, 15 * 2.0 / std::sqrt(2.0) - r.rules.slack, 0.05);
+  // The scheduled positions at every step: never nearer than the report, and the report within
+  // the slack of the truth.
+  double when = 0;
+  const double dense = dense_min_distance(s, paths, {0.0, 2.0}, &when);
+  EXPECT_GE(dense, r.drones[1].min_separation);
+  EXPECT_LE(dense - r.drones[1].min_separation, r.rules.slack + 0.01);
+  EXPECT_GE(dense, r.rules.separation);
+  // One knot less is a conflict.
+  const ScheduleReport early = check_schedule(s, paths, {0.0, 1.75});
+  EXPECT_FALSE(early.drones[1].certified);
+  EXPECT_LT(early.drones[1].min_separation, 20);
+}
+
+TEST(ScheduleTest, LowerBoundHoldsOnCurvedAndStoppingPaths) {
+  // Paths with arcs, a reversal and a climb, departures off the knots: the bound never exceeds
+  // the distance of the scheduled positions stepped at every physics step.
+  const Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                                     {{{100, 100, 50}, {400, 420, 80}, {600, 300, 60}, {900, 900, 200}},
+                                      {{900, 100, 50}, {500, 380, 70}, {700, 380, 70}, {100, 900, 150}}},
+                                     {}, 20.0, "curves");
+  const std::vector<Path> paths = {
+      {{100, 100, 50}, {400, 420, 80}, {600, 300, 60}, {900, 900, 200}},
+      {{900, 100, 50}, {500, 380, 70}, {700, 380, 70}, {100, 900, 150}}};
+  for (double d1 : {0.0, 3.3, 7.123, 12.0, 20.6}) {
+    const std::vector<double> dep = {1.1, d1};
+    const ScheduleReport r = check_schedule(s, paths, dep);
+    double when = 0;
+    const double dense = dense_min_distance(s, paths, dep, &when);
+    const double reported = std::min(r.drones[0].min_separation, 2 * r.rules.separation);
+    EXPECT_LE(reported, dense + 1e-9) << "departure " << d1;
+    if (dense < 2 * r.rules.separation) {
+      EXPECT_GE(reported, dense - r.rules.slack - 0.05) << "departure " << d1;
+      EXPECT_NEAR(r.drones[0].time, when, 0.5) << "departure " << d1;
+    }
+  }
+}
+
+TEST(ScheduleTest, HeadOnOnOneLineIsUnresolvedAndSaysWhy) {
+  // B starts on A's line, ahead of it, and flies back along it: whenever B leaves, the two meet
+  // on the line (or A passes B waiting). No delay separates them; B keeps its departure and the
+  // report names A.
+  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                               {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}},
+                               {}, 20.0, "head-on");
+  s.planner.max_delay = 120;
+  const ScheduleReport r = deconflict(s, straight(s), {});
+  EXPECT_EQ(r.unresolved, 1);
+  EXPECT_EQ(r.drones[1].delay, 0);
+  EXPECT_FALSE(r.drones[1].certified);
+  EXPECT_NE(r.drones[1].why.find("drone 1"), std::string::npos) << r.drones[1].why;
+}
+
+TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
+  Scene s = crossing();
+  s.planner.deconfliction = Deconfliction::kTime;
+  const std::vector<Path> paths = straight(s);
+  const ScheduleReport r = deconflict(s, paths, {});
+  FlightOptions o;
+  o.keep_log = false;
+  for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
+  const FlightResult f = fly(s, paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  EXPECT_TRUE(f.summary.pass);
+  for (const DroneSummary& d : f.summary.drones) {
+    EXPECT_TRUE(d.certified) << d.uncertified_because;
+    EXPECT_TRUE(d.reached_goal);
+    // The schedule keeps their reference points 20 m apart; each drone within its 2.5 m
+    // allowance of its own: at least 15 m apart in flight.
+    EXPECT_GE(d.min_separation, 20 - 2 * 2.5);
+  }
+  // Undelayed, the same flight collides at the crossing.
+  o.departures.clear();
+  const FlightResult g = fly(s, paths, o);
+  ASSERT_TRUE(g.error.empty()) << g.error;
+  EXPECT_FALSE(g.summary.drones[0].certified);
+  EXPECT_LT(g.summary.drones[0].min_separation, 5.0);
+}
+
+}  // namespace
+}  // namespace swarmsim
