@@ -165,6 +165,10 @@ TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
     // The schedule keeps their reference points 20 m apart; each drone within its 2.5 m
     // allowance of its own: at least 15 m apart in flight.
     EXPECT_GE(d.min_separation, 20 - 2 * 2.5);
+    // And each within the allowance of its scheduled position all the way (the verdict's rule).
+    EXPECT_GT(d.max_schedule_slip, 0);
+    EXPECT_LT(d.max_schedule_slip, 2.5);
+    EXPECT_LT(d.schedule_loss_time, 0);
   }
   // Undelayed, the same flight collides at the crossing.
   o.departures.clear();
@@ -172,6 +176,7 @@ TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
   ASSERT_TRUE(g.error.empty()) << g.error;
   EXPECT_FALSE(g.summary.drones[0].certified);
   EXPECT_LT(g.summary.drones[0].min_separation, 5.0);
+  EXPECT_FALSE(g.summary.pass);
 }
 
 }  // namespace

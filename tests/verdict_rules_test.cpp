@@ -21,7 +21,7 @@ DroneSummary clean_drone() {
 TEST(VerdictRulesTest, CleanArrivalHasNoReasonAndNoCode) {
   DroneSummary s = clean_drone();
   std::vector<std::string> why;
-  verdict_reasons(FlightSettings{}, 0.4, 30, 0, s, why);
+  verdict_reasons(FlightSettings{}, VerdictLimits{}, 0.4, 30, 0, s, why);
   EXPECT_TRUE(why.empty());
   EXPECT_TRUE(s.failures.empty());
 }
@@ -43,7 +43,7 @@ TEST(VerdictRulesTest, EveryRuleGivesItsCodeInOrderAndNamesDronesAndObstaclesFro
   s.min_separation = 0.53, s.min_separation_drone = 4, s.min_separation_time = 8.54;
   s.final_goal_distance = 164.03, s.closest_goal_distance = 83.43;
   std::vector<std::string> why;
-  verdict_reasons(fs, 0.4, 39.8, 3, s, why);
+  verdict_reasons(fs, VerdictLimits{}, 0.4, 39.8, 3, s, why);
   const std::vector<std::string> codes = {"obstacle_contact", "ground_contact", "drone_contact",
                                           "clearance",        "ground_clearance", "tilt",
                                           "corridor",         "space",          "separation",
@@ -69,12 +69,39 @@ TEST(VerdictRulesTest, SeparationIsACodeOfBothDronesAndASentenceOfTheFirst) {
   a.min_separation = b.min_separation = 0.5;
   a.min_separation_drone = 1, b.min_separation_drone = 0;
   std::vector<std::string> why;
-  verdict_reasons(FlightSettings{}, 0.4, 10, 0, a, why);
-  verdict_reasons(FlightSettings{}, 0.4, 10, 1, b, why);
+  verdict_reasons(FlightSettings{}, VerdictLimits{}, 0.4, 10, 0, a, why);
+  verdict_reasons(FlightSettings{}, VerdictLimits{}, 0.4, 10, 1, b, why);
   EXPECT_EQ(a.failures, std::vector<std::string>{"separation"});
   EXPECT_EQ(b.failures, std::vector<std::string>{"separation"});
   ASSERT_EQ(why.size(), 1u);
   EXPECT_EQ(why[0].rfind("drone 1 and drone 2 came 0.50 m apart", 0), 0u) << why[0];
+}
+
+TEST(VerdictRulesTest, AScheduledFlightFailsOnSlipAndOnTheSchedulesSeparation) {
+  // Scheduled: allowance 2.5 m, separation 20 m, so drones must keep 15 m. Drone 1 fell 3.1 m
+  // off its schedule at 12.3 s and came 10 m from drone 2; drone 2 has the separation code only.
+  VerdictLimits lim;
+  lim.scheduled = true, lim.schedule_allowance = 2.5, lim.schedule_separation = 15;
+  DroneSummary a = clean_drone(), b = clean_drone();
+  a.max_schedule_slip = 3.1, a.schedule_loss_time = 12.3;
+  a.min_separation = b.min_separation = 10, a.min_separation_time = b.min_separation_time = 14;
+  a.min_separation_drone = 1, b.min_separation_drone = 0;
+  std::vector<std::string> why;
+  verdict_reasons(FlightSettings{}, lim, 0.4, 30, 0, a, why);
+  verdict_reasons(FlightSettings{}, lim, 0.4, 30, 1, b, why);
+  EXPECT_EQ(a.failures, (std::vector<std::string>{"schedule", "schedule_separation"}));
+  EXPECT_EQ(b.failures, std::vector<std::string>{"schedule_separation"});
+  const std::vector<std::string> sentences = {
+      "drone 1 fell 3.10 m off its schedule at t = 12.30 s (> 2.50 m, the allowance; at most 3.10 m)",
+      "drone 1 and drone 2 came 10.00 m apart (< 15.00 m, the schedule's separation less two "
+      "allowances) at t = 14.00 s"};
+  EXPECT_EQ(why, sentences);
+  // Unscheduled, the same drones pass: 10 m is far more than two radii.
+  std::vector<std::string> none;
+  DroneSummary c = clean_drone();
+  c.min_separation = 10, c.min_separation_drone = 1, c.max_schedule_slip = 3.1, c.schedule_loss_time = 12.3;
+  verdict_reasons(FlightSettings{}, VerdictLimits{}, 0.4, 30, 0, c, none);
+  EXPECT_TRUE(none.empty());
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ void settings_json(const FlightSummary& s, nlohmann::ordered_json& j) {
 }
 
 // Drone index i's summary.
-nlohmann::ordered_json drone_json(const DroneSummary& d, std::size_t i) {
+nlohmann::ordered_json drone_json(const DroneSummary& d, std::size_t i, bool scheduled) {
   nlohmann::ordered_json dj;
   dj["drone"] = number_of(i);
   dj["certified"] = d.certified;
@@ -102,6 +102,10 @@ nlohmann::ordered_json drone_json(const DroneSummary& d, std::size_t i) {
                          ? nlohmann::ordered_json{{"time", us(d.space_exit_time)},
                                                   {"position", vec(d.space_exit_position)}}
                          : nlohmann::ordered_json(nullptr);
+  if (scheduled)
+    dj["schedule_slip"] = {{"value", d.max_schedule_slip},
+                           {"time", us(d.max_schedule_slip_time)},
+                           {"lost", time_or_null(d.schedule_loss_time)}};
   return dj;
 }
 
@@ -156,7 +160,7 @@ std::string summary_json(const FlightSummary& s) {
   for (const ContactEvent& e : s.contact_events)
     events.push_back({{"time", us(e.time)}, {"drone", number_of(e.drone)}, {"with", e.other}});
   auto& drones = j["drones"] = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < s.drones.size(); ++i) drones.push_back(drone_json(s.drones[i], i));
+  for (std::size_t i = 0; i < s.drones.size(); ++i) drones.push_back(drone_json(s.drones[i], i, s.limits.scheduled));
   return j.dump(2) + "\n";
 }
 

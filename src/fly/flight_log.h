@@ -83,6 +83,9 @@ struct DroneSummary {
                                     // contact), -1 if never (s).
   double space_exit_time = -1;      // First time outside the flying space (s).
   Vec3 space_exit_position;
+  // Under deconfliction "time": the largest distance from its scheduled position (m), when, and
+  // the first time beyond the schedule's allowance (s, -1 if never).
+  double max_schedule_slip = 0, max_schedule_slip_time = 0, schedule_loss_time = -1;
   // The plan's certificate (plan/feasibility.h) of the path flown.
   bool certified = false;
   std::string uncertified_because;  // The first rule it breaks, empty when certified.
@@ -97,6 +100,10 @@ struct DroneSummary {
 // The rules the verdict applies (docs/flight.md).
 struct VerdictLimits {
   double corridor = 0;        // Largest cross-track error (m).
+  // Under deconfliction "time" (scheduled): the largest distance from the scheduled position,
+  // and the least distance between two drones, the schedule's separation less two allowances (m).
+  bool scheduled = false;
+  double schedule_allowance = 0, schedule_separation = 0;
   double tilt_limit_deg = 0;  // Largest tilt (degrees).
   Vec3 space_lower, space_upper;  // The flying space, widened by the corridor (m).
 };

@@ -133,6 +133,7 @@ bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   for (int i = 0; i < in.drones; ++i) {
     const double moving = std::min(s.physics.dt, d->time - o.departure(i));
     if (moving > 0) s.drones.references[i].advance(s.drones.pace[i] * moving);
+    if (moving > 0 && !s.drones.schedules.empty()) s.drones.schedules[i].advance(moving);
   }
   record_contacts(s);
   update_crashes(in, s);

@@ -150,6 +150,11 @@ void measure(const FlightInput& in, FlightState& s, bool stats, bool log) {
       tally_errors(in, x, ds, ty);
       tally_limits(in, sum.limits, mon.cos_tilt_limit, x, t, ds, ty);
       tally_arrival(in, ref, x, i, t, ds, ty);
+      if (!s.drones.schedules.empty()) {
+        const double slip = distance(x.position, s.drones.schedules[i].state().position);
+        if (slip > ds.max_schedule_slip) ds.max_schedule_slip = slip, ds.max_schedule_slip_time = t;
+        if (ds.schedule_loss_time < 0 && slip > sum.limits.schedule_allowance) ds.schedule_loss_time = t;
+      }
     }
     // The row of flight.csv.
     if (log && in.options.keep_log) s.result.log.push_back(log_row(s, ref, x, i, t));

@@ -198,8 +198,14 @@ void set_up_summary(const FlightInput& in, FlightState& s) {
   // The certificate of the paths flown, and every drone's statistics at their start.
   // Under deconfliction "time" its separation rule is the schedule's (plan/schedule.h).
   std::vector<DroneFeasibility> feasibility = check_feasibility(in.scene, in.paths);
-  if (in.scene.planner.deconfliction == Deconfliction::kTime)
+  if (in.scene.planner.deconfliction == Deconfliction::kTime) {
     use_schedule(feasibility, check_schedule(in.scene, in.paths, in.options.departures));
+    const ScheduleRules rules = schedule_rules(in.scene);
+    lim.scheduled = true;
+    lim.schedule_allowance = rules.allowance;
+    lim.schedule_separation = rules.separation - 2 * rules.allowance;
+    s.drones.schedules = s.drones.references;
+  }
   sum.certificate = certificate_rules(in.scene);
   sum.all_certified = true;
   sum.drones.resize(n);

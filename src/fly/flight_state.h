@@ -57,6 +57,9 @@ struct FlightDrones {
   std::vector<Airframe> airframes;
   std::vector<TrackerGains> gains;
   std::vector<Reference> references;
+  // Under deconfliction "time": each drone's scheduled position, its reference on the clock
+  // (pace 1, not governed); empty otherwise.
+  std::vector<Reference> schedules;
   std::vector<TrackerState> tracker_states;
   std::vector<double> pace;   // Reference time per simulated time, in [0, 1] (the governor).
   double radius = 0;          // Bounding radius of a hull (m): clearances are measured from it.

@@ -73,8 +73,8 @@ void limit_reasons(const FlightSettings& fs, const std::string& who, DroneSummar
 
 }  // namespace
 
-void verdict_reasons(const FlightSettings& fs, double drone_radius, double sim_time, int i,
-                     DroneSummary& s, std::vector<std::string>& why) {
+void verdict_reasons(const FlightSettings& fs, const VerdictLimits& lim, double drone_radius,
+                     double sim_time, int i, DroneSummary& s, std::vector<std::string>& why) {
   const std::string who = "drone " + std::to_string(number_of(i));
   contact_reasons(who, s, why);
   limit_reasons(fs, who, s, why);
@@ -84,6 +84,24 @@ void verdict_reasons(const FlightSettings& fs, double drone_radius, double sim_t
     why.push_back(who + " and drone " + std::to_string(number_of(s.min_separation_drone)) +
                   format_doubles(" came %.2f m apart (< %.2f m, two drone radii) at t = %.2f s",
                       s.min_separation, 2 * drone_radius, s.min_separation_time));
+  // Under deconfliction "time": the schedule kept, and the separation it promises.
+  if (lim.scheduled) {
+    if (s.schedule_loss_time >= 0)
+      s.failures.push_back("schedule"),
+          why.push_back(who + format_doubles(" fell %.2f m off its schedule at t = %.2f s (", s.max_schedule_slip,
+                                             s.schedule_loss_time) +
+                        format_doubles("> %.2f m, the allowance; at most %.2f m)", lim.schedule_allowance,
+                                       s.max_schedule_slip));
+    const double apart = lim.schedule_separation;
+    if (s.min_separation < apart && s.min_separation >= 2 * drone_radius) {
+      s.failures.push_back("schedule_separation");
+      if (s.min_separation_drone > i)
+        why.push_back(who + " and drone " + std::to_string(number_of(s.min_separation_drone)) +
+                      format_doubles(" came %.2f m apart (< %.2f m, the schedule's separation less two "
+                                     "allowances) at t = %.2f s", s.min_separation, apart,
+                                     s.min_separation_time));
+    }
+  }
   // Arrival.
   if (!s.reached_goal)
     s.failures.push_back("not_arrived"),
@@ -107,7 +125,7 @@ void conclude_flight(const FlightInput& in, FlightState& s) {
   for (int i = 0; i < in.drones; ++i) {
     DroneSummary& d = sum.drones[i];
     drone_totals(in, s, i, d);
-    verdict_reasons(in.settings, s.drones.radius, sum.sim_time, i, d, sum.reasons);
+    verdict_reasons(in.settings, sum.limits, s.drones.radius, sum.sim_time, i, d, sum.reasons);
   }
   if (!r.error.empty()) sum.reasons.insert(sum.reasons.begin(), r.error);
   sum.pass = sum.reasons.empty();

@@ -16,8 +16,9 @@ namespace swarmsim {
 void conclude_flight(const FlightInput& in, FlightState& s);
 
 // The verdict's reasons for drone index i (appended to `why`) and its failure codes (into
-// s.failures), for a flight of `sim_time` (s) with hulls of bounding radius `drone_radius` (m).
-void verdict_reasons(const FlightSettings& fs, double drone_radius, double sim_time, int i,
-                     DroneSummary& s, std::vector<std::string>& why);
+// s.failures), for a flight of `sim_time` (s) with hulls of bounding radius `drone_radius` (m);
+// `lim` says whether the flight is scheduled (deconfliction "time") and the schedule's limits.
+void verdict_reasons(const FlightSettings& fs, const VerdictLimits& lim, double drone_radius,
+                     double sim_time, int i, DroneSummary& s, std::vector<std::string>& why);
 
 }  // namespace swarmsim
