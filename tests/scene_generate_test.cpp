@@ -261,6 +261,29 @@ TEST_P(SceneGenerateBadInput, ExitsTwoWithOneLineAndNothingWritten) {
   EXPECT_EQ(files, 0u);
 }
 
+TEST(SceneGenerateTest, CrossingOnOneLevelPutsBothFlowsAtOneHeightAndSaysHowItWasMade) {
+  GenerateOptions o = options("crossing", 20, 0);
+  o.levels = 1;
+  const std::string text = generate_scene_toml(o);
+  const Scene s = parse_scene(text, "c.toml");
+  for (const Drone& d : s.drones) {
+    EXPECT_EQ(d.start.z, s.drones[0].start.z);
+    EXPECT_EQ(d.goal.z, s.drones[0].start.z);
+  }
+  EXPECT_NE(text.find("--levels 1"), std::string::npos);
+  // Two levels (the default) are as before: no --levels in the command.
+  const std::string two = generate_scene_toml(options("crossing", 20, 0));
+  EXPECT_EQ(two.find("--levels"), std::string::npos);
+  EXPECT_NE(parse_scene(two, "c2.toml").drones[1].start.z, s.drones[0].start.z);
+}
+
+TEST(SceneGenerateTest, AThousandDronesOnLanes) {
+  GenerateOptions o = options("lanes", 1000, 10);
+  o.space = Vec3{20000, 20000, 400};
+  const Scene s = parse_scene(generate_scene_toml(o), "l.toml");
+  EXPECT_EQ(s.drones.size(), 1000u);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Cases, SceneGenerateBadInput,
     ::testing::Values(
@@ -269,6 +292,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"no_out", "--family lanes", "'--out': is required"},
         BadCase{"zero_drones", "--family lanes --drones 0 --out DIR/out.toml", "'--drones': must be in [1, 1000]"},
         BadCase{"many_drones", "--family lanes --drones 1001 --out DIR/out.toml", "'--drones'"},
+        BadCase{"three_levels", "--family crossing --levels 3 --out DIR/out.toml", "'--levels'"},
+        BadCase{"levels_of_lanes", "--family lanes --levels 1 --out DIR/out.toml", "'--levels': applies to the crossing family only"},
         BadCase{"negative_obstacles", "--family dense --obstacles -1 --out DIR/out.toml", "'--obstacles'"},
         BadCase{"many_obstacles", "--family dense --obstacles 401 --out DIR/out.toml", "'--obstacles': must be in [0, 400]"},
         BadCase{"space_two_values", "--family lanes --space 2000,2000 --out DIR/out.toml", "'--space'"},

@@ -172,6 +172,16 @@ void Reference::geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent,
 
 double Reference::next_speed(double dt) const {
   const double v_old = speed_, a = limits_.max_accel;
+  // Cruising on a leg, far from its end: nothing but the leg's limit binds (the step stays on the
+  // leg, and braking to its end speed, which the backward pass made enough for every later piece,
+  // needs less than what is left). The general answer below is then exactly v_max.
+  {
+    const Piece& q = pieces_[piece_];
+    const double rest = q.length - sigma_;
+    if (!q.arc && v_old == q.v_max &&
+        rest > (q.v_max * q.v_max - q.v_end * q.v_end) / (2 * a) + 4 * (q.v_max + a * dt) * dt)
+      return q.v_max;
+  }
   const double s0 = start_[piece_] + sigma_;  // Arc length from the start (m).
   // Up by at most a_max dt; at most the limit of every piece the step reaches and the
   // end speed of every piece end it passes; and no faster than lets it brake at a_max to the end
@@ -251,7 +261,7 @@ void Reference::smooth() {
   sum_.velocity = sum_.velocity + (in.velocity - out.velocity);
   sum_.acceleration = sum_.acceleration + (in.acceleration - out.acceleration);
   out = in;
-  head_ = (head_ + 1) % ring_.size();
+  if (++head_ == ring_.size()) head_ = 0;
   // Done once the window holds nothing but the C1 law at rest on the last waypoint: then it is
   // exactly there.
   if (base_.done && ++at_rest_ >= window_) {
