@@ -157,33 +157,12 @@ class SpaceTimeIndex {
     // j <= g - first - M.
     const Vec3 start = t.q.front(), goal = t.q.back();
     const long end0 = t.first + intervals;
-    for_cells(start, start, [&](std::uint64_t c) {
-      if (auto it = moving_.find(c); it != moving_.end())
-        for (const Moving& x : it->second) {
-          if (x.drone == self) continue;
-          const ScheduledTrack& o = *tracks_[x.drone];
-          if (point_segment_distance(start, o.at(x.k), o.at(x.k + 1)) - slack < sep)
-            hi = std::min(hi, x.k - t.first);
-        }
-      if (auto it = statics_.find(c); it != statics_.end())
-        for (const Static& st : it->second)
-          if (st.drone != self && distance(st.p, start) < sep) hi = std::min(hi, st.from - t.first);
-      return false;
-    });
-    for_cells(goal, goal, [&](std::uint64_t c) {
-      if (auto it = moving_.find(c); it != moving_.end())
-        for (const Moving& x : it->second) {
-          if (x.drone == self) continue;
-          const ScheduledTrack& o = *tracks_[x.drone];
-          if (point_segment_distance(goal, o.at(x.k), o.at(x.k + 1)) - slack < sep)
-            lo = std::max(lo, x.k - end0 + 1);
-        }
-      if (auto it = statics_.find(c); it != statics_.end())
-        for (const Static& st : it->second)
-          if (st.drone != self && distance(st.p, goal) < sep)
-            lo = st.to == LONG_MAX ? max_j + 1 : std::max(lo, st.to - end0);
-      return false;
-    });
+    near_point(start, self, sep, slack, [&](long k) { hi = std::min(hi, k - t.first); },
+               [&](const Static& st) { hi = std::min(hi, st.from - t.first); });
+    near_point(goal, self, sep, slack, [&](long k) { lo = std::max(lo, k - end0 + 1); },
+               [&](const Static& st) {
+                 lo = std::max(lo, st.to == LONG_MAX ? max_j + 1 : st.to - end0);
+               });
     int covered = 0;
     for (long j = 0; j <= max_j; ++j) {
       covered += diff[j];
@@ -209,6 +188,24 @@ class SpaceTimeIndex {
   }
   long cell_of(double v) const { return static_cast<long>(std::floor(v / cell_)); }
   std::uint64_t key(Vec3 p) const { return pack(cell_of(p.x), cell_of(p.y), cell_of(p.z)); }
+
+  // Calls on_moving(k) for every other drone's knot interval k that comes within sep of p (less
+  // slack), and on_static(s) for every other drone's wait within sep of it.
+  template <class M, class S>
+  void near_point(Vec3 p, int self, double sep, double slack, M&& on_moving, S&& on_static) const {
+    for_cells(p, p, [&](std::uint64_t c) {
+      if (auto it = moving_.find(c); it != moving_.end())
+        for (const Moving& x : it->second) {
+          if (x.drone == self) continue;
+          const ScheduledTrack& o = *tracks_[x.drone];
+          if (point_segment_distance(p, o.at(x.k), o.at(x.k + 1)) - slack < sep) on_moving(x.k);
+        }
+      if (auto it = statics_.find(c); it != statics_.end())
+        for (const Static& st : it->second)
+          if (st.drone != self && distance(st.p, p) < sep) on_static(st);
+      return false;
+    });
+  }
 
   // Every cell the box of a and b, grown by range + reach, overlaps; f returns true to stop.
   template <class F>
@@ -239,6 +236,13 @@ class SpaceTimeIndex {
   std::unordered_map<std::uint64_t, std::vector<Moving>> moving_;
   std::unordered_map<std::uint64_t, std::vector<Static>> statics_;
 };
+
+// The departures given, one per drone, 0 where none is.
+std::vector<double> one_per_drone(const std::vector<double>& departures, std::size_t n) {
+  std::vector<double> d(n, 0.0);
+  for (std::size_t i = 0; i < n && i < departures.size(); ++i) d[i] = departures[i];
+  return d;
+}
 
 std::vector<ScheduledTrack> tracks_of(const Scene& scene, const std::vector<Path>& paths,
                                       const std::vector<double>& departures,
@@ -341,8 +345,7 @@ ScheduledTrack scheduled_track(const Path& path, double departure, const Referen
 ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths,
                               const std::vector<double>& departures) {
   const ScheduleRules rules = schedule_rules(scene);
-  std::vector<double> dep(paths.size(), 0.0);
-  for (std::size_t i = 0; i < dep.size() && i < departures.size(); ++i) dep[i] = departures[i];
+  const std::vector<double> dep = one_per_drone(departures, paths.size());
   const std::vector<ScheduledTrack> tracks = tracks_of(scene, paths, dep, rules);
   std::vector<double> arrivals;
   for (const ScheduledTrack& t : tracks) arrivals.push_back(t.arrival);
@@ -352,8 +355,7 @@ ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths
 ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
                           const std::vector<double>& departures) {
   const ScheduleRules rules = schedule_rules(scene);
-  std::vector<double> asked(paths.size(), 0.0);
-  for (std::size_t i = 0; i < asked.size() && i < departures.size(); ++i) asked[i] = departures[i];
+  const std::vector<double> asked = one_per_drone(departures, paths.size());
   const std::vector<ScheduledTrack> undelayed = tracks_of(scene, paths, asked, rules);
   const long max_knots = static_cast<long>(std::floor(scene.planner.max_delay / rules.knot + 1e-9));
   // Conflict: a lower bound of the distance under the separation. Each drone in turn against
