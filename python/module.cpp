@@ -481,6 +481,18 @@ void bind_settings(py::module_& m) {
       .def_readwrite("failure_threshold", &PlannerSettings::failure_threshold)
       .def_property_readonly("boundary", [](const PlannerSettings& p) { return to_string(p.boundary); })
       .def_property_readonly("cost", [](const PlannerSettings& p) { return to_string(p.cost); })
+      .def_property(
+          "deconfliction",
+          [](const PlannerSettings& p) {
+            return p.deconfliction == Deconfliction::kTime ? "time" : "space";
+          },
+          [](PlannerSettings& p, const std::string& v) {
+            if (v != "space" && v != "time")
+              throw InputError("scene", "planner.deconfliction",
+                               "must be \"space\" or \"time\", got \"" + v + "\"");
+            p.deconfliction = v == "time" ? Deconfliction::kTime : Deconfliction::kSpace;
+          })
+      .def_readwrite("max_delay", &PlannerSettings::max_delay)
       .def_readwrite("seed", &PlannerSettings::seed)
       .def_readwrite("drone_radius", &PlannerSettings::drone_radius)
       .def_readwrite("clearance_margin", &PlannerSettings::clearance_margin)
@@ -574,10 +586,11 @@ void bind_scene_files(py::module_& m) {
   });
   m.def("generate_scene_toml",
         [](const std::string& family, int drones, int obstacles, std::uint64_t seed,
-           py::object space) {
+           py::object space, int levels) {
           // The CLI's ranges and messages (cmd_scene.cpp, args.cpp).
           GenerateOptions o;
           o.family = family, o.drones = drones, o.obstacles = obstacles, o.seed = seed;
+          o.levels = levels;
           if (!space.is_none()) {
             const Vec3 s = to_vec3(space.cast<Array>(), "--space");
             for (int a = 0; a < 3; ++a)
@@ -588,7 +601,7 @@ void bind_scene_files(py::module_& m) {
           return std::make_pair(generate_scene_toml(o), generate_command(o));
         },
         py::arg("family"), py::arg("drones"), py::arg("obstacles"), py::arg("seed"),
-        py::arg("space") = py::none());
+        py::arg("space") = py::none(), py::arg("levels") = 2);
   m.def("scene_family_names", &scene_family_names);
   m.def("algorithm_names", [] {
     std::vector<std::string> v = algorithm_names();

@@ -4,6 +4,7 @@
 // deconflicted pair flown in physics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fly/flight.h"
@@ -177,6 +178,30 @@ TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
   EXPECT_FALSE(g.summary.drones[0].certified);
   EXPECT_LT(g.summary.drones[0].min_separation, 5.0);
   EXPECT_FALSE(g.summary.pass);
+}
+
+TEST(ScheduleTest, AScheduleFlownPerturbedBeyondItsSlackIsCaughtByTheVerdict) {
+  // The certified schedule departs drone 2 at 2.0 s; flown at 0.5 s instead, the drones pass the
+  // crossing v 0.5 / sqrt(2) = 5.3 m apart in schedule, so in flight under 15 m (S less two
+  // allowances) though they never touch: the verdict names the pair for the schedule's rule.
+  Scene s = crossing();
+  s.planner.deconfliction = Deconfliction::kTime;
+  const std::vector<Path> paths = straight(s);
+  FlightOptions o;
+  o.keep_log = false;
+  o.departures = {0.0, 0.5};
+  const FlightResult f = fly(s, paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  EXPECT_FALSE(f.summary.pass);
+  const DroneSummary& d = f.summary.drones[0];
+  EXPECT_LT(d.min_separation, 15);
+  EXPECT_EQ(d.contacts.drone_drone, 0);
+  EXPECT_NE(std::find(d.failures.begin(), d.failures.end(), "schedule_separation"), d.failures.end());
+  bool named = false;
+  for (const std::string& r : f.summary.reasons)
+    named |= r.find("drone 1 and drone 2 came") != std::string::npos &&
+             r.find("the schedule's separation") != std::string::npos;
+  EXPECT_TRUE(named);
 }
 
 }  // namespace

@@ -156,20 +156,23 @@ class Scene:
         return cls(toml=text, source=source)
 
     @classmethod
-    def generate(cls, family, drones=10, obstacles=10, seed=1, space=None):
-        """``swarmsim scene generate --family F --drones N --obstacles M --seed S [--space X,Y,Z]``:
-        the same text (``scene.toml``) and the same scene. ``space``: sizes (m) from the origin."""
+    def generate(cls, family, drones=10, obstacles=10, seed=1, space=None, levels=2):
+        """``swarmsim scene generate --family F --drones N --obstacles M --seed S [--space X,Y,Z]
+        [--levels L]``: the same text (``scene.toml``) and the same scene. ``space``: sizes (m)
+        from the origin; ``levels``: 1 puts the crossing family's flows at one height."""
         if isinstance(drones, bool) or not isinstance(drones, (int, np.integer)) or \
-                not 1 <= drones <= 100:
-            raise ValueError("command line: field '--drones': must be an integer in [1, 100], "
+                not 1 <= drones <= 1000:
+            raise ValueError("command line: field '--drones': must be an integer in [1, 1000], "
                              "got '%s'" % (drones,))
+        if levels not in (1, 2) or isinstance(levels, bool):
+            raise ValueError("command line: field '--levels': must be 1 or 2, got '%s'" % (levels,))
         if isinstance(obstacles, bool) or not isinstance(obstacles, (int, np.integer)) or \
                 not 0 <= obstacles <= 400:
             raise ValueError("command line: field '--obstacles': must be an integer in [0, 400], "
                              "got '%s'" % (obstacles,))
         text, command = _core.generate_scene_toml(
             family, int(drones), int(obstacles), _seed(seed, "--seed"),
-            None if space is None else np.asarray(space, float))
+            None if space is None else np.asarray(space, float), int(levels))
         scene = cls(toml=text, source="<generated>")
         scene.generate_command = command
         return scene
@@ -250,8 +253,11 @@ class Plan:
         drones = d.get("drones", [])
         self.waypoints = [np.array(w, dtype=float) for w in waypoints]
         # The schedule: each drone's departure (s), paths.json's "departure" (0 when absent).
-        self.departures = (np.zeros(len(self.waypoints)) if departures is None
-                           else np.array(departures, dtype=float))
+        if departures is None:  # a plan made here: its schedule, if it has one
+            departures = [dr.get("departure", 0.0) for dr in drones]
+            if len(departures) != len(self.waypoints):
+                departures = np.zeros(len(self.waypoints))
+        self.departures = np.array(departures, dtype=float)
         feas = [dr.get("feasibility", {}) for dr in drones]
         self.feasibility = feas
         self.certified = np.array([bool(dr.get("certified", f.get("certified", False)))

@@ -49,6 +49,9 @@ CertificateRules certificate_rules(const Scene& scene) {
   r.clearance_margin = scene.planner.clearance_margin;
   r.obstacle_margin += r.clearance_margin;
   r.separation = std::max(scene.planner.safety_distance, 2 * (r.corridor + r.drone_radius));
+  // Separated in time, paths may cross: the schedule keeps the drones apart (plan/schedule.h),
+  // and the planners that keep paths apart plan against the obstacles alone.
+  if (scene.planner.deconfliction == Deconfliction::kTime) r.separation = 0;
   return r;
 }
 

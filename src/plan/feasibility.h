@@ -33,7 +33,8 @@ struct CertificateRules {
   double ground_margin = 0;    // Every segment at least this above the ground z = lower.z (m):
                                // corridor + drone radius.
   double separation = 0;       // Segments of two paths at least this apart (m):
-                               // max(planner.safety_distance, 2 (corridor + drone radius)).
+                               // max(planner.safety_distance, 2 (corridor + drone radius));
+                               // 0 under deconfliction "time" (the schedule's rule instead).
   // And every waypoint inside the flying space (so every segment is: the box is convex).
 };
 

@@ -1,0 +1,45 @@
+"""Separation in time from Python: two flows crossing at one level, planned with deconfliction
+"time" (docs/schedule.md), get departures that the flight keeps."""
+
+import swarmsim
+
+CROSSING = """name = "crossing"
+[space]
+lower = [0, 0, 0]
+upper = [1000, 1000, 300]
+[[drone]]
+start = [0, 500, 100]
+goal = [1000, 500, 100]
+[[drone]]
+start = [500, 0, 100]
+goal = [500, 1000, 100]
+[planner]
+waypoints = 3
+safety_distance = 20
+deconfliction = "time"
+"""
+
+
+def test_time_deconfliction_delays_the_second_drone_and_the_flight_keeps_it():
+    scene = swarmsim.Scene(toml=CROSSING, source="crossing.toml")
+    assert scene.planner.deconfliction == "time"
+    plan = swarmsim.plan(scene, "tangent")
+    # Straight paths crossing at (500, 500): drone 2 waits 2.0 s, the hand-derived delay of
+    # tests/schedule_test.cpp (sqrt(2) 20.0625 / 15 = 1.89 s, the next 0.25 s knot).
+    assert list(plan.departures) == [0.0, 2.0]
+    flight = swarmsim.fly(scene, plan)
+    assert flight.passed
+    for d in flight.summary["drones"]:
+        assert d["certified"]
+        assert d["schedule_slip"]["lost"] is None and d["schedule_slip"]["value"] < 2.5
+        assert d["min_separation"]["value"] >= 15
+
+
+def test_a_bad_deconfliction_is_a_value_error():
+    scene = swarmsim.Scene(toml=CROSSING, source="crossing.toml")
+    try:
+        scene.planner.deconfliction = "sometimes"
+    except ValueError as e:
+        assert "planner.deconfliction" in str(e)
+    else:
+        raise AssertionError("accepted")
