@@ -92,6 +92,21 @@ TEST(CliInput, NoTimeLimitIsRefusedAndLeavingItOutIsTheDefault) {
   EXPECT_FALSE(fs::exists(dir + "/f"));
 }
 
+TEST(CliInput, LogIntervalSetsTheRowsOfFlightCsvAndBelowAStepIsRefused) {
+  const std::string dir = temp_dir("cli_log_interval");
+  expect_refused("fly " + source_path("scenes/paper.toml") + " --log-interval 0.001 --out " + dir + "/f",
+                 "field '--log-interval': must be at least one physics step");
+  EXPECT_FALSE(fs::exists(dir + "/f"));
+  // 20 s of the paper's 5 drones, a row every 2 s: t = 0, 2, ..., 20 and the final state once
+  // more at 20 s is not a new row (it is logged at 20 s already): 11 rows a drone.
+  const auto r = run_swarmsim("fly " + source_path("scenes/paper.toml") +
+                              " --algo recommended --max-time 20 --log-interval 2 --out " + dir + "/g");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = testing::read_text(dir + "/g/flight.csv");
+  const long rows = std::count(csv.begin(), csv.end(), '\n') - 1;  // less the header
+  EXPECT_EQ(rows, 11 * 5);
+}
+
 TEST(CliInput, NoDragWithTurbulenceOrWindIsRefusedNotIgnored) {
   // Turbulence and wind act only through the drag model; --no-drag after them would leave them
   // silently without effect.

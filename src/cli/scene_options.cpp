@@ -58,6 +58,8 @@ std::vector<OptionSpec> flight_option_specs() {
   return {{"--no-drag", false, "turn air drag off (overrides flight.drag)"},
           {"--max-time", true,
            "simulated time limit in s (default: 1.25 x the slowest reference plus 60 s)"},
+          {"--log-interval", true,
+           "simulated time between flight.csv rows in s (default 0.1; large swarms: 1 or more)"},
           disturbance_seed_option(),
           turbulence_option()};
 }
@@ -76,6 +78,10 @@ FlightOptions flight_options_of(const Args& args, const Scene& scene) {
   if (args.has("--max-time") && !(options.max_time > 0))
     throw InputError("command line", "--max-time",
                      "must be more than 0 s (leave it out for the default from the paths)");
+  options.log_interval = args.get_double("--log-interval", options.log_interval, 0, 1e6);
+  if (args.has("--log-interval") && !(options.log_interval >= scene.flight.timestep))
+    throw InputError("command line", "--log-interval",
+                     "must be at least one physics step (flight.timestep)");
   options.disturbance_seed = disturbance_seed_of(args, scene);
   return options;
 }
