@@ -16,6 +16,8 @@ set(fuzz_core
   ${PROJECT_SOURCE_DIR}/src/plan/paths_io.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/feasibility.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/cost.cpp
+  ${PROJECT_SOURCE_DIR}/src/plan/reference.cpp
+  ${PROJECT_SOURCE_DIR}/src/plan/schedule.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/swarm_planner.cpp
 )
 foreach(name scene_fuzzer paths_fuzzer)
