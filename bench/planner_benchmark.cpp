@@ -113,9 +113,7 @@ void BM_DeconflictCrossing(benchmark::State& state) {
     r = deconflict(s, paths, {});
     benchmark::DoNotOptimize(r.makespan);
   }
-  int delayed = 0;
-  for (const DroneSchedule& d : r.drones) delayed += d.delay > 0;
-  state.counters["delayed"] = delayed;
+  state.counters["delayed"] = r.delayed;
   state.counters["certified"] = r.certified;
   state.counters["unresolved"] = r.unresolved;
   state.counters["total_delay_s"] = r.total_delay;

@@ -483,9 +483,7 @@ void bind_settings(py::module_& m) {
       .def_property_readonly("cost", [](const PlannerSettings& p) { return to_string(p.cost); })
       .def_property(
           "deconfliction",
-          [](const PlannerSettings& p) {
-            return p.deconfliction == Deconfliction::kTime ? "time" : "space";
-          },
+          [](const PlannerSettings& p) { return to_string(p.deconfliction); },
           [](PlannerSettings& p, const std::string& v) {
             if (v != "space" && v != "time")
               throw InputError("scene", "planner.deconfliction",

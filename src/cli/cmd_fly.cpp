@@ -78,7 +78,7 @@ std::vector<Path> plan_to_fly(const Args& args, const Scene& scene, const std::s
   source.paths_file = (fs::path(out) / "paths.json").string();
   source.algorithm = algo_name, source.has_seed = true, source.seed = seed;
   write_file_atomic(source.paths_file, paths_json(plan, scene));
-  departures = plan.departures;
+  departures = plan.departures();
   return plan.paths();
 }
 

@@ -1,5 +1,4 @@
 // swarmsim plan SCENE [--algo NAME] [--seed S] [--out DIR]
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -90,9 +89,7 @@ int run_plan(int argc, char** argv) {
     const ScheduleReport& r = plan.schedule;
     std::printf("  schedule (deconfliction \"time\"): %d delayed, total delay %.2f s, largest %.2f s; "
                 "makespan %.2f s (%.2f s undelayed); %d unresolved\n",
-                static_cast<int>(std::count_if(r.drones.begin(), r.drones.end(),
-                                               [](const DroneSchedule& d) { return d.delay > 0; })),
-                r.total_delay, r.max_delay, r.makespan, r.undelayed_makespan, r.unresolved);
+                r.delayed, r.total_delay, r.max_delay, r.makespan, r.undelayed_makespan, r.unresolved);
   }
   std::printf("  formation FV %.5f, %lld evaluations, wall time %.3f s\n", formation,
               plan.evaluations(), plan.seconds);

@@ -40,7 +40,7 @@ std::vector<Path> plan_to_validate(const Scene& scene, const std::string& algo_n
   const SwarmPlan plan = plan_swarm(scene, algorithm, seed);
   paths_file = (fs::path(out) / "paths.json").string();
   write_file_atomic(paths_file, paths_json(plan, scene));
-  departures = plan.departures;
+  departures = plan.departures();
   return plan.paths();
 }
 

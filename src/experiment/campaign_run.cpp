@@ -103,7 +103,7 @@ void fly_job(JobBudget& budget, JobWork& w) {
   fo.keep_log = false, fo.keep_mjcf = false;
   fo.cancel = &budget.stop;
   fo.on_progress = [&](double, double) { budget.check(); };
-  fo.departures = w.plan.departures;
+  fo.departures = w.plan.departures();
   const FlightResult r = fly(w.scene, w.plan.paths(), fo);
   if (budget.stop.load()) throw JobStopped(budget.reason);
   if (!r.error.empty()) throw std::runtime_error("flight stopped: " + r.error);
@@ -120,7 +120,7 @@ void validate_job(const CampaignSpec& spec, JobBudget& budget, JobWork& w) {
   vo.threads = 1;
   vo.cancel = &budget.stop;
   vo.on_progress = [&](int, int, int) { budget.check(); };
-  vo.departures = w.plan.departures;
+  vo.departures = w.plan.departures();
   const ValidationRun run = validate_plan(w.scene, w.plan.paths(), vo);
   if (budget.stop.load() || run.cancelled)
     throw JobStopped(budget.reason.empty() ? "cancelled" : budget.reason);

@@ -27,7 +27,7 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
   if (plan.scheduled) {
     // The schedule (docs/schedule.md): its rule and what deconfliction cost.
     const ScheduleReport& r = plan.schedule;
-    j["schedule"] = {{"deconfliction", "time"},
+    j["schedule"] = {{"deconfliction", to_string(scene.planner.deconfliction)},
                      {"separation", r.rules.separation},
                      {"allowance", r.rules.allowance},
                      {"knot", r.rules.knot},

@@ -73,7 +73,7 @@ Reference::Reference(const Path& waypoints, const ReferenceLimits& limits) : lim
     window_ = std::max(1, static_cast<int>(std::floor(t / limits_.step + 1e-9)));
   }
   if (window_ > 1) ring_.assign(window_, Sample{});
-  const double e = limits_.max_offset - (window_ > 1 ? smoothing_offset(a_max, window_ * limits_.step) : 0.0);
+  const double e = limits_.max_offset - smoothing_offset(a_max, smoothing_window());
   std::vector<Vec3> dir(n - 1);  // Unit direction of each leg.
   std::vector<double> len(n - 1);
   for (std::size_t j = 0; j + 1 < n; ++j) {
@@ -234,10 +234,6 @@ double Reference::next_speed(double dt) const {
     }
   }
   return v;
-}
-
-double Reference::offset_bound() const {
-  return max_offset_ + (window_ > 1 ? smoothing_offset(limits_.max_accel, window_ * limits_.step) : 0.0);
 }
 
 const ReferenceState& Reference::advance(double dt) {

@@ -78,8 +78,10 @@ class Reference {
   double max_corner_offset() const { return max_offset_; }
   // The moving-average window in use (s; 0 = none) and the bound on the reference's distance from
   // the polyline it keeps: the fillets' offset plus smoothing_offset() of the window (m).
-  double smoothing_window() const { return window_ * limits_.step * (window_ > 1); }
-  double offset_bound() const;
+  double smoothing_window() const { return window_ > 1 ? window_ * limits_.step : 0.0; }
+  double offset_bound() const {
+    return max_offset_ + smoothing_offset(limits_.max_accel, smoothing_window());
+  }
   int stops() const { return stops_; }  // Vertices where the reference comes to rest.
   const ReferenceLimits& limits() const { return limits_; }
 

@@ -58,62 +58,29 @@ class SpaceTimeIndex {
 
   // Calls f(other, dist, time) for every indexed drone other than `self` that comes within
   // range of track t in some knot interval, dist a lower bound of their distance there (m, less
-  // `slack`) and time the knot interval's start (s). Stops when f returns true; returns whether
-  // it did.
+  // `slack`) and time when (s).
   template <class F>
-  bool scan(int self, const ScheduledTrack& t, double slack, double knot, F&& f) const {
+  void scan(int self, const ScheduledTrack& t, double slack, double knot, F&& f) const {
     // The track's moving intervals.
-    for (long k = t.first; k < t.last(); ++k) {
-      const Vec3 a0 = t.at(k), a1 = t.at(k + 1);
-      bool stop = false;
-      for_cells(a0, a1, [&](std::uint64_t c) {
-        if (auto it = moving_.find(c); it != moving_.end()) {
-          const auto [lo, hi] = interval_range(it->second, k, k + 1);
-          for (auto e = lo; e != hi && !stop; ++e) {
-            if (e->drone == self) continue;
-            const ScheduledTrack& o = *tracks_[e->drone];
-            double u;
-            const double d = closest_approach(a0, a1, o.at(k), o.at(k + 1), &u) - slack;
-            if (d < range_) stop = f(e->drone, d, (k + u) * knot);
-          }
-        }
-        if (auto it = statics_.find(c); it != statics_.end() && !stop)
-          for (const Static& s : it->second) {
-            if (s.drone == self || k < s.from || k >= s.to) continue;
-            const double d = point_segment_distance(s.p, a0, a1) - slack;
-            if (d < range_ && (stop = f(s.drone, d, k * knot))) break;
-          }
-        return stop;
-      });
-      if (stop) return true;
-    }
+    for (long k = t.first; k < t.last(); ++k)
+      near_segment(t.at(k), t.at(k + 1), self, range_, slack, k, k + 1,
+                   [&](int other, long, double d, double u) { f(other, d, (k + u) * knot); },
+                   [&](const Static& s, double d) {
+                     if (k >= s.from && k < s.to) f(s.drone, d, k * knot);
+                   });
     // Its waits: at the start before departure, at the goal from arrival on.
     const struct { Vec3 p; long from, to; } waits[2] = {{t.q.front(), 0, t.first},
                                                         {t.q.back(), t.last(), LONG_MAX}};
     for (const auto& w : waits) {
       if (w.from >= w.to) continue;
-      bool stop = false;
-      for_cells(w.p, w.p, [&](std::uint64_t c) {
-        if (auto it = moving_.find(c); it != moving_.end()) {
-          const auto [lo, hi] = interval_range(it->second, w.from, w.to);
-          for (auto e = lo; e != hi && !stop; ++e) {
-            if (e->drone == self) continue;
-            const ScheduledTrack& o = *tracks_[e->drone];
-            const double d = point_segment_distance(w.p, o.at(e->k), o.at(e->k + 1)) - slack;
-            if (d < range_) stop = f(e->drone, d, e->k * knot);
-          }
-        }
-        if (auto it = statics_.find(c); it != statics_.end() && !stop)
-          for (const Static& s : it->second) {
-            if (s.drone == self || s.to <= w.from || w.to <= s.from) continue;
-            const double d = distance(s.p, w.p);
-            if (d < range_ && (stop = f(s.drone, d, std::max(s.from, w.from) * knot))) break;
-          }
-        return stop;
-      });
-      if (stop) return true;
+      near_point(w.p, self, range_, slack,
+                 [&](int other, long k, double d) {
+                   if (k >= w.from && k < w.to) f(other, d, k * knot);
+                 },
+                 [&](const Static& s, double d) {
+                   if (s.to > w.from && w.to > s.from) f(s.drone, d, std::max(s.from, w.from) * knot);
+                 });
     }
-    return false;
   }
 
   // The smallest delay j in [0, max_j] knots for which track t delayed by j keeps at least sep
@@ -132,35 +99,23 @@ class SpaceTimeIndex {
     const long intervals = static_cast<long>(t.q.size()) - 1;  // Moving intervals of t.
     // 1 - Its flight: interval m meets another's interval g when first + j + m = g.
     for (long m = 0; m < intervals; ++m) {
-      const Vec3 a0 = t.q[m], a1 = t.q[m + 1];
       const long k0 = t.first + m;  // Its global interval undelayed.
-      for_cells(a0, a1, [&](std::uint64_t c) {
-        if (auto it = moving_.find(c); it != moving_.end()) {
-          const auto [b, e] = interval_range(it->second, k0, k0 + max_j + 1);
-          for (auto x = b; x != e; ++x) {
-            if (x->drone == self) continue;
-            const ScheduledTrack& o = *tracks_[x->drone];
-            double u;
-            if (closest_approach(a0, a1, o.at(x->k), o.at(x->k + 1), &u) - slack < sep)
-              forbid(x->k - k0, x->k - k0);
-          }
-        }
-        if (auto it = statics_.find(c); it != statics_.end())
-          for (const Static& st : it->second)
-            if (st.drone != self && point_segment_distance(st.p, a0, a1) - slack < sep)
-              forbid(st.from - k0, st.to == LONG_MAX ? max_j : st.to - 1 - k0);
-        return false;
-      });
+      near_segment(t.q[m], t.q[m + 1], self, sep, slack, k0, k0 + max_j + 1,
+                   [&](int, long g, double, double) { forbid(g - k0, g - k0); },
+                   [&](const Static& st, double) {
+                     forbid(st.from - k0, st.to == LONG_MAX ? max_j : st.to - 1 - k0);
+                   });
     }
     // 2 - Its wait at the start, intervals [0, first + j): another there at g forbids j > g - first.
     // Its stay at the goal, intervals [first + j + M, ...): another there at g forbids
     // j <= g - first - M.
-    const Vec3 start = t.q.front(), goal = t.q.back();
     const long end0 = t.first + intervals;
-    near_point(start, self, sep, slack, [&](long k) { hi = std::min(hi, k - t.first); },
-               [&](const Static& st) { hi = std::min(hi, st.from - t.first); });
-    near_point(goal, self, sep, slack, [&](long k) { lo = std::max(lo, k - end0 + 1); },
-               [&](const Static& st) {
+    near_point(t.q.front(), self, sep, slack,
+               [&](int, long g, double) { hi = std::min(hi, g - t.first); },
+               [&](const Static& st, double) { hi = std::min(hi, st.from - t.first); });
+    near_point(t.q.back(), self, sep, slack,
+               [&](int, long g, double) { lo = std::max(lo, g - end0 + 1); },
+               [&](const Static& st, double) {
                  lo = std::max(lo, st.to == LONG_MAX ? max_j + 1 : st.to - end0);
                });
     int covered = 0;
@@ -189,25 +144,56 @@ class SpaceTimeIndex {
   long cell_of(double v) const { return static_cast<long>(std::floor(v / cell_)); }
   std::uint64_t key(Vec3 p) const { return pack(cell_of(p.x), cell_of(p.y), cell_of(p.z)); }
 
-  // Calls on_moving(k) for every other drone's knot interval k that comes within sep of p (less
-  // slack), and on_static(s) for every other drone's wait within sep of it.
+  // The indexed drones near segment a0-a1 flown over one knot interval: on_moving(other, g, d, u)
+  // for every other drone's knot interval g in [from, to) whose closest approach to it, taken as
+  // flown over the same interval, less slack, is d < within (at fraction u of the interval);
+  // on_static(s, d) for every other drone's wait s within d < within of the segment (less slack).
   template <class M, class S>
-  void near_point(Vec3 p, int self, double sep, double slack, M&& on_moving, S&& on_static) const {
+  void near_segment(Vec3 a0, Vec3 a1, int self, double within, double slack, long from, long to,
+                    M&& on_moving, S&& on_static) const {
+    for_cells(a0, a1, [&](std::uint64_t c) {
+      if (auto it = moving_.find(c); it != moving_.end()) {
+        const auto [b, e] = interval_range(it->second, from, to);
+        for (auto x = b; x != e; ++x) {
+          if (x->drone == self) continue;
+          const ScheduledTrack& o = *tracks_[x->drone];
+          double u;
+          const double d = closest_approach(a0, a1, o.at(x->k), o.at(x->k + 1), &u) - slack;
+          if (d < within) on_moving(x->drone, x->k, d, u);
+        }
+      }
+      if (auto it = statics_.find(c); it != statics_.end())
+        for (const Static& st : it->second) {
+          if (st.drone == self) continue;
+          const double d = point_segment_distance(st.p, a0, a1) - slack;
+          if (d < within) on_static(st, d);
+        }
+    });
+  }
+
+  // The indexed drones near point p, at any time: on_moving(other, g, d) for every other drone's
+  // knot interval g within d < within of p (less slack), on_static(s, d) for every other drone's
+  // wait within d < within of it.
+  template <class M, class S>
+  void near_point(Vec3 p, int self, double within, double slack, M&& on_moving, S&& on_static) const {
     for_cells(p, p, [&](std::uint64_t c) {
       if (auto it = moving_.find(c); it != moving_.end())
         for (const Moving& x : it->second) {
           if (x.drone == self) continue;
           const ScheduledTrack& o = *tracks_[x.drone];
-          if (point_segment_distance(p, o.at(x.k), o.at(x.k + 1)) - slack < sep) on_moving(x.k);
+          const double d = point_segment_distance(p, o.at(x.k), o.at(x.k + 1)) - slack;
+          if (d < within) on_moving(x.drone, x.k, d);
         }
       if (auto it = statics_.find(c); it != statics_.end())
-        for (const Static& st : it->second)
-          if (st.drone != self && distance(st.p, p) < sep) on_static(st);
-      return false;
+        for (const Static& st : it->second) {
+          if (st.drone == self) continue;
+          const double d = distance(st.p, p);
+          if (d < within) on_static(st, d);
+        }
     });
   }
 
-  // Every cell the box of a and b, grown by range + reach, overlaps; f returns true to stop.
+  // f(cell) for every cell the box of a and b, grown by range + reach, overlaps.
   template <class F>
   void for_cells(Vec3 a, Vec3 b, F&& f) const {
     const double g = range_ + reach_;
@@ -219,7 +205,7 @@ class SpaceTimeIndex {
     for (long x = lo[0]; x <= hi[0]; ++x)
       for (long y = lo[1]; y <= hi[1]; ++y)
         for (long z = lo[2]; z <= hi[2]; ++z)
-          if (f(pack(x, y, z))) return;
+          f(pack(x, y, z));
   }
 
   // The entries of a cell with knot interval in [from, to).
@@ -273,7 +259,6 @@ ScheduleReport report_of(const std::vector<ScheduledTrack>& tracks,
     index.scan(static_cast<int>(i), tracks[i], rules.slack, rules.knot,
                [&](int other, double dist, double time) {
                  if (dist < d.min_separation) d.min_separation = dist, d.neighbour = other, d.time = time;
-                 return false;
                });
     d.certified = d.min_separation >= rules.separation;
     if (!d.certified) {
@@ -288,6 +273,7 @@ ScheduleReport report_of(const std::vector<ScheduledTrack>& tracks,
     r.undelayed_makespan = std::max(r.undelayed_makespan, undelayed_arrivals[i]);
     r.total_delay += d.delay;
     r.max_delay = std::max(r.max_delay, d.delay);
+    r.delayed += d.delay > 0;
   }
   return r;
 }

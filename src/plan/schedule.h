@@ -78,6 +78,7 @@ struct ScheduleReport {
   double undelayed_makespan = 0;  // The same on the departures asked (s).
   double total_delay = 0;         // Sum of the delays (s).
   double max_delay = 0;           // Largest delay (s).
+  int delayed = 0;                // Drones with a delay.
   int certified = 0;              // Drones 4-D certified.
   int unresolved = 0;             // Drones deconfliction found no delay for within max_delay.
 };

@@ -16,6 +16,12 @@ long long SwarmPlan::evaluations() const {
   return n;
 }
 
+std::vector<double> SwarmPlan::departures() const {
+  std::vector<double> d;
+  for (const DroneSchedule& s : schedule.drones) d.push_back(s.departure);
+  return d;
+}
+
 std::vector<Path> SwarmPlan::paths() const {
   std::vector<Path> p;
   for (const auto& d : drones) p.push_back(d.path);
@@ -46,7 +52,6 @@ void certify_plan(const Scene& scene, SwarmPlan& plan) {
   plan.schedule = deconflict(scene, paths, {});
   plan.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   plan.scheduled = true;
-  for (const DroneSchedule& d : plan.schedule.drones) plan.departures.push_back(d.departure);
   use_schedule(plan.feasibility, plan.schedule);
 }
 

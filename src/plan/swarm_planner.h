@@ -48,15 +48,15 @@ struct SwarmPlan {
   // Per drone: segments against the obstacles and the formation's other paths (certified or
   // not), checked once when the formation is complete.
   std::vector<DroneFeasibility> feasibility;
-  // Under [planner] deconfliction = "time": each drone's departure (s) and the schedule's 4-D
-  // certificate, which then stands for the certificate's separation rule in `feasibility`.
-  // Empty and unset under "space".
-  std::vector<double> departures;
+  // Under [planner] deconfliction = "time": the schedule and its 4-D certificate, which then
+  // stands for the certificate's separation rule in `feasibility`. Unset under "space".
   bool scheduled = false;
   ScheduleReport schedule;
 
   long long evaluations() const;
   std::vector<Path> paths() const;
+  // Each drone's departure (s) from the schedule; empty when not scheduled.
+  std::vector<double> departures() const;
 };
 
 // Called after each drone is planned (drone index, its plan).

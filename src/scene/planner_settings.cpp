@@ -3,6 +3,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "scene/scene.h"
 #include "scene/toml_reader.h"
 
 namespace swarmsim {
@@ -131,8 +132,7 @@ void read_setting(TableReader& r, const PlannerSetting& s, PlannerSettings& p) {
       break;
     }
     case T::kDeconfliction: {
-      const std::string d =
-          r.string_or(key, p.deconfliction == Deconfliction::kTime ? "time" : "space");
+      const std::string d = r.string_or(key, to_string(p.deconfliction));
       if (d == "space") p.deconfliction = Deconfliction::kSpace;
       else if (d == "time") p.deconfliction = Deconfliction::kTime;
       else r.fail(key, "must be \"space\" or \"time\", got \"" + d + "\"", r.find(key));

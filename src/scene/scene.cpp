@@ -38,5 +38,6 @@ const char* to_string(BoundaryHandling b) {
   return b == BoundaryHandling::kClamp ? "clamp" : "reflect";
 }
 const char* to_string(CostModel c) { return c == CostModel::kPaper ? "paper" : "segment"; }
+const char* to_string(Deconfliction d) { return d == Deconfliction::kTime ? "time" : "space"; }
 
 }  // namespace swarmsim

@@ -134,6 +134,7 @@ void apply_turbulence_level(const std::string& level, DisturbanceSettings& d);
 
 const char* to_string(BoundaryHandling b);
 const char* to_string(CostModel c);
+const char* to_string(Deconfliction d);  // "space" or "time"
 
 }  // namespace swarmsim
 
