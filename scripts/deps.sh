@@ -17,6 +17,7 @@ pkg-config
 libtomlplusplus-dev        # scene and campaign files
 nlohmann-json3-dev         # paths.json, summary.json
 libeigen3-dev              # the tracker and the flight
+libnanoflann-dev           # the flight's nearest-drone search (k-d tree)
 libmujoco-dev              # the physics
 libqhull-dev               # listed by Debian's MuJoCo CMake config (find_package(mujoco) fails without)
 libglvnd-dev               # OpenGL, EGL, GLX headers and libraries: MuJoCo's CMake config finds OpenGL

@@ -158,6 +158,7 @@ endif()
 # time) and the physics-in-the-loop flight with its logs and verdict.
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann 1.4 REQUIRED)  # the flight's nearest-drone lists (libnanoflann-dev)
 set(SWARMSIM_QUADROTOR_MODEL ${PROJECT_SOURCE_DIR}/models/quadrotor.xml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWARMSIM_QUADROTOR_MODEL})
 file(READ ${SWARMSIM_QUADROTOR_MODEL} SWARMSIM_QUADROTOR_XML)
@@ -184,7 +185,8 @@ add_library(swarmsim_fly
   fly/tracker.cpp
   fly/turbulence.cpp
 )
-target_link_libraries(swarmsim_fly PUBLIC swarmsim_core mujoco::mujoco Eigen3::Eigen)
+target_link_libraries(swarmsim_fly PUBLIC swarmsim_core mujoco::mujoco Eigen3::Eigen
+                      PRIVATE nanoflann::nanoflann)
 target_compile_options(swarmsim_fly PRIVATE -Wall -Wextra)
 
 add_executable(swarmsim

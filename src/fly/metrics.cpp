@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <utility>
+
+#include <nanoflann.hpp>
 
 namespace swarmsim {
 
@@ -44,43 +48,68 @@ double obstacle_clearance(Vec3 p, double drone_radius, const std::vector<Obstacl
   return best;
 }
 
+namespace {
+
+// The anchors as nanoflann's dataset.
+struct AnchorCloud {
+  const std::vector<Vec3>& p;
+  std::size_t kdtree_get_point_count() const { return p.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t axis) const { return p[i][static_cast<int>(axis)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+using AnchorTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, AnchorCloud>,
+                                        AnchorCloud, 3, std::size_t>;
+
+}  // namespace
+
+void NearestDrones::rebuild(const std::vector<Vec3>& p) {
+  ++rebuilds_;
+  const int n = static_cast<int>(p.size());
+  anchor_ = p;
+  const AnchorCloud cloud{anchor_};
+  AnchorTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  start_.assign(n + 1, 0);
+  listed_.clear();
+  std::vector<std::pair<std::size_t, double>> found;
+  for (int i = 0; i < n; ++i) {
+    const double q[3] = {p[i].x, p[i].y, p[i].z};
+    // D_i: the nearest other anchor (the two closest hold i itself unless another coincides).
+    std::size_t index[2];
+    double d2[2];
+    const std::size_t k = tree.knnSearch(q, 2, index, d2);
+    double nearest = kInfinity;
+    for (std::size_t m = 0; m < k; ++m)
+      if (static_cast<int>(index[m]) != i) nearest = std::min(nearest, std::sqrt(d2[m]));
+    const double reach = nearest + 4 * skin_;
+    tree.radiusSearch(q, reach * reach, found, nanoflann::SearchParams(32, 0, false));
+    const std::size_t first = listed_.size();
+    for (const auto& [j, unused] : found)
+      if (static_cast<int>(j) != i) listed_.push_back(static_cast<int>(j));
+    std::sort(listed_.begin() + static_cast<std::ptrdiff_t>(first), listed_.end());
+    start_[i + 1] = static_cast<int>(listed_.size());
+  }
+}
+
 void NearestDrones::update(const std::vector<Vec3>& p) {
   const int n = static_cast<int>(p.size());
   distance_.assign(n, kInfinity);
   drone_.assign(n, -1);
   if (n < 2) return;
-  // 1 - The axis of largest spread, and the drones in order along it.
-  int axis = 0;
-  double spread = -1;
-  for (int a = 0; a < 3; ++a) {
-    double lo = kInfinity, hi = -kInfinity;
-    for (const Vec3& q : p) lo = std::min(lo, q[a]), hi = std::max(hi, q[a]);
-    if (hi - lo > spread) spread = hi - lo, axis = a;
-  }
-  if (axis != axis_ || static_cast<int>(order_.size()) != n) {
-    axis_ = axis;
-    order_.resize(n);
-    for (int i = 0; i < n; ++i) order_[i] = i;
-  }
-  key_.resize(n);
-  for (int i = 0; i < n; ++i) key_[i] = p[i][axis];
-  for (int k = 1; k < n; ++k) {  // Insertion sort: linear when nearly sorted.
-    const int i = order_[k];
-    int j = k - 1;
-    while (j >= 0 && key_[order_[j]] > key_[i]) order_[j + 1] = order_[j], --j;
-    order_[j + 1] = i;
-  }
-  // 2 - Each drone scans outwards while the gap along the axis is below its best distance.
-  for (int k = 0; k < n; ++k) {
-    const int i = order_[k];
-    double best = distance_[i];
-    int who = drone_[i];
-    auto visit = [&](int j) {
+  bool fresh = static_cast<int>(anchor_.size()) == n;
+  for (int i = 0; fresh && i < n; ++i) fresh = swarmsim::distance(p[i], anchor_[i]) <= skin_;
+  if (!fresh) rebuild(p);
+  for (int i = 0; i < n; ++i) {
+    double best = kInfinity;
+    int who = -1;
+    for (int m = start_[i]; m < start_[i + 1]; ++m) {
+      const int j = listed_[m];
       const double dij = swarmsim::distance(p[i], p[j]);
       if (dij < best) best = dij, who = j;
-    };
-    for (int m = k - 1; m >= 0 && key_[i] - key_[order_[m]] < best; --m) visit(order_[m]);
-    for (int m = k + 1; m < n && key_[order_[m]] - key_[i] < best; ++m) visit(order_[m]);
+    }
     distance_[i] = best;
     drone_[i] = who;
   }

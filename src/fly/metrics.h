@@ -26,22 +26,31 @@ double obstacle_clearance(Vec3 p, double drone_radius, const std::vector<Obstacl
                           int* nearest);
 
 // The nearest other drone of every drone, exactly, at a cost near O(n) a call for a swarm that
-// moves a little between calls: drones sorted along the axis of largest spread (insertion sort
-// from the last call's order), each scanning outwards until the gap along that axis alone
-// exceeds the nearest distance found. (All pairs would be O(n^2) a step.)
+// moves a little between calls (a Verlet list). At a rebuild, with every drone at its anchor
+// position a_i, drone i lists the drones within D_i + 4 s of it (D_i its nearest distance then,
+// s the skin, found with a k-d tree); until some drone has moved more than s from its anchor,
+// the nearest drone is the closest listed one. Exact: a drone j not listed has
+// |p_i - p_j| >= |a_i - a_j| - 2 s > D_i + 2 s >= |p_i - p_k| for i's nearest k at the rebuild,
+// which is listed. Ties go to the lowest index. (All pairs would be O(n^2) a call, and a sweep
+// along one axis is O(n^2) too when the swarm lies across it, as flows crossing at one level do.)
 class NearestDrones {
  public:
+  explicit NearestDrones(double skin = 2.0) : skin_(skin) {}
   // distance[i] (m, +inf when alone) and drone[i] (-1 when alone) for positions p.
   void update(const std::vector<Vec3>& p);
   const std::vector<double>& distance() const { return distance_; }
   const std::vector<int>& drone() const { return drone_; }
+  long long rebuilds() const { return rebuilds_; }  // Lists made so far.
 
  private:
-  std::vector<int> order_;
-  std::vector<double> key_;
+  void rebuild(const std::vector<Vec3>& p);
+  double skin_;
+  std::vector<Vec3> anchor_;
+  std::vector<int> start_;   // Drone i's list: listed_[start_[i] .. start_[i + 1]), by index.
+  std::vector<int> listed_;
   std::vector<double> distance_;
   std::vector<int> drone_;
-  int axis_ = -1;
+  long long rebuilds_ = 0;
 };
 
 }  // namespace swarmsim

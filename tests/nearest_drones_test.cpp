@@ -1,0 +1,89 @@
+// The flight's nearest-drone search (fly/metrics.h) against all pairs, on swarms that move
+// between calls, including the layouts a sweep along one axis handles worst and ties.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "fly/metrics.h"
+
+namespace swarmsim {
+namespace {
+
+// All pairs: the nearest distance and, among equals, the lowest index.
+void brute_force(const std::vector<Vec3>& p, std::vector<double>& dist, std::vector<int>& who) {
+  const int n = static_cast<int>(p.size());
+  dist.assign(n, kInfinity);
+  who.assign(n, -1);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (j != i && distance(p[i], p[j]) < dist[i]) dist[i] = distance(p[i], p[j]), who[i] = j;
+}
+
+void expect_exact(NearestDrones& nd, const std::vector<Vec3>& p) {
+  nd.update(p);
+  std::vector<double> dist;
+  std::vector<int> who;
+  brute_force(p, dist, who);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(nd.distance()[i], dist[i]) << "drone " << i;
+    ASSERT_EQ(nd.drone()[i], who[i]) << "drone " << i;
+  }
+}
+
+TEST(NearestDronesTest, MatchesAllPairsOnMovingRandomSwarms) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 2 + static_cast<int>(rng() % 150);
+    std::uniform_real_distribution<double> where(0, 200), step(-0.3, 0.3);
+    std::vector<Vec3> p(n);
+    for (Vec3& q : p) q = {where(rng), where(rng), where(rng) / 10};
+    NearestDrones nd(1.0);
+    for (int call = 0; call < 60; ++call) {
+      expect_exact(nd, p);
+      // Moves of up to 0.52 m: a drone leaves the 1 m skin after two calls at the soonest.
+      for (Vec3& q : p) q = q + Vec3{step(rng), step(rng), step(rng)};
+    }
+    EXPECT_GT(nd.rebuilds(), 1) << "the lists were never made again";
+    EXPECT_LE(nd.rebuilds(), 31) << "the lists were made more often than the moves ask";
+  }
+}
+
+TEST(NearestDronesTest, TwoFlowsCrossingAtOneLevelAndCoincidentDrones) {
+  // A line along y at x = 0 (a flow's front) and a line along x at y = 0: the layout that made
+  // a sweep along one axis scan the whole front for each of its drones.
+  std::vector<Vec3> p;
+  for (int i = 0; i < 300; ++i) p.push_back({0, 24.0 * (i + 1), 90});
+  for (int i = 0; i < 300; ++i) p.push_back({24.0 * (i + 1), 0, 90});
+  p.push_back({0, 24.0, 90});  // On drone 0: distance 0.
+  p.push_back({5000, 5000, 90});  // Alone, far from all.
+  NearestDrones nd;
+  nd.update(p);
+  EXPECT_EQ(nd.distance()[600], 0.0);
+  EXPECT_EQ(nd.drone()[600], 0);
+  EXPECT_EQ(nd.drone()[0], 600);
+  // Drone 1 has drone 0, drone 2 and drone 600 at 24 m: the lowest index wins the tie.
+  EXPECT_EQ(nd.distance()[1], 24.0);
+  EXPECT_EQ(nd.drone()[1], 0);
+  for (int call = 0; call < 40; ++call) {
+    for (int i = 0; i < 300; ++i) p[i].x += 0.075, p[300 + i].y += 0.075;
+    expect_exact(nd, p);
+  }
+  // 3 m moved: drone 600 (not moving) is 3 m from drone 0, every other drone farther.
+  EXPECT_NEAR(nd.distance()[600], 3.0, 1e-9);
+  EXPECT_EQ(nd.drone()[600], 0);
+}
+
+TEST(NearestDronesTest, LoneAndPairedSwarms) {
+  NearestDrones nd;
+  nd.update({{1, 2, 3}});
+  EXPECT_EQ(nd.distance()[0], kInfinity);
+  EXPECT_EQ(nd.drone()[0], -1);
+  nd.update({{0, 0, 0}, {3, 4, 0}});
+  EXPECT_DOUBLE_EQ(nd.distance()[0], 5.0);
+  EXPECT_EQ(nd.drone()[0], 1);
+  EXPECT_EQ(nd.drone()[1], 0);
+}
+
+}  // namespace
+}  // namespace swarmsim
