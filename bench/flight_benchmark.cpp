@@ -174,13 +174,16 @@ void print_reasons_once(const char* what, int n, const FlightSummary& sum) {
   for (const std::string& r : sum.reasons) std::fprintf(stderr, "  %s\n", r.c_str());
 }
 
-void swarm_scaling(benchmark::State& state, bool actuated) {
+void swarm_scaling(benchmark::State& state, bool actuated, int threads = 1,
+                   double log_interval = 0.1) {
   const int n = static_cast<int>(state.range(0));
   Scene s = swarm_scene(n);
   s.flight.added_mass_moment = true;  // The per-rotor model is MuJoCo's drag, which has it.
   const std::vector<Path> paths = swarm_paths(s);
   FlightOptions options;
   options.actuated = actuated;
+  options.threads = threads;
+  options.log_interval = log_interval;
   double sim = 0, wall = 0;
   long long steps = 0;
   bool pass = true;
@@ -204,6 +207,18 @@ void BM_SwarmScaling(benchmark::State& state) { swarm_scaling(state, false); }
 BENCHMARK(BM_SwarmScaling)
     ->ArgName("drones")
     ->Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+// The wrench model at swarm sizes up to 1000, on one thread and on the step pool's two (fly
+// --threads): the per-drone-step cost against the swarm's size, and what the second thread buys.
+void BM_SwarmScalingThreads(benchmark::State& state) {
+  swarm_scaling(state, false, static_cast<int>(state.range(1)), 1.0);  // Rows every second.
+  state.counters["threads"] = static_cast<double>(state.range(1));
+}
+BENCHMARK(BM_SwarmScalingThreads)
+    ->ArgNames({"drones", "threads"})
+    ->Args({100, 1})->Args({100, 2})->Args({300, 1})->Args({300, 2})->Args({1000, 1})->Args({1000, 2})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

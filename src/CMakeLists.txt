@@ -182,6 +182,7 @@ add_library(swarmsim_fly
   fly/flight_verdict.cpp
   fly/fluid_drag.cpp
   fly/metrics.cpp
+  fly/step_pool.cpp
   fly/tracker.cpp
   fly/turbulence.cpp
 )

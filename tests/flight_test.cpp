@@ -198,6 +198,47 @@ TEST(FlightTest, TwoDronesSameInputSameLog) {
   EXPECT_EQ(a.summary.drones[0].min_separation_drone, 1);
 }
 
+// The step pool shares each step's drones among threads; a drone's work touches only its own
+// state, so 1, 2 and 3 threads fly the same numbers, byte for byte: 40 drones (three chunks of
+// the pool or more) in light Dryden turbulence with sensor noise, motor lag and scattered thrust
+// and mass, one of them flown into an obstacle (a crash and a frozen hull) and two into each
+// other.
+TEST(FlightTest, ThreadCountChangesNoNumber) {
+  std::string toml = "name = \"pool\"\n[space]\nlower = [0, 0, 0]\nupper = [800, 800, 300]\n"
+                     "[[obstacle]]\ncenter = [400, 100, 100]\nradius = 10\n";
+  for (int i = 0; i < 40; ++i) {
+    const double y = 100 + 15 * i;
+    toml += "[[drone]]\nstart = [100, " + std::to_string(y) + ", 100]\ngoal = [700, " +
+            std::to_string(y) + ", 100]\n";
+  }
+  Scene s = parse_scene(toml + testing::planner_table() + "[disturbance]\nturbulence = \"light\"\n"
+                        "motor_time_constant = 0.03\nthrust_scatter = 0.02\nmass_scatter = 0.02\n",
+                        "pool.toml");
+  s.disturbance.sensor_noise.position = 0.3;
+  s.disturbance.sensor_noise.rate = 0.01;
+  std::vector<Path> paths;
+  for (const Drone& d : s.drones) paths.push_back({d.start, d.goal});
+  // Drone 1 flies through the obstacle; drones 21 and 22 both turn through one point and meet.
+  paths[20] = {s.drones[20].start, {400, 407.5, 100}, s.drones[20].goal};
+  paths[21] = {s.drones[21].start, {400, 407.5, 100}, s.drones[21].goal};
+  FlightOptions options;
+  options.max_time = 80;
+  const FlightResult one = fly(s, paths, options);
+  ASSERT_TRUE(one.error.empty()) << one.error;
+  EXPECT_FALSE(one.summary.pass);  // The crash and the collision are there to be flown.
+  for (int threads : {2, 3}) {
+    options.threads = threads;
+    FlightResult many = fly(s, paths, options);
+    ASSERT_TRUE(many.error.empty()) << many.error;
+    many.summary.wall_seconds = one.summary.wall_seconds;  // The one number that may differ.
+    EXPECT_EQ(flight_csv(many.log), flight_csv(one.log)) << threads << " threads";
+    EXPECT_EQ(summary_json(many.summary), summary_json(one.summary)) << threads << " threads";
+    EXPECT_EQ(many.steps, one.steps);
+  }
+  options.threads = 0;
+  EXPECT_THROW(fly(s, paths, options), InputError);
+}
+
 TEST(FlightTest, FramesEveryIntervalOfSimulatedTime) {
   const Scene s = one_drone();
   FlightOptions o;

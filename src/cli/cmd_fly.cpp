@@ -16,6 +16,7 @@
 #include "common/atomic_file.h"
 #include "common/numbering.h"
 #include "fly/flight.h"
+#include "fly/step_pool.h"
 #include "plan/paths_io.h"
 #include "plan/swarm_planner.h"
 #include "planners/registry.h"
@@ -42,6 +43,9 @@ std::vector<OptionSpec> fly_specs() {
       {"--width", true, "frame width in pixels (default 1280)"},
       {"--height", true, "frame height in pixels (default 720)"},
       {"--fps", true, "video frames per second (default 30)"},
+      {"--threads", true,
+       "threads sharing each step's per-drone work (default: all from 300 drones on, else 1; "
+       "the same numbers for any count)"},
       {"--help", false, "this text"}};
   const std::vector<OptionSpec> flight = flight_option_specs();
   specs.insert(specs.end() - 1, flight.begin(), flight.end());  // Before --help.
@@ -86,11 +90,12 @@ std::vector<Path> plan_to_fly(const Args& args, const Scene& scene, const std::s
 void print_flight_header(const Scene& scene, const FlightOptions& options) {
   const FlightSettings& f = scene.flight;
   std::printf("swarmsim fly: scene %s, %zu drones, cruise %.1f m/s, a_max %.1f m/s^2, "
-              "step %.1f ms (control every step), drag %s\n"
+              "step %.1f ms (control every step), drag %s%s\n"
               "  disturbance: %s (seed %s)\n",
               scene.name.c_str(), scene.drones.size(), f.cruise_speed, f.max_accel,
-              f.timestep * 1e3, f.drag ? "on" : "off", describe(scene.disturbance).c_str(),
-              seed_text(*options.disturbance_seed).c_str());
+              f.timestep * 1e3, f.drag ? "on" : "off",
+              options.threads > 1 ? (", " + std::to_string(options.threads) + " threads").c_str() : "",
+              describe(scene.disturbance).c_str(), seed_text(*options.disturbance_seed).c_str());
   std::fflush(stdout);
 }
 
@@ -148,6 +153,8 @@ int run_fly(int argc, char** argv) {
   // 1 - Everything is checked before anything is written.
   const Scene scene = load_scene_to_fly(args);
   FlightOptions options = flight_options_of(args, scene);
+  options.threads = static_cast<int>(
+      args.get_int("--threads", default_flight_threads(static_cast<int>(scene.drones.size())), 1, 256));
   const std::string out = args.get("--out", "renders/fly-" + file_safe(scene.name));
   std::vector<Path> paths;
   const bool planned_here = !args.has("--paths");

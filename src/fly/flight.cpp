@@ -1,5 +1,6 @@
 #include "fly/flight.h"
 
+#include <memory>
 #include <utility>
 
 #include "fly/flight_loop.h"
@@ -26,6 +27,7 @@ FlightResult fly(const Scene& scene, const std::vector<Path>& paths, const Fligh
   set_time_limit(in, s);         // 4
   set_up_disturbances(in, s);    // 5
   set_up_summary(in, s);         // 6
+  if (options.threads > 1) s.pool = std::make_unique<StepPool>(options.threads);
   run_flight_loop(in, s);        // 7
   conclude_flight(in, s);        // 8
   return std::move(s.result);

@@ -76,6 +76,11 @@ struct FlightOptions {
   // The model flown, compiled once by compile_flight_model(scene, paths, actuated) for many
   // flights of the same scene and paths (validate); null = fly compiles it. Only read.
   const mjModel* model = nullptr;
+  // Threads sharing each step's per-drone work (trackers, references, measurements; MuJoCo's
+  // step stays on one): >= 1, the numbers the same for any count. fly --threads chooses it by
+  // the swarm's size (default_flight_threads, fly/step_pool.h); validate and campaign run one
+  // flight a thread instead.
+  int threads = 1;
   // When set and true, the flight stops at the next step with FlightResult::error "cancelled".
   const std::atomic<bool>* cancel = nullptr;
   // Bring your own controller (fly/external_control.h): when set, called at every control step

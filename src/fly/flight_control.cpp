@@ -112,11 +112,13 @@ TrackerStep tracker_step(const FlightInput& in, FlightState& s, int i) {
 // Reads physics.d, contacts.frozen, drones.references; writes drones (pace, tracker states),
 // disturbance, d->qfrc_applied (or d->ctrl).
 void control_drones(const FlightInput& in, FlightState& s) {
-  for (int i = 0; i < in.drones; ++i) {
-    if (s.contacts.frozen[i]) continue;  // hold_frozen() keeps it at rest with no force.
-    const TrackerStep t = tracker_step(in, s, i);
-    apply_rotors(in, s, i, t.truth, t.wind, t.rotors);
-  }
+  for_drone_parts(s, in.drones, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      if (s.contacts.frozen[i]) continue;  // hold_frozen() keeps it at rest with no force.
+      const TrackerStep t = tracker_step(in, s, i);
+      apply_rotors(in, s, i, t.truth, t.wind, t.rotors);
+    }
+  });
 }
 
 // Reads and writes what control_drones does; between the tracker and the motors, hands every

@@ -130,11 +130,13 @@ bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   if (!check_state(in, s, st.step * s.physics.dt)) return false;
   // The references run on the schedule's clock: from each drone's departure, the part of the
   // step after it.
-  for (int i = 0; i < in.drones; ++i) {
-    const double moving = std::min(s.physics.dt, d->time - o.departure(i));
-    if (moving > 0) s.drones.references[i].advance(s.drones.pace[i] * moving);
-    if (moving > 0 && !s.drones.schedules.empty()) s.drones.schedules[i].advance(moving);
-  }
+  for_drone_parts(s, in.drones, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const double moving = std::min(s.physics.dt, d->time - o.departure(i));
+      if (moving > 0) s.drones.references[i].advance(s.drones.pace[i] * moving);
+      if (moving > 0 && !s.drones.schedules.empty()) s.drones.schedules[i].advance(moving);
+    }
+  });
   record_contacts(s);
   update_crashes(in, s);
   st.logged_last = st.step % s.clock.log_every == 0;

@@ -137,28 +137,35 @@ void measure(const FlightInput& in, FlightState& s, bool stats, bool log) {
   // Whether any hull could touch anything in the coming step: its bounding sphere within the
   // guard of an obstacle, the ground, or another drone's sphere.
   const double guard = contact_guard(in, s);
-  mon.contact_possible = false;
-  for (int i = 0; i < in.drones; ++i) {
-    const Measurement x = measure_drone(in, s, i);
-    const ReferenceState& ref = s.drones.references[i].state();
-    mon.contact_possible |= x.clearance < guard || x.ground < guard ||
-                            x.separation - 2 * s.drones.radius < 2 * guard;
-    // The statistics of the summary.
-    if (stats) {
-      DroneSummary& ds = sum.drones[i];
-      DroneTally& ty = mon.tally[i];
-      tally_errors(in, x, ds, ty);
-      tally_limits(in, sum.limits, mon.cos_tilt_limit, x, t, ds, ty);
-      tally_arrival(in, ref, x, i, t, ds, ty);
-      if (!s.drones.schedules.empty()) {
-        const double slip = distance(x.position, s.drones.schedules[i].state().position);
-        if (slip > ds.max_schedule_slip) ds.max_schedule_slip = slip, ds.max_schedule_slip_time = t;
-        if (ds.schedule_loss_time < 0 && slip > sum.limits.schedule_allowance) ds.schedule_loss_time = t;
+  const bool rows = log && in.options.keep_log;
+  mon.touch.assign(in.drones, 0);
+  if (rows) mon.rows.resize(in.drones);
+  for_drone_parts(s, in.drones, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const Measurement x = measure_drone(in, s, i);
+      const ReferenceState& ref = s.drones.references[i].state();
+      mon.touch[i] = x.clearance < guard || x.ground < guard ||
+                     x.separation - 2 * s.drones.radius < 2 * guard;
+      // The statistics of the summary.
+      if (stats) {
+        DroneSummary& ds = sum.drones[i];
+        DroneTally& ty = mon.tally[i];
+        tally_errors(in, x, ds, ty);
+        tally_limits(in, sum.limits, mon.cos_tilt_limit, x, t, ds, ty);
+        tally_arrival(in, ref, x, i, t, ds, ty);
+        if (!s.drones.schedules.empty()) {
+          const double slip = distance(x.position, s.drones.schedules[i].state().position);
+          if (slip > ds.max_schedule_slip) ds.max_schedule_slip = slip, ds.max_schedule_slip_time = t;
+          if (ds.schedule_loss_time < 0 && slip > sum.limits.schedule_allowance) ds.schedule_loss_time = t;
+        }
       }
+      if (rows) mon.rows[i] = log_row(s, ref, x, i, t);
     }
-    // The row of flight.csv.
-    if (log && in.options.keep_log) s.result.log.push_back(log_row(s, ref, x, i, t));
-  }
+  });
+  mon.contact_possible = false;
+  for (int i = 0; i < in.drones; ++i) mon.contact_possible |= mon.touch[i] != 0;
+  // The rows of flight.csv, in drone order.
+  if (rows) s.result.log.insert(s.result.log.end(), mon.rows.begin(), mon.rows.end());
 }
 
 }  // namespace swarmsim

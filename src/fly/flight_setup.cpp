@@ -57,6 +57,8 @@ void check_paths(const FlightInput& in) {
 void check_flight_input(const FlightInput& in) {
   check_paths(in);
   if (!(in.options.log_interval > 0)) throw InputError("options", "log_interval", "must be > 0");
+  if (!(in.options.threads >= 1 && in.options.threads <= 256))
+    throw InputError("options", "threads", "must be in [1, 256]");
   check_airframe_can_fly(in.scene);
   // The per-rotor model flies what MuJoCo's own actuators and drag can model.
   const DisturbanceSettings& ds = in.scene.disturbance;

@@ -25,6 +25,7 @@
 #include "fly/flight.h"
 #include "fly/fluid_drag.h"
 #include "fly/metrics.h"
+#include "fly/step_pool.h"
 #include "plan/reference.h"
 #include "fly/tracker.h"
 #include "model/mjcf.h"
@@ -101,6 +102,8 @@ struct MonitorState {
   std::vector<Vec3> positions;     // Every drone's position at the last measurement (m).
   NearestDrones nearest;
   bool contact_possible = true;    // Some hull may touch something in the coming step.
+  std::vector<char> touch;         // Per drone, in the last measurement: its hull may touch.
+  std::vector<LogRow> rows;        // Per drone, the last measurement's flight.csv row.
 };
 
 // What a geom is: a drone's hull, an obstacle, the ground, or nothing that collides.
@@ -130,6 +133,7 @@ struct ExternalControlState {
 
 struct FlightState {
   FlightPhysics physics;
+  std::unique_ptr<StepPool> pool;  // options.threads > 1: the threads sharing a step's drones.
   FlightDrones drones;
   FlightClock clock;
   FlightDisturbance disturbance;
@@ -138,6 +142,14 @@ struct FlightState {
   FlightResult result;
   ExternalControlState external;
 };
+
+// part(begin, end) over the drones [0, n), on the step pool's threads when there is one. part
+// must touch only the state of its own drones.
+template <class Part>
+void for_drone_parts(FlightState& s, int n, const Part& part) {
+  if (s.pool) s.pool->run(n, part);
+  else part(0, n);
+}
 
 // Drone airframe's position and velocity in d (m, m/s; world frame).
 inline Vec3 drone_position(const mjData* d, const Airframe& a) {

@@ -1,0 +1,91 @@
+#include "fly/step_pool.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace swarmsim {
+namespace {
+
+constexpr std::uint64_t generation_of(std::uint64_t claim) { return claim >> 32; }
+constexpr int chunk_of(std::uint64_t claim) { return static_cast<int>(claim & 0xffffffffu); }
+
+}  // namespace
+
+StepPool::StepPool(int threads) : threads_(std::max(threads, 1)) {
+  for (int w = 1; w < threads_; ++w) workers_.emplace_back([this] { work(); });
+}
+
+StepPool::~StepPool() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void StepPool::take_chunks(std::uint64_t generation) {
+  std::uint64_t claim = claim_.load(std::memory_order_acquire);
+  for (;;) {
+    if (generation_of(claim) != generation || chunk_of(claim) >= chunks_.load()) return;
+    if (!claim_.compare_exchange_weak(claim, claim + 1, std::memory_order_acq_rel)) continue;
+    const int c = chunk_of(claim), size = chunk_.load(), n = n_.load();
+    try {
+      (*part_.load())(c * size, std::min(n, (c + 1) * size));
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
+    done_.fetch_add(1, std::memory_order_acq_rel);
+    claim = claim_.load(std::memory_order_acquire);
+  }
+}
+
+void StepPool::run(int n, const Part& part) {
+  if (n <= 0) return;
+  // Chunks of at least 16 drones, about four a thread.
+  const int size = std::max(16, (n + 4 * threads_ - 1) / (4 * threads_));
+  const int chunks = (n + size - 1) / size;
+  error_ = nullptr;
+  part_.store(&part), n_.store(n), chunk_.store(size), chunks_.store(chunks), done_.store(0);
+  const std::uint64_t generation = generation_of(claim_.load()) + 1;
+  claim_.store(generation << 32);  // Publishes the run (seq_cst: ordered before the sleepers are counted).
+  if (sleeping_.load() > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    wake_.notify_all();
+  }
+  take_chunks(generation);
+  while (done_.load(std::memory_order_acquire) < chunks) std::this_thread::yield();
+  if (error_) std::rethrow_exception(error_);
+}
+
+void StepPool::work() {
+  std::uint64_t seen = 0;
+  for (;;) {
+    const auto spin_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+    std::uint64_t g = generation_of(claim_.load(std::memory_order_acquire));
+    while (g == seen && !stop_.load() && std::chrono::steady_clock::now() < spin_until) {
+      std::this_thread::yield();
+      g = generation_of(claim_.load(std::memory_order_acquire));
+    }
+    if (g == seen) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      ++sleeping_;
+      wake_.wait(lock, [&] {
+        return stop_.load() || generation_of(claim_.load()) != seen;
+      });
+      --sleeping_;
+      g = generation_of(claim_.load(std::memory_order_acquire));
+    }
+    if (stop_.load()) return;
+    seen = g;
+    take_chunks(g);
+  }
+}
+
+int default_flight_threads(int drones) {
+  const int hardware = static_cast<int>(std::thread::hardware_concurrency());
+  return drones >= 300 && hardware > 1 ? hardware : 1;
+}
+
+}  // namespace swarmsim
