@@ -63,7 +63,6 @@ TEST(PathsIoTest, Rejections) {
   expect_error(with("[900, 500, 500]]", "[900, 500, 501]]"), "goal");
   expect_error(with("[[100, 100, 100], [900, 100, 100]]", "[[100, 100, 100]]"),
                "at least two waypoints");
-  expect_error(with("[500, 800, 500]", "[500, 1e999, 500]"), "malformed JSON");
   // A second "drones" would silently replace the first: refused, as is a key twice anywhere.
   expect_error(std::string(kGood).replace(std::string(kGood).rfind('}'), 1,
                                           R"(, "drones": [])" "}"),
@@ -87,6 +86,45 @@ TEST(PathsIoTest, DeparturesAreReadAndDefaultToZero) {
                "field 'drone[2].departure': must be in [0, 1e7] s");
   expect_error(with(head, R"({"departure": "soon", "waypoints": [[100, 100, 100])"),
                "field 'drone[2].departure': must be a number of seconds");
+}
+
+// The schedule's bad input (issue: negative, non-finite, not monotone, inconsistent with the
+// paths): one line naming the drone and the field. Drone 2 flies 800 m in a straight line; at
+// the default cruise of 15 m/s it cannot arrive sooner than 53.33 s after its departure.
+TEST(PathsIoTest, ScheduleRejections) {
+  const std::string head = R"({"waypoints": [[100, 100, 100])";
+  expect_error(with("[500, 800, 500]", "[500, 1e999, 500]"),
+               "field 'drone[1].waypoints[1][1]': must be a finite number");
+  expect_error(with(head, R"({"departure": 1e999, "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].departure': must be a finite number");
+  expect_error(with(head, R"({"departure": 10, "schedule": {"delay": 11}, "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].schedule.delay': must be in [0, 10] s");
+  expect_error(with(head, R"({"departure": 10, "schedule": {"delay": -1}, "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].schedule.delay'");
+  // Arrival before departure (not monotone), and sooner than cruise speed allows.
+  expect_error(with(head, R"({"departure": 10, "schedule": {"arrival": 5}, "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].schedule.arrival': is 5 s, before 63.3333 s");
+  expect_error(with(head, R"({"departure": 10, "schedule": {"arrival": 63.3}, "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].schedule.arrival': is 63.3 s, before 63.3333 s");
+  EXPECT_EQ(error_of(with(head, R"({"departure": 10, "schedule": {"delay": 10, "arrival": 63.34}, "waypoints": [[100, 100, 100])")), "");
+  expect_error(with(head, R"({"departure": 10, "schedule": [], "waypoints": [[100, 100, 100])"),
+               "field 'drone[2].schedule': must be an object");
+  // A plan separated in time, read by a scene that separates in space, and a timed plan with a
+  // drone without departure.
+  const std::string timed = std::string(kGood).replace(1, 0, R"("schedule": {"deconfliction": "time"}, )");
+  expect_error(timed, "field 'schedule.deconfliction': is \"time\" but the scene's "
+                      "planner.deconfliction is \"space\"");
+  expect_error(std::string(kGood).replace(1, 0, R"("schedule": {"deconfliction": "later"}, )"),
+               "field 'schedule.deconfliction': must be \"space\" or \"time\"");
+  Scene time_scene = two_drone_scene();
+  time_scene.planner.deconfliction = Deconfliction::kTime;
+  try {
+    parse_paths(timed, "paths.json", time_scene);
+    ADD_FAILURE() << "a timed plan without departures was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'drone[1].departure': is missing"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PathsIoTest, SeedAndAlgorithmReadInEveryForm) {

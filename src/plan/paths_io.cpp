@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "common/text_file.h"
 
@@ -99,23 +100,56 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
                               const Scene& scene, PathsFileInfo* info) {
   nlohmann::json j;
   // JSON allows a key twice in an object and the parser keeps the last: refuse it instead (a
-  // second "drones" would silently replace the first).
-  std::vector<std::set<std::string>> keys;
+  // second "drones" would silently replace the first). And where the parser is, as a field
+  // name, for a number it cannot hold (1e999: a non-finite value) or a syntax error.
+  struct Frame {
+    bool array = false;
+    long index = -1;  // The element being read, in an array.
+    std::string key;  // The key being read, in an object.
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> frames;
   std::string duplicate;
   auto watch = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using Event = nlohmann::json::parse_event_t;
-    if (event == Event::object_start) keys.emplace_back();
-    if (event == Event::object_end && !keys.empty()) keys.pop_back();
-    if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second &&
-        duplicate.empty())
-      duplicate = parsed.get<std::string>();
+    const bool starts_element =
+        event == Event::object_start || event == Event::array_start || event == Event::value;
+    if (starts_element && !frames.empty() && frames.back().array) ++frames.back().index;
+    if (event == Event::object_start || event == Event::array_start) {
+      frames.emplace_back();
+      frames.back().array = event == Event::array_start;
+    }
+    if ((event == Event::object_end || event == Event::array_end) && !frames.empty()) frames.pop_back();
+    if (event == Event::key && !frames.empty()) {
+      Frame& f = frames.back();
+      f.key = parsed.get<std::string>();
+      if (!f.keys.insert(f.key).second && duplicate.empty()) duplicate = f.key;
+    }
     return true;
+  };
+  // The field being read: drone[n] for the n-th entry of "drones" (from 1), as below.
+  auto where = [&]() {
+    std::string field;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const Frame& f = frames[k];
+      if (!f.array) {
+        if (!f.key.empty()) field += (field.empty() ? "" : ".") + f.key;
+        continue;
+      }
+      // The element under way: the one after the last finished, in the innermost array.
+      const long i = f.index + (k + 1 == frames.size() ? 1 : 0);
+      if (k == 1 && field == "drones") field = "drone[" + std::to_string(i + 1) + "]";
+      else field += "[" + std::to_string(i) + "]";
+    }
+    return field;
   };
   try {
     j = nlohmann::json::parse(text, watch);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double (found by fuzz/paths_fuzzer.cpp): not finite.
+    throw InputError(source, where(), std::string("must be a finite number (") + e.what() + ")");
   } catch (const nlohmann::json::exception& e) {
-    // parse_error, and out_of_range for numbers beyond double (found by fuzz/paths_fuzzer.cpp).
-    throw InputError(source, "", std::string("malformed JSON: ") + e.what());
+    throw InputError(source, where(), std::string("malformed JSON: ") + e.what());
   }
   auto fail = [&](const std::string& field, const std::string& rule) -> void {
     throw InputError(source, field, rule);
@@ -135,6 +169,23 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
       fail("seed", "must be a seed: \"0x\" and up to 16 hex digits, or decimal up to "
                    "18446744073709551615");
     found.has_seed = true, found.seed = *seed;
+  }
+  // The schedule's rule, when the file has one: the scene must fly it under the same rule (a plan
+  // separated in time is not separated in space, and the other way round).
+  bool timed = false;
+  if (j.contains("schedule")) {
+    const auto& sj = j["schedule"];
+    if (!sj.is_object() || !sj.contains("deconfliction") || !sj["deconfliction"].is_string())
+      fail("schedule", "must be an object with \"deconfliction\": \"space\" or \"time\"");
+    const std::string rule = sj["deconfliction"];
+    if (rule != "space" && rule != "time")
+      fail("schedule.deconfliction", "must be \"space\" or \"time\"");
+    if (rule != to_string(scene.planner.deconfliction))
+      fail("schedule.deconfliction",
+           "is \"" + rule + "\" but the scene's planner.deconfliction is \"" +
+               to_string(scene.planner.deconfliction) +
+               "\" (fly a plan with the scene, or the setting, it was planned with)");
+    timed = rule == "time";
   }
   const auto& drones = j["drones"];
   if (drones.size() != scene.drones.size())
@@ -173,14 +224,40 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
            "must equal " + who + "'s goal in the scene");
     paths.push_back(std::move(p));
     double departure = 0;
+    const std::string fd = "drone[" + std::to_string(number_of(d)) + "].departure";
     if (drones[d].contains("departure")) {
       const auto& dj = drones[d]["departure"];
-      const std::string fd = "drone[" + std::to_string(number_of(d)) + "].departure";
       if (!dj.is_number()) fail(fd, "must be a number of seconds");
       departure = dj.get<double>();
       if (!(departure >= 0 && departure <= kMaxDeparture)) fail(fd, "must be in [0, 1e7] s");
+    } else if (timed) {
+      fail(fd, "is missing: a plan separated in time gives every drone its departure");
     }
     found.departures.push_back(departure);
+    // The drone's schedule, when given: its delay within its departure, and an arrival after
+    // it, no sooner than the straight line from start to goal flown at cruise speed allows.
+    if (drones[d].contains("schedule")) {
+      const std::string fs = "drone[" + std::to_string(number_of(d)) + "].schedule";
+      const auto& sj = drones[d]["schedule"];
+      if (!sj.is_object()) fail(fs, "must be an object");
+      if (sj.contains("delay")) {
+        if (!sj["delay"].is_number()) fail(fs + ".delay", "must be a number of seconds");
+        const double delay = sj["delay"].get<double>();
+        if (!(delay >= 0 && delay <= departure))
+          fail(fs + ".delay", format_doubles("must be in [0, %.6g] s (0 to the departure)", departure));
+      }
+      if (sj.contains("arrival")) {
+        if (!sj["arrival"].is_number()) fail(fs + ".arrival", "must be a number of seconds");
+        const double arrival = sj["arrival"].get<double>();
+        const double soonest =
+            departure + distance(paths.back().front(), paths.back().back()) / scene.flight.cruise_speed;
+        if (!(arrival >= soonest - 1e-6))
+          fail(fs + ".arrival",
+               format_doubles("is %.6g s, before %.6g s, the soonest a drone can reach its goal "
+                              "from its departure at cruise speed (not this path's schedule)",
+                              arrival, soonest));
+      }
+    }
   }
   if (info) *info = found;
   return paths;
