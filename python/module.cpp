@@ -90,31 +90,16 @@ std::vector<Path> to_paths(const py::list& list) {
   return paths;
 }
 
-// flight.csv's fields, in its order, as the columns of Flight.log (time x drone x field).
-const std::vector<std::string>& log_fields() {
-  static const std::vector<std::string> f = {
-      "time", "x", "y", "z", "vx", "vy", "vz", "ref_x", "ref_y", "ref_z", "tracking_error",
-      "cross_track", "clearance", "separation", "nearest_drone", "ground_clearance",
-      "tilt_deg", "wind_x", "wind_y", "wind_z", "estimate_error"};
-  return f;
-}
-
-// The log as a (T, n, F) array: rows come time by time, drones 0..n-1 within each instant.
-// nearest_drone is the drone's number (from 1) as flight.csv writes it, NaN when alone.
+// The log as a (T, n, F) array of log_fields() (fly/flight_log.h): rows come time by time,
+// drones 0..n-1 within each instant.
 Array log_array(const FlightLog& log, int n) {
-  const py::ssize_t F = static_cast<py::ssize_t>(log_fields().size());
+  const py::ssize_t F = kLogFields;
   const py::ssize_t T = n > 0 ? static_cast<py::ssize_t>(log.size()) / n : 0;
   Array a({T, static_cast<py::ssize_t>(n), F});
   double* out = a.mutable_data();
   for (py::ssize_t k = 0; k < T * n; ++k) {
-    const LogRow& r = log[k];
-    double* o = out + k * F;
-    const double v[] = {r.time, r.position.x, r.position.y, r.position.z, r.velocity.x,
-                        r.velocity.y, r.velocity.z, r.reference.x, r.reference.y, r.reference.z,
-                        r.tracking_error, r.cross_track, r.clearance, r.separation,
-                        r.nearest_drone >= 0 ? r.nearest_drone + 1.0 : NAN, r.ground_clearance, r.tilt_deg,
-                        r.wind.x, r.wind.y, r.wind.z, r.estimate_error};
-    std::copy(v, v + F, o);
+    const auto v = log_values(log[k]);
+    std::copy(v.begin(), v.end(), out + k * F);
   }
   return a;
 }

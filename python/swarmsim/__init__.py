@@ -20,13 +20,14 @@ import os
 import numpy as np
 
 from . import _core
+from .flight_log import read_flight_log
 
 __version__ = _core.__version__
 #: Columns of Flight.log (its last axis), flight.csv's columns without ``drone``.
 LOG_FIELDS = tuple(_core.LOG_FIELDS)
 
 __all__ = ["Scene", "Plan", "Flight", "Validation", "Sim", "plan", "fly", "validate", "record",
-           "algorithm_names", "scene_families", "trial_seed", "LOG_FIELDS"]
+           "algorithm_names", "scene_families", "trial_seed", "LOG_FIELDS", "read_flight_log"]
 
 
 def algorithm_names():

@@ -1,9 +1,10 @@
 // swarmsim fly SCENE [--paths paths.json] [--out DIR] [--strict] [--no-drag] [--max-time S]
 //                    [--video FILE.mp4] [--poster FILE.png] [--camera overview|chase:N]
-//                    [--timelapse S] [--width W] [--height H] [--fps F]
+//                    [--timelapse S] [--width W] [--height H] [--fps F] [--log-interval S]
+//                    [--log-format csv|binary] [--threads N]
 // Exit codes: 0 the flight ran (whatever its verdict), 3 verdict fail with --strict, 2 bad input,
 // 4 the simulation diverged (scene.xml, summary.json with "complete": false, and the rows up to
-// that instant as flight.incomplete.csv are written; one line names the time and the drone),
+// that instant as flight.incomplete.csv (or .bin) are written; one line names the time and the drone),
 // 5 a requested video or poster could not be made (the flight's outputs are written; one line says
 // why and how to fix it).
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "common/atomic_file.h"
+#include "common/error.h"
 #include "common/numbering.h"
 #include "fly/flight.h"
 #include "fly/step_pool.h"
@@ -43,6 +45,9 @@ std::vector<OptionSpec> fly_specs() {
       {"--width", true, "frame width in pixels (default 1280)"},
       {"--height", true, "frame height in pixels (default 720)"},
       {"--fps", true, "video frames per second (default 30)"},
+      {"--log-format", true,
+       "csv (flight.csv, default) or binary (flight.bin: float32, half the size, for large swarms; "
+       "docs/formats.md)"},
       {"--threads", true,
        "threads sharing each step's per-drone work (default: all from 300 drones on, else 1; "
        "the same numbers for any count)"},
@@ -123,14 +128,17 @@ FlightResult fly_reporting(const Scene& scene, const std::vector<Path>& paths,
 }
 
 // Outputs, each written whole or not at all; returns the flight log's path. A flight that
-// stopped early keeps its rows under a name that says so; a flight.csv left by an earlier run in
-// the same folder is removed so it cannot pass for this one.
-fs::path write_fly_outputs(const FlightResult& r, const std::string& out, bool planned_here) {
+// stopped early keeps its rows under a name that says so; a flight log left by an earlier run in
+// the same folder (either name, either format) is removed so it cannot pass for this one.
+fs::path write_fly_outputs(const FlightResult& r, const std::string& out, bool planned_here,
+                           bool binary, int drones) {
   write_file_atomic((fs::path(out) / "scene.xml").string(), r.mjcf);
   const bool complete = r.error.empty();
-  const fs::path log_path = fs::path(out) / (complete ? "flight.csv" : "flight.incomplete.csv");
-  if (!complete) fs::remove(fs::path(out) / "flight.csv");
-  write_file_atomic(log_path.string(), flight_csv(r.log));
+  const std::string name = std::string(complete ? "flight" : "flight.incomplete") + (binary ? ".bin" : ".csv");
+  const fs::path log_path = fs::path(out) / name;
+  for (const char* stale : {"flight.csv", "flight.incomplete.csv", "flight.bin", "flight.incomplete.bin"})
+    if (stale != name) fs::remove(fs::path(out) / stale);
+  write_file_atomic(log_path.string(), binary ? flight_bin(r.log, drones) : flight_csv(r.log));
   write_file_atomic((fs::path(out) / "summary.json").string(), summary_json(r.summary));
   std::printf("  simulated %.1f s in %lld steps, wall %.3f s (%.0fx real time)\n", r.sim_time,
               r.steps, r.wall_seconds, r.wall_seconds > 0 ? r.sim_time / r.wall_seconds : 0.0);
@@ -153,6 +161,10 @@ int run_fly(int argc, char** argv) {
   // 1 - Everything is checked before anything is written.
   const Scene scene = load_scene_to_fly(args);
   FlightOptions options = flight_options_of(args, scene);
+  const std::string log_format = args.get("--log-format", "csv");
+  if (log_format != "csv" && log_format != "binary")
+    throw InputError("command line", "--log-format", "must be csv or binary");
+  const bool binary_log = log_format == "binary";
   options.threads = static_cast<int>(
       args.get_int("--threads", default_flight_threads(static_cast<int>(scene.drones.size())), 1, 256));
   const std::string out = args.get("--out", "renders/fly-" + file_safe(scene.name));
@@ -191,7 +203,8 @@ int run_fly(int argc, char** argv) {
   r.summary.plan = source;
 
   // 4 - Outputs, then the recording, then the exit code.
-  const fs::path log_path = write_fly_outputs(r, out, planned_here);
+  const fs::path log_path = write_fly_outputs(r, out, planned_here, binary_log,
+                                             static_cast<int>(scene.drones.size()));
   const bool recorded = !recorder || recorder->finish();  // After the logs: they never wait on it.
   if (!r.error.empty()) {
     std::fprintf(stderr, "swarmsim fly: error: %s; the log up to then is %s (incomplete)\n",

@@ -1,7 +1,10 @@
 #include "fly/flight_log.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <type_traits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -130,6 +133,60 @@ std::string flight_csv(const FlightLog& log) {
                   r.ground_clearance, r.tilt_deg, r.wind.x, r.wind.y, r.wind.z,
                   r.estimate_error);
     out += buf;
+  }
+  return out;
+}
+
+const std::vector<std::string>& log_fields() {
+  static const std::vector<std::string> f = {
+      "time", "x", "y", "z", "vx", "vy", "vz", "ref_x", "ref_y", "ref_z", "tracking_error",
+      "cross_track", "clearance", "separation", "nearest_drone", "ground_clearance",
+      "tilt_deg", "wind_x", "wind_y", "wind_z", "estimate_error"};
+  return f;
+}
+
+std::array<double, kLogFields> log_values(const LogRow& r) {
+  return {r.time, r.position.x, r.position.y, r.position.z, r.velocity.x,
+          r.velocity.y, r.velocity.z, r.reference.x, r.reference.y, r.reference.z,
+          r.tracking_error, r.cross_track, r.clearance, r.separation,
+          r.nearest_drone >= 0 ? static_cast<double>(number_of(r.nearest_drone)) : NAN,
+          r.ground_clearance, r.tilt_deg,
+          r.wind.x, r.wind.y, r.wind.z, r.estimate_error};
+}
+
+namespace {
+
+// Little-endian bytes of a value, whatever the machine's order.
+template <class T>
+void put(std::string& out, T v) {
+  static_assert(sizeof(T) == 4 || sizeof(T) == 8);
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  U u;
+  std::memcpy(&u, &v, sizeof u);
+  for (std::size_t b = 0; b < sizeof u; ++b) out.push_back(static_cast<char>((u >> (8 * b)) & 0xff));
+}
+
+}  // namespace
+
+std::string flight_bin(const FlightLog& log, int drones) {
+  // Header: magic, version, drones, fields after time, the names' length, the names.
+  std::string names;
+  for (std::size_t k = 1; k < log_fields().size(); ++k) names += (k > 1 ? "," : "") + log_fields()[k];
+  const int fields = kLogFields - 1;
+  std::string out = "SWSMLOG1";
+  put<std::uint32_t>(out, 1);
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(drones));
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(fields));
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(names.size()));
+  out += names;
+  const std::size_t instants = drones > 0 ? log.size() / drones : 0;
+  out.reserve(out.size() + instants * (8 + 4 * fields * static_cast<std::size_t>(drones)));
+  for (std::size_t t = 0; t < instants; ++t) {
+    put<double>(out, log[t * drones].time);
+    for (int i = 0; i < drones; ++i) {
+      const std::array<double, kLogFields> v = log_values(log[t * drones + i]);
+      for (int k = 1; k < kLogFields; ++k) put<float>(out, static_cast<float>(v[k]));
+    }
   }
   return out;
 }

@@ -4,6 +4,7 @@
 // docs/formats.md).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -147,6 +148,19 @@ struct FlightSummary {
 
 // flight.csv text: a header and one line per row.
 std::string flight_csv(const FlightLog& log);
+
+// The log's fields in flight.csv's order without "drone" (time first): the columns of the binary
+// log and of the Python module's Flight.log.
+constexpr int kLogFields = 21;
+const std::vector<std::string>& log_fields();
+// A row's values in that order; nearest_drone is the drone's number (from 1), NaN when alone.
+std::array<double, kLogFields> log_values(const LogRow& row);
+
+// flight.bin (docs/formats.md, "flight.bin"): the log of a flight of `drones` drones, whose rows
+// come instant by instant with every drone in order (as a flight writes them), in a compact
+// binary form for large swarms: a header naming the fields, then per instant the time (float64)
+// and every drone's other fields (float32), little-endian: about half of flight.csv's size.
+std::string flight_bin(const FlightLog& log, int drones);
 
 // summary.json text.
 std::string summary_json(const FlightSummary& summary);
