@@ -34,7 +34,7 @@ Scene generated(const GenerateOptions& o) {
 
 TEST(SceneGenerateTest, FamilyNames) {
   EXPECT_EQ(scene_family_names(),
-            (std::vector<std::string>{"lanes", "crossing", "converging", "dense", "urban"}));
+            (std::vector<std::string>{"lanes", "crossing", "converging", "dense", "urban", "hub"}));
 }
 
 TEST(SceneGenerateTest, SameSeedSameBytesDifferentSeedDifferentFile) {
@@ -95,13 +95,49 @@ TEST_P(SceneGenerateGuarantees, HoldOnTheParsedScene) {
 
 INSTANTIATE_TEST_SUITE_P(
     Families, SceneGenerateGuarantees,
-    ::testing::Combine(::testing::Values("lanes", "crossing", "converging", "dense", "urban"),
+    ::testing::Combine(::testing::Values("lanes", "crossing", "converging", "dense", "urban", "hub"),
                        ::testing::Values(Size{1, 0}, Size{2, 1}, Size{10, 10}, Size{30, 60},
                                          Size{100, 0}, Size{100, 100}, Size{50, 400})),
     [](const auto& info) {
       return std::get<0>(info.param) + "_" + std::to_string(std::get<1>(info.param).drones) +
              "d_" + std::to_string(std::get<1>(info.param).obstacles) + "m";
     });
+
+// Hub in the default space: s = max(18, 0.02 x 2000) = 40 m, sd = max(12, floor(40 / 4)) = 12 m;
+// 20 drones use 10 pads, which fit one ring (a ring of at most 0.12 x 2000 = 240 m holds
+// floor(pi / asin(40 / 480)) = 37) of radius 40 / (2 sin(pi / 10)) = 64.72 m at z = 0.4 x 400 =
+// 160 m about (1000, 1000); outer ends 0.95-1 x 900 m from the centre (0.45 x 2000), one in each
+// of 20 slots 18 degrees apart (within a tenth of a slot). Drones alternate: 2k outbound from
+// pad k, 2k + 1 inbound to it, so each pad is one drone's start and the next one's goal.
+TEST(SceneGenerateTest, HubLayoutByHand) {
+  const Scene s = generated(options("hub", 20, 0));
+  EXPECT_EQ(s.planner.safety_distance, 12);
+  std::vector<double> angles;
+  for (int k = 0; k < 10; ++k) {
+    const Drone &out = s.drones[2 * k], &in = s.drones[2 * k + 1];
+    EXPECT_EQ(out.start, in.goal) << "pad " << k + 1;
+    const Vec3 pad = out.start;
+    EXPECT_NEAR(std::hypot(pad.x - 1000, pad.y - 1000), 64.72, 0.02) << k;
+    EXPECT_EQ(pad.z, 160);
+    for (const Vec3 rim : {out.goal, in.start}) {
+      const double r = std::hypot(rim.x - 1000, rim.y - 1000);
+      EXPECT_GE(r, 0.95 * 900 - 0.01) << k;
+      EXPECT_LE(r, 900 + 0.01) << k;
+      EXPECT_EQ(rim.z, 160);
+      angles.push_back(std::atan2(rim.y - 1000, rim.x - 1000));
+    }
+  }
+  // One outer end in each slot: sorted round the circle, neighbours 18 +- 3.6 degrees apart.
+  std::sort(angles.begin(), angles.end());
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    const double next = k + 1 < angles.size() ? angles[k + 1] : angles[0] + 2 * M_PI;
+    EXPECT_NEAR(next - angles[k], 2 * M_PI / 20, 0.2 * 2 * M_PI / 20 + 1e-3) << k;
+  }
+  // An odd count leaves the last pad without an inbound drone.
+  const Scene odd = generated(options("hub", 7, 0));
+  EXPECT_EQ(odd.drones.size(), 7u);
+  EXPECT_FALSE(odd.drones[6].start == odd.drones[5].goal);
+}
 
 // Lanes in the default 2000 x 2000 x 400 m space: starts at x = 50 (2.5 % of 2000), goals at
 // x = 1950, lanes over y = 50-1950 m, 1900 / 9 = 211.1 m apart for 10 drones, each end within a

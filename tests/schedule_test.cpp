@@ -9,7 +9,9 @@
 
 #include "fly/flight.h"
 #include "plan/reference.h"
+#include "plan/feasibility.h"
 #include "plan/schedule.h"
+#include "scene/generate.h"
 #include "test_util.h"
 
 namespace swarmsim {
@@ -178,6 +180,71 @@ TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
   EXPECT_FALSE(g.summary.drones[0].certified);
   EXPECT_LT(g.summary.drones[0].min_separation, 5.0);
   EXPECT_FALSE(g.summary.pass);
+}
+
+// A drone whose goal lies on another's path, ahead of it: drone 1 flies 200 m east and comes to
+// rest at G = (600, 500, 100) after about 17.6 s (ramps of 3.75 s at a_max = 4 m/s^2, the
+// window's lag); drone 2 flies north through G, which it reaches at 28.8 s (3.75 s + 371.9 m /
+// 15 m/s + the 0.25 s lag). In the scene's order drone 1 goes first and rests on G before drone
+// 2 comes: no delay of drone 2 helps (the later, the longer drone 1 has sat there), so drone 2
+// is unresolved. The repair gives drone 2 priority: it leaves at once, and drone 1 waits. At the
+// least until drone 2 is S = 20 m past G when drone 1 comes to rest there: 28.8 + 20 / 15 - 17.6
+// = 12.5 s; at most until then plus the 3.75 s drone 1 takes to stop from cruise. And it is the
+// smallest such delay: stepped at every physics step, the two keep S apart with it, and not one
+// knot sooner (within the certificate's slack).
+TEST(ScheduleTest, ADroneRestingInAnothersWayIsScheduledAfterIt) {
+  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                               {{{400, 500, 100}, {600, 500, 100}}, {{600, 100, 100}, {600, 900, 100}}},
+                               {}, 20.0, "in-the-way");
+  s.planner.deconfliction = Deconfliction::kTime;
+  const std::vector<Path> paths = straight(s);
+  const ScheduleReport r = deconflict(s, paths, {});
+  EXPECT_EQ(r.unresolved, 0);
+  EXPECT_EQ(r.certified, 2);
+  EXPECT_EQ(r.drones[1].delay, 0);
+  const double delay = r.drones[0].delay;
+  EXPECT_GE(delay, 12.5);
+  EXPECT_LE(delay, 12.5 + 3.75);
+  double when = 0;
+  EXPECT_GE(dense_min_distance(s, paths, {delay, 0}, &when), 20);
+  EXPECT_LT(dense_min_distance(s, paths, {delay - r.rules.knot, 0}, &when), 20 + r.rules.slack);
+}
+
+// The hub family (scene/generate.h): each pad is an outbound drone's start and an inbound one's
+// goal, so in space no two of them are ever apart (the geometric certificate fails every drone),
+// and in time the outbound one must leave before the inbound one lands. 12 drones on straight
+// paths: every drone 4-D certified by delays alone, none unresolved, and flown in physics every
+// drone passes.
+TEST(ScheduleTest, HubIsSeparatedInTimeAndFliesSafe) {
+  GenerateOptions g;
+  g.family = "hub";
+  g.drones = 12;
+  g.obstacles = 0;
+  Scene s = parse_scene(generate_scene_toml(g), "hub.toml");
+  s.planner.deconfliction = Deconfliction::kTime;
+  const std::vector<Path> paths = straight(s);
+  Scene in_space = s;
+  in_space.planner.deconfliction = Deconfliction::kSpace;
+  for (const DroneFeasibility& f : check_feasibility(in_space, paths)) EXPECT_FALSE(f.certified);
+  const ScheduleReport r = deconflict(s, paths, {});
+  EXPECT_EQ(r.certified, 12);
+  EXPECT_EQ(r.unresolved, 0);
+  for (int k = 0; k < 6; ++k) {
+    // The inbound drone reaches its pad after the outbound one has left it by S at least.
+    const DroneSchedule &out = r.drones[2 * k], &in = r.drones[2 * k + 1];
+    EXPECT_GT(in.arrival, out.departure) << "pad " << k + 1;
+  }
+  FlightOptions o;
+  o.keep_log = false;
+  for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
+  const FlightResult f = fly(s, paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
+  for (const DroneSummary& d : f.summary.drones) {
+    EXPECT_TRUE(d.certified) << d.uncertified_because;
+    EXPECT_TRUE(d.reached_goal);
+    EXPECT_GE(d.min_separation, r.rules.separation - 2 * r.rules.allowance);
+  }
 }
 
 TEST(ScheduleTest, AScheduleFlownPerturbedBeyondItsSlackIsCaughtByTheVerdict) {

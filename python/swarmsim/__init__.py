@@ -36,7 +36,7 @@ def algorithm_names():
 
 
 def scene_families():
-    """The families of ``Scene.generate``: lanes, crossing, converging, dense, urban."""
+    """The families of ``Scene.generate``: lanes, crossing, converging, dense, urban, hub."""
     return list(_core.scene_family_names())
 
 

@@ -24,7 +24,7 @@ const char* kUsage =
     "         validation.json, figures): the odds of a safe flight\n"
     "  campaign  many scenes x planners x seeds, planned and flown, on threads or MPI ranks\n"
     "         (results.csv, summary.md, figures); resumable\n"
-    "  scene generate  write a scene of a family (lanes, crossing, converging, dense, urban)\n"
+    "  scene generate  write a scene of a family (lanes, crossing, converging, dense, urban, hub)\n"
     "  version  print the version of swarmsim and of the MuJoCo it runs with (or --version)\n"
     "Run 'swarmsim COMMAND --help' for a command's options.\n";
 

@@ -338,35 +338,61 @@ ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths
   return report_of(tracks, dep, dep, arrivals, rules);
 }
 
+// Rounds of deconfliction at most: the scene's order and up to three repairs of it.
+constexpr int kOrderRounds = 4;
+
 ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
                           const std::vector<double>& departures) {
   const ScheduleRules rules = schedule_rules(scene);
   const std::vector<double> asked = one_per_drone(departures, paths.size());
   const std::vector<ScheduledTrack> undelayed = tracks_of(scene, paths, asked, rules);
   const long max_knots = static_cast<long>(std::floor(scene.planner.max_delay / rules.knot + 1e-9));
-  // Conflict: a lower bound of the distance under the separation. Each drone in turn against
-  // those scheduled before it.
-  SpaceTimeIndex index(rules.separation, rules.reach);
-  std::vector<ScheduledTrack> tracks(paths.size());
-  std::vector<double> dep = asked;
-  int unresolved = 0;
-  std::vector<int> diff;
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const long j = index.smallest_free_delay(static_cast<int>(i), undelayed[i], rules.separation,
-                                             rules.slack, max_knots, diff);
-    if (j < 0) {
-      tracks[i] = undelayed[i];  // No delay separates it: flown as asked, and reported.
-      ++unresolved;
-    } else {
-      tracks[i] = undelayed[i].delayed(j, rules.knot);
-      dep[i] = asked[i] + j * rules.knot;
+  // One round: each drone, in `order`, against those scheduled before it (conflict: a lower
+  // bound of the distance under the separation); the drones no delay separates, in that order.
+  struct Round {
+    std::vector<ScheduledTrack> tracks;
+    std::vector<double> dep;
+    std::vector<int> unresolved;
+  };
+  auto round = [&](const std::vector<int>& order) {
+    SpaceTimeIndex index(rules.separation, rules.reach);
+    Round r{std::vector<ScheduledTrack>(paths.size()), asked, {}};
+    std::vector<int> diff;
+    for (const int i : order) {
+      const long j = index.smallest_free_delay(i, undelayed[i], rules.separation, rules.slack,
+                                               max_knots, diff);
+      if (j < 0) {
+        r.tracks[i] = undelayed[i];  // No delay separates it: flown as asked, and reported.
+        r.unresolved.push_back(i);
+      } else {
+        r.tracks[i] = undelayed[i].delayed(j, rules.knot);
+        r.dep[i] = asked[i] + j * rules.knot;
+      }
+      index.add(i, r.tracks[i]);
     }
-    index.add(static_cast<int>(i), tracks[i]);
+    return r;
+  };
+  // The scene's order first; then, while it helps, the drones left unresolved go first in the
+  // next round (a drone that must pass before another lands in its way), the rest after them in
+  // the order they had. The round with the fewest unresolved drones is kept (the first of equals).
+  std::vector<int> order(paths.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  Round best = round(order);
+  for (int k = 1; k < kOrderRounds && !best.unresolved.empty(); ++k) {
+    std::vector<char> first(paths.size(), 0);
+    for (const int i : best.unresolved) first[i] = 1;
+    std::vector<int> next = best.unresolved;
+    for (const int i : order)
+      if (!first[i]) next.push_back(i);
+    Round r = round(next);
+    if (r.unresolved.size() >= best.unresolved.size()) break;
+    best = std::move(r);
+    order = std::move(next);
   }
   std::vector<double> arrivals;
   for (const ScheduledTrack& t : undelayed) arrivals.push_back(t.arrival);
-  ScheduleReport r = report_of(tracks, dep, asked, arrivals, rules);
-  r.unresolved = unresolved;
+  ScheduleReport r = report_of(best.tracks, best.dep, asked, arrivals, rules);
+  r.unresolved = static_cast<int>(best.unresolved.size());
   return r;
 }
 

@@ -87,11 +87,13 @@ struct ScheduleReport {
 ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths,
                               const std::vector<double>& departures);
 
-// Deconfliction by departure delays, in the scene's order of the drones (a priority): each drone
-// takes the smallest delay, in knots, up to planner.max_delay, that keeps it apart from every
-// drone scheduled before it, all its flight and waits included; a drone no delay separates keeps
-// the departure asked and is reported unresolved. Minimises each drone's delay in turn (not the
-// makespan); both are reported. Then check_schedule() of the result.
+// Deconfliction by departure delays, in an order of the drones (a priority): each drone takes
+// the smallest delay, in knots, up to planner.max_delay, that keeps it apart from every drone
+// scheduled before it, all its flight and waits included; a drone no delay separates keeps the
+// departure asked and is reported unresolved. The order is the scene's, then repaired: while it
+// lowers their number, the drones left unresolved go first in a next round (up to four rounds;
+// a drone that must pass before another comes to rest in its way). Minimises each drone's delay
+// in turn (not the makespan); both are reported. Then check_schedule() of the result.
 ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
                           const std::vector<double>& departures);
 

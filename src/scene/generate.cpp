@@ -322,6 +322,84 @@ Outcome converging(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& 
   return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
 }
 
+// 6 - hub: a vertiport. Pads packed in rings at the centre (as converging's goals, half as
+// many), each the start of an outbound drone and, once it has left, the goal of an inbound one;
+// the other ends around a circle of 45 % of the horizontal extent, in slots dealt at random, so
+// that paths cross over the hub. A pad is both a start and a goal,
+// so no two paths can be apart in space: the swarm can only be separated in time (an outbound
+// drone leaves its pad before the inbound one lands there).
+Outcome hub(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
+  const int n = o.drones, pads = (n + 1) / 2;
+  const double s = layout.spacing = std::max(kMinSpacing, 0.02 * sp.horizontal());
+  layout.safety_distance = safety_distance_for(s, sp);
+  const double ring_max = 0.12 * sp.horizontal();
+  const double outer =
+      std::min(0.45 * sp.horizontal(), 0.5 * sp.horizontal() - std::max(sp.edge.x, sp.edge.y));
+  require_spacing(2 * kPi * 0.95 * outer / std::max(n, 1),
+                  format_text("%d hub drones' outer ends around a circle of radius %s m", n,
+                              trimmed_fixed(round_cm(0.95 * outer), 2).c_str()));
+  const int per_ring = std::max(1, static_cast<int>(std::floor(kPi / std::asin(std::min(1.0, s / (2 * ring_max))))));
+  const int rings = (pads + per_ring - 1) / per_ring;
+  const double zc = sp.lo.z + 0.4 * sp.size.z, band = (rings - 1) * s;
+  if (zc - band / 2 < sp.lo.z + sp.edge.z || zc + band / 2 > sp.hi.z - sp.edge.z)
+    throw InputError(kCli, "--drones",
+                     format_text("%d hub drones need %d rings of pads %s m apart in height, %s m, "
+                            "more than the space's %s m allow (fewer drones or a larger --space)",
+                            n, rings, trimmed_fixed(s, 2).c_str(), trimmed_fixed(band, 2).c_str(),
+                            trimmed_fixed(sp.size.z, 2).c_str()));
+  const Vec3 centre{sp.lo.x + 0.5 * sp.size.x, sp.lo.y + 0.5 * sp.size.y, 0};
+  const double offset = rng.uniform(0, 2 * kPi);
+  // Outer ends in n slots 2 pi / n apart around the circle, dealt to the drones in a seeded
+  // shuffle: traffic comes from and goes to every direction, whatever the pad, so paths cross
+  // over the hub.
+  std::vector<int> slot(n);
+  for (int k = 0; k < n; ++k) slot[k] = k;
+  for (int k = n - 1; k > 0; --k) std::swap(slot[k], slot[rng.below(k + 1)]);
+  auto rim = [&](int k, double z) {
+    const double angle = offset + 2 * kPi * (slot[k] + rng.uniform(-0.1, 0.1)) / n;
+    const double r = outer * rng.uniform(0.95, 1.0);
+    return round_cm(Vec3{centre.x + r * std::cos(angle), centre.y + r * std::sin(angle), z});
+  };
+  double widest = 0;
+  int pad = 0;
+  for (int l = 0; l < rings; ++l) {
+    const int nl = pads / rings + (l < pads % rings ? 1 : 0);
+    const double radius = nl > 1 ? s / (2 * std::sin(kPi / nl)) : 0;
+    widest = std::max(widest, radius);
+    const double z = round_cm(zc + (l - 0.5 * (rings - 1)) * s);
+    for (int i = 0; i < nl; ++i, ++pad) {
+      const double a = offset + 2 * kPi * (i + double(l) / rings) / nl;
+      const Vec3 p = round_cm(Vec3{centre.x + radius * std::cos(a), centre.y + radius * std::sin(a), z});
+      const int k = static_cast<int>(layout.drones.size());
+      layout.drones.push_back({{p, rim(k, z)}, "outbound from pad " + std::to_string(pad + 1)});
+      if (k + 1 < n)
+        layout.drones.push_back({{rim(k + 1, z), p}, "inbound to pad " + std::to_string(pad + 1)});
+    }
+  }
+  const double mean = mean_radius_2d(0.1, kPi * outer * outer, o.obstacles, sp);
+  layout.description = {
+      format_text("hub: %d pads at the centre (%s, %s), %s m apart in %d ring(s) of radius up to %s m",
+             pads, trimmed_fixed(centre.x, 2).c_str(), trimmed_fixed(centre.y, 2).c_str(),
+             trimmed_fixed(s, 2).c_str(), rings, trimmed_fixed(round_cm(widest), 2).c_str()),
+      format_text("about z = %s m; each pad the start of an outbound drone to a circle of radius %s-%s m",
+             trimmed_fixed(round_cm(zc), 2).c_str(), trimmed_fixed(round_cm(0.95 * outer), 2).c_str(),
+             trimmed_fixed(round_cm(outer), 2).c_str()),
+      "and the goal of an inbound drone from it (circle slots dealt at random): a pad is a start and a",
+      "goal, so the swarm can only be separated in time (planner.deconfliction = \"time\"). Obstacles",
+      format_text("inside the circle at the pads' altitudes give or take a radius; radii %s-%s m (mean %s).",
+             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
+             trimmed_fixed(round_cm(mean), 2).c_str())};
+  const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
+    const double radius = draw_radius(r, mean, sp);
+    const double rho = 0.95 * outer * std::sqrt(r.uniform()), a = r.uniform(0, 2 * kPi);
+    const Vec3 c{centre.x + rho * std::cos(a), centre.y + rho * std::sin(a),
+                 zc + r.uniform(-1, 1) * (band / 2 + radius)};
+    return PlacedObstacle{{round_cm(c), radius}, "inside the circle"};
+  });
+  return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
+}
+
 // 4 - dense: starts scattered over the west face of the space (random, kept a spacing apart),
 // goals opposite on the east face, and a random obstacle field in between.
 Outcome dense(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
@@ -443,7 +521,7 @@ struct Family {
   Outcome (*generate)(const GenerateOptions&, const Space&, Rng&, Layout&);
 };
 const Family kFamilies[] = {{"lanes", lanes}, {"crossing", crossing}, {"converging", converging},
-                            {"dense", dense}, {"urban", urban}};
+                            {"dense", dense}, {"urban", urban}, {"hub", hub}};
 
 Scene scene_of(const Layout& layout, const Space& sp) {
   Scene s;

@@ -4,7 +4,9 @@
 // Families: lanes (parallel lanes, as in the paper), crossing (a +x and a +y flow meeting
 // mid-space on two flight levels), converging (starts around a circle, goals packed in one goal
 // area), dense (a random obstacle field between starts and goals), urban (a grid of buildings,
-// each a column of stacked spheres).
+// each a column of stacked spheres), hub (a vertiport: pads at the centre, each the start of an
+// outbound drone and the goal of an inbound one, the other ends around a circle; separable only
+// in time).
 //
 // Guarantees, checked on the values as written before anything is returned:
 //   - every start and goal is inside the space and at least kFaceMargin from its faces;
@@ -59,7 +61,8 @@ struct GenerateOptions {
 // Default flying space (m): a 1900 m crossing at the default 15 m/s cruise takes about 2 min.
 constexpr Vec3 kDefaultSpace{2000, 2000, 400};
 
-// The family names, in the order of the documentation: lanes, crossing, converging, dense, urban.
+// The family names, in the order of the documentation: lanes, crossing, converging, dense, urban,
+// hub.
 const std::vector<std::string>& scene_family_names();
 
 // The scene file's text. Throws InputError (file "command line", field the option: --family,
