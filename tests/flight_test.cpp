@@ -50,6 +50,14 @@ TEST(FlightTest, ADroneWaitsAtItsStartUntilItsDeparture) {
     EXPECT_LT(distance(row.reference, s.drones[0].start), 1e-12) << "t = " << row.time;
   }
   EXPECT_EQ(waiting, 200);  // Rows every 0.1 s from 0 to 19.9 s.
+  // flight.csv says which rows wait: those 200, and no other; no schedule to slip from.
+  int flagged = 0;
+  for (const LogRow& row : late.log) {
+    flagged += row.waiting;
+    EXPECT_EQ(row.waiting, row.time < 20 - 1e-6) << "t = " << row.time;
+    EXPECT_TRUE(std::isnan(row.schedule_slip));
+  }
+  EXPECT_EQ(flagged, 200);
   // A schedule that does not fit, or a negative departure, is refused.
   FlightOptions bad;
   bad.departures = {1, 2};

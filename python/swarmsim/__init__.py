@@ -369,7 +369,9 @@ class Flight:
     reference); tracking_error, cross_track (m); clearance (m to the nearest obstacle surface
     less the drone radius, inf without obstacles); separation (m to the nearest drone, inf
     alone); nearest_drone (its number from 1, NaN alone); ground_clearance (m); tilt_deg
-    (degrees); wind_x, wind_y, wind_z (m/s); estimate_error (m). Views by name:
+    (degrees); wind_x, wind_y, wind_z (m/s); estimate_error (m); waiting (1 while the drone
+    waits at its start for its departure, else 0); schedule_slip (m from its scheduled position
+    under deconfliction "time", NaN otherwise). Views by name:
     ``flight["clearance"]`` (T, n), ``flight.time`` (T,), ``flight.position``,
     ``flight.velocity``, ``flight.reference`` (T, n, 3).
 

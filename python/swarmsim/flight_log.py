@@ -7,7 +7,8 @@
 The array is (T, n, F) float64, T logged instants, n drones, F fields in flight.csv's order
 without ``drone`` (time first), the layout of ``swarmsim.Flight.log``: nearest_drone is the
 other drone's number from 1 (NaN when alone), separation and clearance are inf when there is
-none. flight.bin holds every field but time as float32, so its values are flight.csv's to
+none, waiting is 1 while a drone waits for its departure, schedule_slip is NaN but under
+deconfliction "time". flight.bin holds every field but time as float32, so its values are flight.csv's to
 float32 precision (about 7 digits: 1 mm at 10 km); flight.csv's are rounded to 4 decimals.
 This file imports nothing from the compiled module: scripts/flight_log.py runs it on a machine
 without it.
@@ -16,9 +17,6 @@ without it.
 import numpy as np
 
 MAGIC = b"SWSMLOG1"
-FIELDS = ("time", "x", "y", "z", "vx", "vy", "vz", "ref_x", "ref_y", "ref_z", "tracking_error",
-          "cross_track", "clearance", "separation", "nearest_drone", "ground_clearance",
-          "tilt_deg", "wind_x", "wind_y", "wind_z", "estimate_error")
 
 
 def _fail(path, field, rule):

@@ -117,21 +117,24 @@ nlohmann::ordered_json drone_json(const DroneSummary& d, std::size_t i, bool sch
 std::string flight_csv(const FlightLog& log) {
   std::string out =
       "time,drone,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,tracking_error,cross_track,clearance,"
-      "separation,nearest_drone,ground_clearance,tilt_deg,wind_x,wind_y,wind_z,estimate_error\n";
+      "separation,nearest_drone,ground_clearance,tilt_deg,wind_x,wind_y,wind_z,estimate_error,"
+      "waiting,schedule_slip\n";
   out.reserve(out.size() + log.size() * 160);
-  char buf[512], nearest[16];
+  char buf[512], nearest[16], slip[32];
   for (const LogRow& r : log) {
-    // Drones by their numbers (from 1); no nearest drone (alone): empty.
+    // Drones by their numbers (from 1); no nearest drone (alone): empty; no schedule: empty.
     nearest[0] = '\0';
     if (r.nearest_drone >= 0) std::snprintf(nearest, sizeof nearest, "%d", number_of(r.nearest_drone));
+    slip[0] = '\0';
+    if (!std::isnan(r.schedule_slip)) std::snprintf(slip, sizeof slip, "%.4f", r.schedule_slip);
     std::snprintf(buf, sizeof buf,
                   "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%.4f,%.3f,"
-                  "%.4f,%.4f,%.4f,%.4f\n",
+                  "%.4f,%.4f,%.4f,%.4f,%d,%s\n",
                   r.time, number_of(r.drone), r.position.x, r.position.y, r.position.z, r.velocity.x,
                   r.velocity.y, r.velocity.z, r.reference.x, r.reference.y, r.reference.z,
                   r.tracking_error, r.cross_track, r.clearance, r.separation, nearest,
                   r.ground_clearance, r.tilt_deg, r.wind.x, r.wind.y, r.wind.z,
-                  r.estimate_error);
+                  r.estimate_error, r.waiting ? 1 : 0, slip);
     out += buf;
   }
   return out;
@@ -141,7 +144,7 @@ const std::vector<std::string>& log_fields() {
   static const std::vector<std::string> f = {
       "time", "x", "y", "z", "vx", "vy", "vz", "ref_x", "ref_y", "ref_z", "tracking_error",
       "cross_track", "clearance", "separation", "nearest_drone", "ground_clearance",
-      "tilt_deg", "wind_x", "wind_y", "wind_z", "estimate_error"};
+      "tilt_deg", "wind_x", "wind_y", "wind_z", "estimate_error", "waiting", "schedule_slip"};
   return f;
 }
 
@@ -151,7 +154,7 @@ std::array<double, kLogFields> log_values(const LogRow& r) {
           r.tracking_error, r.cross_track, r.clearance, r.separation,
           r.nearest_drone >= 0 ? static_cast<double>(number_of(r.nearest_drone)) : NAN,
           r.ground_clearance, r.tilt_deg,
-          r.wind.x, r.wind.y, r.wind.z, r.estimate_error};
+          r.wind.x, r.wind.y, r.wind.z, r.estimate_error, r.waiting ? 1.0 : 0.0, r.schedule_slip};
 }
 
 namespace {

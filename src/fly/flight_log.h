@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct LogRow {
   Vec3 wind;                    // Wind at the drone: mean + turbulence + gusts (m/s, world).
   double estimate_error = 0;    // |position - the tracker's estimate of it| (m), 0 with ideal
                                 // sensors.
+  bool waiting = false;         // Its departure not yet come: the drone waits at its start.
+  double schedule_slip = NAN;   // Under deconfliction "time": its distance from its scheduled
+                                // position (m); NaN (flight.csv: empty) otherwise.
 };
 
 using FlightLog = std::vector<LogRow>;
@@ -151,7 +155,7 @@ std::string flight_csv(const FlightLog& log);
 
 // The log's fields in flight.csv's order without "drone" (time first): the columns of the binary
 // log and of the Python module's Flight.log.
-constexpr int kLogFields = 21;
+constexpr int kLogFields = 23;
 const std::vector<std::string>& log_fields();
 // A row's values in that order; nearest_drone is the drone's number (from 1), NaN when alone.
 std::array<double, kLogFields> log_values(const LogRow& row);

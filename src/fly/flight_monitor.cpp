@@ -104,8 +104,8 @@ void tally_arrival(const FlightInput& in, const ReferenceState& ref, const Measu
 }
 
 // Drone i's flight.csv row at time t (s).
-LogRow log_row(const FlightState& s, const ReferenceState& ref, const Measurement& x, int i,
-               double t) {
+LogRow log_row(const FlightInput& in, const FlightState& s, const ReferenceState& ref,
+               const Measurement& x, int i, double t) {
   LogRow row;
   row.time = t;
   row.drone = i;
@@ -121,6 +121,9 @@ LogRow log_row(const FlightState& s, const ReferenceState& ref, const Measuremen
   row.tilt_deg = degrees(x.cos_tilt);
   row.wind = s.disturbance.model->wind(i);
   row.estimate_error = s.disturbance.model->position_estimate_error(i);
+  row.waiting = t < in.options.departure(i);
+  if (!s.drones.schedules.empty())
+    row.schedule_slip = distance(x.position, s.drones.schedules[i].state().position);
   return row;
 }
 
@@ -159,7 +162,7 @@ void measure(const FlightInput& in, FlightState& s, bool stats, bool log) {
           if (ds.schedule_loss_time < 0 && slip > sum.limits.schedule_allowance) ds.schedule_loss_time = t;
         }
       }
-      if (rows) mon.rows[i] = log_row(s, ref, x, i, t);
+      if (rows) mon.rows[i] = log_row(in, s, ref, x, i, t);
     }
   });
   mon.contact_possible = false;

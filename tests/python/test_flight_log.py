@@ -65,7 +65,7 @@ def test_binary_log_holds_what_the_csv_holds(logs):
     assert set(np.unique(binary[:, 1, fields.index("nearest_drone")])) <= {1.0, 3.0}
     size_csv = os.path.getsize(logs / "csv" / "flight.csv")
     size_bin = os.path.getsize(logs / "binary" / "flight.bin")
-    assert size_bin < 0.55 * size_csv, (size_bin, size_csv)  # 80 bytes a drone-row against ~165
+    assert size_bin < 0.55 * size_csv, (size_bin, size_csv)  # 88 bytes a drone-row against ~170
 
 
 def test_the_standalone_script_reads_it_and_writes_csv(logs, tmp_path):

@@ -1,6 +1,8 @@
 """Separation in time from Python: two flows crossing at one level, planned with deconfliction
 "time" (docs/schedule.md), get departures that the flight keeps."""
 
+import numpy as np
+
 import swarmsim
 
 CROSSING = """name = "crossing"
@@ -33,6 +35,14 @@ def test_time_deconfliction_delays_the_second_drone_and_the_flight_keeps_it():
         assert d["certified"]
         assert d["schedule_slip"]["lost"] is None and d["schedule_slip"]["value"] < 2.5
         assert d["min_separation"]["value"] >= 15
+    # The log: drone 2 waits until 2.0 s and drone 1 never; every row's slip is finite and at
+    # most the summary's largest (taken at every step, the rows every 0.1 s).
+    t, waiting, slip = flight.time, flight["waiting"], flight["schedule_slip"]
+    assert list(waiting[:, 1]) == [1.0 if x < 2.0 else 0.0 for x in t]  # The clock as the flight reads it.
+    assert not waiting[:, 0].any()
+    assert np.isfinite(slip).all()
+    for k, d in enumerate(flight.summary["drones"]):
+        assert slip[:, k].max() <= d["schedule_slip"]["value"] + 1e-9
 
 
 def test_a_bad_deconfliction_is_a_value_error():
