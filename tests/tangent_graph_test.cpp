@@ -121,6 +121,25 @@ TEST(TangentGraph, ADroneThatCannotBeCertifiedIsReportedWithItsNeighbour) {
   EXPECT_NE(plan.feasibility[1].why.find("drone 1"), std::string::npos) << plan.feasibility[1].why;
 }
 
+// Under deconfliction "time" the schedule keeps the drones apart, so a planner plans against
+// obstacles and the ground alone: two flows crossing at one level, with no obstacle, get their
+// straight lines (each path its start and goal), which cross, and every drone is certified by
+// its schedule.
+TEST(TangentGraph, UnderTimeDeconflictionPathsMayCross) {
+  GenerateOptions o;
+  o.family = "crossing";
+  o.levels = 1;
+  o.drones = 40;
+  o.obstacles = 0;
+  Scene s = parse_scene(generate_scene_toml(o), "crossing.toml");
+  s.planner.deconfliction = Deconfliction::kTime;
+  const SwarmPlan plan = plan_tangent(s);
+  for (std::size_t d = 0; d < s.drones.size(); ++d) {
+    EXPECT_EQ(plan.drones[d].path, (Path{s.drones[d].start, s.drones[d].goal})) << "drone " << d + 1;
+    EXPECT_TRUE(plan.feasibility[d].certified) << plan.feasibility[d].why;
+  }
+}
+
 TEST(TangentGraph, GeneratedScenesAreCertifiedShortAndTheSameTwice) {
   for (const std::string family : {"lanes", "crossing", "converging", "dense", "urban"}) {
     GenerateOptions o;

@@ -16,10 +16,14 @@ FreeSpace::FreeSpace(const Scene& scene, const std::vector<Path>& prior) {
   upper_ = scene.upper;
   lower_.z = std::max(lower_.z, scene.lower.z + rules.ground_margin + kEpsilon);
   separation_ = rules.separation + kEpsilon;
+  separate_ = rules.separation > 0;
   for (const Path& p : prior) add_prior(p);
 }
 
 void FreeSpace::add_prior(const Path& p) {
+  // Under deconfliction "time" the certificate asks no separation in space (the schedule keeps
+  // the drones apart): paths may cross, and touch.
+  if (!separate_) return;
   for (std::size_t j = 0; j + 1 < p.size(); ++j) {
     prior_.emplace_back(p[j], p[j + 1]);
     Vec3 lo, hi;

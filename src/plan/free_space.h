@@ -52,6 +52,7 @@ class FreeSpace {
   std::vector<std::pair<Vec3, Vec3>> prior_;
   std::vector<std::pair<Vec3, Vec3>> prior_boxes_;  // Each prior segment's box, grown by sd.
   double separation_ = 0;  // Segments of two paths at least this apart (m).
+  bool separate_ = true;   // False under deconfliction "time": prior paths are not kept.
   mutable long long checks_ = 0;
 };
 
