@@ -60,9 +60,11 @@ std::vector<Row> read_csv(const std::string& path) {
     std::vector<std::string> f;
     std::stringstream ls(line);
     for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
-    EXPECT_EQ(f.size(), 22u);
-    // Still air and ideal sensors: no wind at any drone, no estimate error.
-    for (int k = 18; k < 22 && k < static_cast<int>(f.size()); ++k) EXPECT_EQ(std::stod(f[k]), 0.0);
+    // 24 columns, the last (schedule_slip) empty without a schedule: getline gives 23 fields.
+    EXPECT_EQ(f.size(), 23u);
+    EXPECT_EQ(line.back(), ',');
+    // Still air and ideal sensors: no wind at any drone, no estimate error; nobody waits.
+    for (int k = 18; k < 23 && k < static_cast<int>(f.size()); ++k) EXPECT_EQ(std::stod(f[k]), 0.0);
     rows.push_back({std::stod(f[0]), std::stoi(f[1]), std::stod(f[2]), std::stod(f[3]),
                     std::stod(f[4]), std::stod(f[13]), std::stod(f[14]), std::stod(f[16])});
   }
