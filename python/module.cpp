@@ -164,8 +164,8 @@ PyFlight run_fly(const Scene& given, const py::list& waypoints, py::object distu
     py::gil_scoped_release release;
     std::unique_ptr<Recorder> recorder;
     if (record.any()) {
-      recorder = std::make_unique<Recorder>(record, FlyingSpace{scene.lower, scene.upper, paths},
-                                            scene.name);
+      recorder = std::make_unique<Recorder>(
+          record, FlyingSpace{scene.lower, scene.upper, paths, options.departures}, scene.name);
       options.frame_interval = recorder->frame_interval();
       options.on_frame = [&](const mjModel* m, const mjData* d, double t) {
         recorder->on_frame(m, d, t);

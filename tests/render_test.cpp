@@ -242,6 +242,37 @@ TEST_F(RenderTest, DronesCastAShadowOnTheGround) {
       << "under " << grey(under) << ", beside " << grey(beside);
 }
 
+// A drone waiting for its departure (FlyingSpace::departures, frame time before it) is drawn
+// on a white pad of radius 12 pixels, 70 % opaque over the ground: around drone 0 the near-white
+// pixels (every channel above 185) are many more than in the same frame without the schedule,
+// and drone 1, departing at 0, has none more.
+TEST_F(RenderTest, AWaitingDroneStandsOnAWhitePad) {
+  FlyingSpace space = testing::record_space();
+  space.departures = {10, 0};  // The captured state is at t = 0.
+  std::string why;
+  auto waiting = Renderer::create(model_.get(), space, kWidth, kHeight, &why);
+  ASSERT_TRUE(waiting) << why;
+  waiting->capture(data_.get());
+  const auto with = waiting->render(trails_, CameraChoice{}, FrameText{});
+  keep_for_viewing(with, "waiting");
+  const auto without = renderer_->render(trails_, CameraChoice{}, FrameText{});
+  auto white_near = [&](const std::vector<unsigned char>& img, Vec3 at) {
+    const Pixel c = project(renderer_->gl_camera(), at, kWidth, kHeight);
+    int n = 0;
+    for (int dr = -14; dr <= 14; ++dr)
+      for (int dc = -14; dc <= 14; ++dc) {
+        const int row = static_cast<int>(c.row) + dr, col = static_cast<int>(c.col) + dc;
+        if (row < 0 || row >= kHeight || col < 0 || col >= kWidth) continue;
+        const unsigned char* q = &img[(static_cast<size_t>(row) * kWidth + col) * 3];
+        n += q[0] > 185 && q[1] > 185 && q[2] > 185;
+      }
+    return n;
+  };
+  EXPECT_GT(white_near(with, kDrone0Start), white_near(without, kDrone0Start) + 100)
+      << white_near(with, kDrone0Start) << " against " << white_near(without, kDrone0Start);
+  EXPECT_LE(white_near(with, testing::kDrone1Start), white_near(without, testing::kDrone1Start) + 5);
+}
+
 TEST_F(RenderTest, BannerInItsColourAtTheTopLeft) {
   FrameText text;
   text.heading = "planner";

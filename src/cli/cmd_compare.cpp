@@ -207,7 +207,7 @@ bool record_both(const Args& args, const Scene& scene, RecordOptions record, Run
   ComparedFlight panes[2];
   for (int k = 0; k < 2; ++k) {
     panes[k].tape = &runs[k].tape;
-    panes[k].space = FlyingSpace{scene.lower, scene.upper, runs[k].paths};
+    panes[k].space = FlyingSpace{scene.lower, scene.upper, runs[k].paths, {}};
     panes[k].heading = heading_of(runs[k].algo);
     panes[k].verdict_lines = verdict_lines(runs[k].result.summary);
     panes[k].pass = runs[k].result.summary.pass;

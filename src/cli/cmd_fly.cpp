@@ -197,8 +197,8 @@ int run_fly(int argc, char** argv) {
   print_flight_header(scene, options);
   std::unique_ptr<Recorder> recorder;
   if (record.any())
-    recorder = std::make_unique<Recorder>(record, FlyingSpace{scene.lower, scene.upper, paths},
-                                          scene.name);
+    recorder = std::make_unique<Recorder>(
+        record, FlyingSpace{scene.lower, scene.upper, paths, options.departures}, scene.name);
   FlightResult r = fly_reporting(scene, paths, options, recorder.get());
   r.summary.plan = source;
 

@@ -175,6 +175,13 @@ FrameText Recorder::frame_text(double sim_time, CameraChoice camera, bool poster
     t.labels += "time-lapse\n";
     t.values += significant(speedup, 6) + "x (" + significant(speedup, 6) + " s simulated per video second)\n";
   }
+  if (!space_.departures.empty() && !poster) {
+    int waiting = 0;
+    for (std::size_t i = 0; i < space_.departures.size(); ++i) waiting += space_.waiting(i, sim_time);
+    t.labels += "waiting to depart\n";
+    t.values += std::to_string(waiting) + " of " + std::to_string(space_.departures.size()) +
+                " drones (pale, on white pads)\n";
+  }
   t.labels += "camera";
   t.values += camera.kind == CameraKind::kOverview ? "overview"
                                                    : "chase drone " + std::to_string(camera.drone + 1);

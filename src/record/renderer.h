@@ -30,6 +30,12 @@ namespace swarmsim {
 struct FlyingSpace {
   Vec3 lower, upper;        // Bounds of the flying space (m).
   std::vector<Path> plans;  // Planned path of each drone, start and goal included (m).
+  // Each drone's departure (s; empty: all at 0, the schedule's, paths.json's "departure"): until
+  // then it is drawn waiting at its start, and the frame's text counts the drones waiting.
+  std::vector<double> departures;
+  bool waiting(std::size_t drone, double t) const {
+    return drone < departures.size() && t < departures[drone];
+  }
 };
 
 enum class CameraKind { kOverview, kChase };

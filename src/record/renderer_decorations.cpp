@@ -18,6 +18,7 @@ constexpr double kGoalPixels = 11.0;       // Radius of a goal disc.
 constexpr double kOutlinePixels = 0.8;     // Radius of the flying space's outline.
 constexpr double kDropPixels = 0.6;        // Radius of a drone's or waypoint's drop line.
 constexpr double kShadowPixels = 6.0;      // Radius of a drone's shadow on the ground.
+constexpr double kWaitPadPixels = 12.0;    // Radius of the pad under a drone waiting to depart.
 constexpr double kTracePixels = 0.7;       // Radius of a planned path's trace on the ground.
 // Height of ground marks above the ground (pixels at the lookat distance): the depth buffer
 // resolves about 24 m at 20 km, so a mark must stand clear of the plane to be seen.
@@ -89,12 +90,16 @@ void Renderer::add_decorations(const Trails& trails, double mpp) {
   }
 
   // 5 - The drones themselves, larger than life; the chased drone's marker scales with its
-  // own distance (the camera stands close to it).
-  // Under each, a drop line to the ground and a dark shadow there.
+  // own distance (the camera stands close to it). A drone waiting for its departure is drawn
+  // pale on a white pad. Under each, a drop line to the ground and a dark shadow there.
   const std::vector<Vec3> drones = drone_positions();
   for (size_t i = 0; i < drones.size(); ++i) {
     const double scale = std::max(0.2, distance(drones[i], eye) / camera_.distance);
-    const Rgba colour = drone_colour(static_cast<int>(i));
+    Rgba colour = drone_colour(static_cast<int>(i));
+    if (space_.waiting(i, data_->time)) {
+      colour.a = 0.45f;
+      add_disc(&scene_, drones[i], kWaitPadPixels * mpp * scale, 0.3 * mpp, {1, 1, 1, 0.7f}, eye);
+    }
     add_sphere(&scene_, drones[i], kDronePixels * mpp * scale, colour, eye);
     const Vec3 below = on_ground(drones[i]);
     add_segment(&scene_, below, drones[i], kDropPixels * mpp * scale, {colour.r, colour.g, colour.b, 0.7f},
