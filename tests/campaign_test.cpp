@@ -146,16 +146,17 @@ TEST(CampaignResults, EveryRowHasTheHeadersColumnsAndAFailedPlanIsCounted) {
             "drone,certified,uncertified_because,fv,f_pl,f_oc,f_mc,evaluations,planned_length,"
             "straight_length,length_ratio,plan_clearance,plan_separation,flights,formation_pass,"
             "drone_pass,failures,reached_goal,arrival_time,min_clearance,min_separation,"
-            "max_cross_track,max_tilt_deg,plan_seconds,fly_seconds");
-  ASSERT_EQ(result_columns().size(), 37u);
+            "max_cross_track,max_tilt_deg,delay,scheduled_arrival,plan_seconds,fly_seconds");
+  ASSERT_EQ(result_columns().size(), 39u);
+  ASSERT_EQ(kResultColumnsBeforeSchedule + 2, result_columns().size());
   ResultRow r;
   r.job = 2, r.scene = "lanes-n3-m2-s1", r.family = "lanes", r.scene_seed = 1, r.drones = 3;
   r.obstacles = 2, r.planner = "pso", r.algorithm = "pso", r.seed = 2, r.action = "plan";
   r.failed = true, r.reason = "timeout: over 1e-06 s of wall time";
   const std::string unplanned = write_result_row(r);
   EXPECT_EQ(unplanned, "2,lanes-n3-m2-s1,lanes,0x1,3,2,pso,pso,0x2,plan,failed,timeout: over 1e-06 "
-                       "s of wall time,,,,,,,,,,,,,,,,,,,,,,,,0.000,0.000");
-  EXPECT_EQ(split_csv_line(unplanned).size(), 37u);
+                       "s of wall time,,,,,,,,,,,,,,,,,,,,,,,,,,0.000,0.000");
+  EXPECT_EQ(split_csv_line(unplanned).size(), 39u);
   CampaignSpec spec;
   spec.name = "failed";
   spec.action = CampaignAction::kPlan;
@@ -185,6 +186,24 @@ TEST(CampaignResults, EveryRowHasTheHeadersColumnsAndAFailedPlanIsCounted) {
   EXPECT_DOUBLE_EQ(back->max_tilt_deg, 94.5);
   EXPECT_EQ(back->seed, 2u);
   EXPECT_FALSE(read_result_row(flown + ",extra").has_value());
+  // A row of a file written before the schedule's columns (37 fields) reads, unscheduled.
+  const std::string timings = ",0.521,0.240";
+  ASSERT_EQ(flown.substr(flown.size() - timings.size()), timings);
+  const std::string before = flown.substr(0, flown.size() - timings.size() - 2) + timings;
+  ASSERT_EQ(split_csv_line(before).size(), 37u);
+  const auto old = read_result_row(before);
+  ASSERT_TRUE(old.has_value());
+  EXPECT_FALSE(old->scheduled);
+  EXPECT_EQ(write_result_row(*old), flown);
+  // A scheduled drone's delay and arrival, written and read back.
+  r.scheduled = true, r.delay = 2.25, r.scheduled_arrival = 133.665;
+  const std::string timed = write_result_row(r);
+  EXPECT_NE(timed.find(",94.5,2.25,133.665,0.521,0.240"), std::string::npos) << timed;
+  const auto timed_back = read_result_row(timed);
+  ASSERT_TRUE(timed_back.has_value());
+  EXPECT_TRUE(timed_back->scheduled);
+  EXPECT_DOUBLE_EQ(timed_back->delay, 2.25);
+  EXPECT_DOUBLE_EQ(timed_back->scheduled_arrival, 133.665);
 }
 
 // A failed job is counted in `jobs` and `failed jobs` and in no other column; planning times
@@ -407,6 +426,59 @@ TEST(CampaignLog, KeepsEveryCompleteBlockAndCountsWhatItDrops) {
 
 // campaigns/smoke.toml (what CI runs): one process on one thread is the reference; two threads,
 // two MPI ranks, and a run killed with SIGKILL then started again give the same rows.
+// A campaign over flows at one level (levels = 1, scene ids ending in -l1), planned with the
+// tangent planner under deconfliction "time": every row carries its drone's delay and its
+// scheduled arrival, after the delay; the same planner under "space" leaves both empty.
+TEST(CampaignResults, TimeDeconflictionWritesEachDronesDelayAndArrival) {
+  const std::string dir = temp_dir("campaign_time");
+  write_text(dir + "/c.toml", R"(name = "timed"
+[[scenes]]
+family = "crossing"
+levels = 1
+drones = [6]
+obstacles = 0
+seeds = [1, 1]
+[[planner]]
+name = "tangent"
+label = "time"
+deconfliction = "time"
+[[planner]]
+name = "tangent"
+label = "space"
+deconfliction = "space"
+[jobs]
+action = "plan"
+seeds = [1, 1]
+)");
+  const auto r = run_swarmsim("campaign " + dir + "/c.toml --threads 1 --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream in(read_text(dir + "/out/results.csv"));
+  std::string line;
+  std::getline(in, line);
+  int timed = 0, delayed = 0;
+  while (std::getline(in, line)) {
+    const auto row = read_result_row(line);
+    ASSERT_TRUE(row.has_value()) << line;
+    EXPECT_EQ(row->scene, "crossing-n6-m0-s1-l1");
+    EXPECT_EQ(row->scheduled, row->planner == "time") << line;
+    if (!row->scheduled) continue;
+    ++timed;
+    delayed += row->delay > 0;
+    EXPECT_GE(row->delay, 0);
+    EXPECT_GT(row->scheduled_arrival, row->delay + row->straight_length / 15.0 - 1e-6) << line;
+    EXPECT_TRUE(row->certified) << row->uncertified_because;
+  }
+  EXPECT_EQ(timed, 6);
+  EXPECT_GT(delayed, 0);  // Flows crossing at one level: some drone waits.
+  // levels must be 1 or 2.
+  write_text(dir + "/bad.toml", "[[scenes]]\nfamily = \"crossing\"\nlevels = 3\ndrones = [4]\n"
+                                "obstacles = 0\nseeds = [1, 1]\n[[planner]]\nname = \"tangent\"\n");
+  const auto bad = run_swarmsim("campaign " + dir + "/bad.toml --out " + dir + "/bad");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("levels"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("must be 1 or 2"), std::string::npos) << bad.output;
+}
+
 TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
   const std::string dir = temp_dir("campaign");
   const std::string smoke = source_path("campaigns/smoke.toml");

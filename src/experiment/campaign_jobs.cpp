@@ -49,11 +49,12 @@ CampaignScene generated_scene(const CampaignSpec& spec, const std::string& field
   g.obstacles = s.obstacles.size() == 1 ? s.obstacles[0] : s.obstacles[k];
   g.seed = seed;
   g.space = s.space;
+  g.levels = s.levels;
   CampaignScene c;
   c.family = s.family;
   c.seed = seed;
   c.id = s.family + "-n" + std::to_string(g.drones) + "-m" + std::to_string(g.obstacles) + "-s" +
-         std::to_string(seed);
+         std::to_string(seed) + (s.levels == 1 ? "-l1" : "");
   c.origin = generate_command(g);
   try {
     c.text = generate_scene_toml(g);

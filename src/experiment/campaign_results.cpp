@@ -94,6 +94,11 @@ const std::vector<ResultColumn> kColumns = {
      [](R& r, S s) { r.max_cross_track = to_double(s); }},
     {"max_tilt_deg", "degrees", [](const R& r) { return flown(r, g6(r.max_tilt_deg)); },
      [](R& r, S s) { r.max_tilt_deg = to_double(s); }},
+    // The drone's schedule (deconfliction "time" only).
+    {"delay", "s", [](const R& r) { return r.scheduled ? g6(r.delay) : std::string(); },
+     [](R& r, S s) { r.scheduled = !s.empty(), r.delay = to_double(s); }},
+    {"scheduled_arrival", "s", [](const R& r) { return r.scheduled ? g6(r.scheduled_arrival) : std::string(); },
+     [](R& r, S s) { r.scheduled_arrival = to_double(s); }},
     // Wall times of the job.
     {"plan_seconds", "s", [](const R& r) { return f3(r.plan_seconds); },
      [](R& r, S s) { r.plan_seconds = to_double(s); }},
@@ -121,7 +126,10 @@ std::string write_result_row(const ResultRow& row) {
 }
 
 std::optional<ResultRow> read_result_row(const std::string& line) {
-  const std::vector<std::string> f = split_csv_line(line);
+  std::vector<std::string> f = split_csv_line(line);
+  // Rows of earlier files lack the schedule's two columns, before the two wall times: they read
+  // as unscheduled.
+  if (f.size() == kResultColumnsBeforeSchedule) f.insert(f.end() - 2, 2, std::string());
   if (f.size() != kColumns.size()) return std::nullopt;
   ResultRow row;
   for (std::size_t i = 0; i < f.size(); ++i) kColumns[i].read(row, f[i]);

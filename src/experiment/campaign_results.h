@@ -41,7 +41,16 @@ struct ResultRow {
   double max_tilt_deg = 0;     // (degrees)
   // Wall times of the job (s).
   double plan_seconds = 0, fly_seconds = 0;
+  // Under deconfliction "time" (docs/schedule.md): the drone's delay and its scheduled arrival
+  // (s). The job's makespan is the largest arrival, its undelayed makespan the largest
+  // arrival - delay (a delayed track is the undelayed one shifted), its total delay their sum.
+  bool scheduled = false;      // False: both columns empty.
+  double delay = 0, scheduled_arrival = 0;
 };
+
+// results.csv rows of files written before the schedule's two columns (which come before the
+// two wall times, still last) hold this many fields.
+constexpr std::size_t kResultColumnsBeforeSchedule = 37;
 
 // One column of results.csv.
 struct ResultColumn {

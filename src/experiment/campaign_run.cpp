@@ -169,6 +169,11 @@ std::string job_rows(const CampaignSpec& spec, const std::vector<CampaignScene>&
     r.planned_length = polyline_length(dp.path);
     r.length_ratio = r.straight_length > 0 ? r.planned_length / r.straight_length : 1;
     r.plan_clearance = fe.min_clearance, r.plan_separation = fe.min_separation;
+    r.scheduled = w.plan.scheduled;
+    if (r.scheduled) {
+      r.delay = w.plan.schedule.drones.at(i).delay;
+      r.scheduled_arrival = w.plan.schedule.drones.at(i).arrival;
+    }
     const bool has_flight = !out.failed && w.flights > 0 && i < w.flown.size();
     r.flights = has_flight ? w.flights : 0;
     if (has_flight) {

@@ -103,6 +103,11 @@ void read_family(TableReader& r, SceneSourceSpec& s) {
     if (!(v.x > 0 && v.y > 0 && v.z > 0)) r.fail("space", "every size must be > 0", r.find("space"));
     s.space = v;
   }
+  if (r.find("levels")) {
+    const long long levels = r.integer_or("levels", 2);
+    if (levels != 1 && levels != 2) r.fail("levels", "must be 1 or 2", r.find("levels"));
+    s.levels = static_cast<int>(levels);
+  }
 }
 
 // 1 - [[scenes]]: scene files or generated families.

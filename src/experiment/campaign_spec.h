@@ -35,6 +35,8 @@ struct SceneSourceSpec {
   std::vector<int> obstacles;      // its obstacle count (one value for every size, or one each).
   std::uint64_t seed_first = 1, seed_last = 1;  // Scene seeds, inclusive.
   std::optional<Vec3> space;       // --space of scene generate.
+  int levels = 2;                  // --levels of scene generate (crossing: 1 puts both flows at
+                                   // one flight level; scene ids then end in "-l1").
 };
 
 struct PlannerSpec {

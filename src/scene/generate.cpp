@@ -330,7 +330,9 @@ Outcome converging(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& 
 // drone leaves its pad before the inbound one lands there).
 Outcome hub(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout) {
   const int n = o.drones, pads = (n + 1) / 2;
-  const double s = layout.spacing = std::max(kMinSpacing, 0.02 * sp.horizontal());
+  // Pads 2 % of the extent apart, as converging's goals, but no more than 40 m whatever the
+  // space: a hub stays a small area when a large swarm asks for a large space around it.
+  const double s = layout.spacing = std::max(kMinSpacing, 0.02 * std::min(sp.horizontal(), 2000.0));
   layout.safety_distance = safety_distance_for(s, sp);
   const double ring_max = 0.12 * sp.horizontal();
   const double outer =
