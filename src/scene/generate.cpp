@@ -94,6 +94,14 @@ double draw_radius(Rng& rng, double mean, const Space& sp) {
   return round_cm(std::clamp(mean * rng.uniform(0.6, 1.4), sp.radius_min(), sp.radius_max()));
 }
 
+// The closing words of a family's obstacle description: the radii drawn about `mean` (m).
+std::string radii_text(double mean, const Space& sp) {
+  return format_text("radii %s-%s m (mean %s).",
+                     trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
+                     trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
+                     trimmed_fixed(round_cm(mean), 2).c_str());
+}
+
 // Whether a group of spheres (one obstacle, or the column of an urban building, whose spheres
 // overlap) keeps the guarantees with what is placed: centres inside the space, every surface at
 // least 2 sd from every start and goal and at least kObstacleGap from every placed sphere.
@@ -174,10 +182,7 @@ Outcome lanes(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layou
              trimmed_fixed(sp.hi.x - sp.edge.x, 2).c_str()),
       format_text("Obstacles on or near the lanes: centres in x = %s-%s m, within half a spacing of a "
              "lane", trimmed_fixed(x0, 2).c_str(), trimmed_fixed(x1, 2).c_str()),
-      format_text("in y, at the cruise altitude give or take half the radius; radii %s-%s m (mean %s).",
-             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(mean), 2).c_str())};
+      "in y, at the cruise altitude give or take half the radius; " + radii_text(mean, sp)};
   const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
     const int k = static_cast<int>(r.below(n));
     const double radius = draw_radius(r, mean, sp);
@@ -242,16 +247,49 @@ Outcome crossing(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& la
                     : "their straight paths crossing with vertical separation; each end jittered "
                       "by up to a tenth",
       "of the spacing across the flow. Obstacles in the middle 70 % of the plan, between the two",
-      format_text("levels give or take a radius; radii %s-%s m (mean %s).",
-             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(mean), 2).c_str())};
+      "levels give or take a radius; " + radii_text(mean, sp)};
   const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
     const double radius = draw_radius(r, mean, sp);
     const Vec3 c{r.uniform(x0, x1), r.uniform(y0, y1), r.uniform(za - radius, zb + radius)};
     return PlacedObstacle{{round_cm(c), radius}, "mid-space"};
   });
   return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
+}
+
+// Rings of s m spacing, each of radius at most 12 % of the horizontal extent, stacked s apart in
+// height about zc = 40 % of the space's height: the goal rings of converging, the pads of hub.
+struct RingStack {
+  int per_ring = 1, rings = 1;
+  double zc = 0, band = 0;  // Centre height and the stack's height (m).
+};
+RingStack ring_stack(int count, double s, const Space& sp, const std::string& subject,
+                     const char* rings_of) {
+  RingStack r;
+  const double ring_max = 0.12 * sp.horizontal();
+  // A ring of radius R holds k points s apart with s / (2 sin(pi / k)) <= R.
+  r.per_ring = std::max(1, static_cast<int>(std::floor(kPi / std::asin(std::min(1.0, s / (2 * ring_max))))));
+  r.rings = (count + r.per_ring - 1) / r.per_ring;
+  r.zc = sp.lo.z + 0.4 * sp.size.z, r.band = (r.rings - 1) * s;
+  if (r.zc - r.band / 2 < sp.lo.z + sp.edge.z || r.zc + r.band / 2 > sp.hi.z - sp.edge.z)
+    throw InputError(kCli, "--drones",
+                     format_text("%s need %d %s %s m apart in height, %s m, more than the space's %s m "
+                                 "allow (fewer drones or a larger --space)",
+                                 subject.c_str(), r.rings, rings_of, trimmed_fixed(s, 2).c_str(),
+                                 trimmed_fixed(r.band, 2).c_str(), trimmed_fixed(sp.size.z, 2).c_str()));
+  return r;
+}
+
+// Obstacles anywhere in the disc of `radius` about the centre (m), at the rings' heights give
+// or take a radius.
+bool place_in_disc(const GenerateOptions& o, Rng& rng, const Space& sp, Layout& layout, Vec3 centre,
+                   double radius, const RingStack& stack, double mean, const std::string& note) {
+  return place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
+    const double size = draw_radius(r, mean, sp);
+    const double rho = radius * std::sqrt(r.uniform()), a = r.uniform(0, 2 * kPi);
+    const Vec3 c{centre.x + rho * std::cos(a), centre.y + rho * std::sin(a),
+                 stack.zc + r.uniform(-1, 1) * (stack.band / 2 + size)};
+    return PlacedObstacle{{round_cm(c), size}, note};
+  });
 }
 
 // 3 - converging: starts around a circle of 45 % of the horizontal extent, goals packed in one
@@ -261,18 +299,11 @@ Outcome converging(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& 
   const int n = o.drones;
   const double s = layout.spacing = std::max(kMinSpacing, 0.02 * sp.horizontal());
   layout.safety_distance = safety_distance_for(s, sp);
-  const double ring_max = 0.12 * sp.horizontal();
   const double start_radius =
       std::min(0.45 * sp.horizontal(), 0.5 * sp.horizontal() - std::max(sp.edge.x, sp.edge.y));
-  // Goals a ring of radius R holds s apart: n with s / (2 sin(pi / n)) <= R.
-  const int per_ring = std::max(1, static_cast<int>(std::floor(kPi / std::asin(std::min(1.0, s / (2 * ring_max))))));
-  const int rings = (n + per_ring - 1) / per_ring;
-  const double zc = sp.lo.z + 0.4 * sp.size.z, band = (rings - 1) * s;
-  if (zc - band / 2 < sp.lo.z + sp.edge.z || zc + band / 2 > sp.hi.z - sp.edge.z)
-    throw InputError(kCli, "--drones",
-                     format_text("%d converging drones need %d goal rings %s m apart in height, %s m, "
-                            "more than the space's %s m allow (fewer drones or a larger --space)",
-                            n, rings, trimmed_fixed(s, 2).c_str(), trimmed_fixed(band, 2).c_str(), trimmed_fixed(sp.size.z, 2).c_str()));
+  const RingStack stack = ring_stack(n, s, sp, std::to_string(n) + " converging drones", "goal rings");
+  const int rings = stack.rings;
+  const double zc = stack.zc;
   const Vec3 centre{sp.lo.x + 0.5 * sp.size.x, sp.lo.y + 0.5 * sp.size.y, 0};
   const double offset = rng.uniform(0, 2 * kPi);
   double widest = 0;
@@ -308,17 +339,9 @@ Outcome converging(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& 
                    "altitude on", rings, trimmed_fixed(s, 2).c_str(), trimmed_fixed(round_cm(widest), 2).c_str(),
                    trimmed_fixed(s, 2).c_str(), trimmed_fixed(round_cm(zc), 2).c_str()),
       "its goal's radius (angles jittered by up to a tenth of a ring's step). Obstacles inside",
-      format_text("the start circle at the rings' altitudes give or take a radius; radii %s-%s m (mean %s).",
-             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(mean), 2).c_str())};
-  const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
-    const double radius = draw_radius(r, mean, sp);
-    const double rho = 0.95 * start_radius * std::sqrt(r.uniform()), a = r.uniform(0, 2 * kPi);
-    const Vec3 c{centre.x + rho * std::cos(a), centre.y + rho * std::sin(a),
-                 zc + r.uniform(-1, 1) * (band / 2 + radius)};
-    return PlacedObstacle{{round_cm(c), radius}, "inside the start circle"};
-  });
+      "the start circle at the rings' altitudes give or take a radius; " + radii_text(mean, sp)};
+  const bool placed = place_in_disc(o, rng, sp, layout, centre, 0.95 * start_radius, stack, mean,
+                                    "inside the start circle");
   return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
 }
 
@@ -334,21 +357,14 @@ Outcome hub(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout)
   // space: a hub stays a small area when a large swarm asks for a large space around it.
   const double s = layout.spacing = std::max(kMinSpacing, 0.02 * std::min(sp.horizontal(), 2000.0));
   layout.safety_distance = safety_distance_for(s, sp);
-  const double ring_max = 0.12 * sp.horizontal();
   const double outer =
       std::min(0.45 * sp.horizontal(), 0.5 * sp.horizontal() - std::max(sp.edge.x, sp.edge.y));
   require_spacing(2 * kPi * 0.95 * outer / std::max(n, 1),
                   format_text("%d hub drones' outer ends around a circle of radius %s m", n,
                               trimmed_fixed(round_cm(0.95 * outer), 2).c_str()));
-  const int per_ring = std::max(1, static_cast<int>(std::floor(kPi / std::asin(std::min(1.0, s / (2 * ring_max))))));
-  const int rings = (pads + per_ring - 1) / per_ring;
-  const double zc = sp.lo.z + 0.4 * sp.size.z, band = (rings - 1) * s;
-  if (zc - band / 2 < sp.lo.z + sp.edge.z || zc + band / 2 > sp.hi.z - sp.edge.z)
-    throw InputError(kCli, "--drones",
-                     format_text("%d hub drones need %d rings of pads %s m apart in height, %s m, "
-                            "more than the space's %s m allow (fewer drones or a larger --space)",
-                            n, rings, trimmed_fixed(s, 2).c_str(), trimmed_fixed(band, 2).c_str(),
-                            trimmed_fixed(sp.size.z, 2).c_str()));
+  const RingStack stack = ring_stack(pads, s, sp, std::to_string(n) + " hub drones", "rings of pads");
+  const int rings = stack.rings;
+  const double zc = stack.zc;
   const Vec3 centre{sp.lo.x + 0.5 * sp.size.x, sp.lo.y + 0.5 * sp.size.y, 0};
   const double offset = rng.uniform(0, 2 * kPi);
   // Outer ends in n slots 2 pi / n apart around the circle, dealt to the drones in a seeded
@@ -388,17 +404,9 @@ Outcome hub(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout)
              trimmed_fixed(round_cm(outer), 2).c_str()),
       "and the goal of an inbound drone from it (circle slots dealt at random): a pad is a start and a",
       "goal, so the swarm can only be separated in time (planner.deconfliction = \"time\"). Obstacles",
-      format_text("inside the circle at the pads' altitudes give or take a radius; radii %s-%s m (mean %s).",
-             trimmed_fixed(round_cm(std::max(sp.radius_min(), 0.6 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(std::min(sp.radius_max(), 1.4 * mean)), 2).c_str(),
-             trimmed_fixed(round_cm(mean), 2).c_str())};
-  const bool placed = place_spheres(o.obstacles, rng, sp, layout, [&](Rng& r) {
-    const double radius = draw_radius(r, mean, sp);
-    const double rho = 0.95 * outer * std::sqrt(r.uniform()), a = r.uniform(0, 2 * kPi);
-    const Vec3 c{centre.x + rho * std::cos(a), centre.y + rho * std::sin(a),
-                 zc + r.uniform(-1, 1) * (band / 2 + radius)};
-    return PlacedObstacle{{round_cm(c), radius}, "inside the circle"};
-  });
+      "inside the circle at the pads' altitudes give or take a radius; " + radii_text(mean, sp)};
+  const bool placed =
+      place_in_disc(o, rng, sp, layout, centre, 0.95 * outer, stack, mean, "inside the circle");
   return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
 }
 
