@@ -54,10 +54,21 @@ void Renderer::draw_text(const FrameText& text) {
   // mjr_rectangle or mjr_label narrow it to their rectangle. So: the legend first, then each
   // plate and the text on it.
   // 1 - Bottom left, each drone's name in its colour and its height above the ground.
+  //    As many as fit below the top left table (a large swarm's legend would run into it): the
+  //    first ones, then a line saying how many more.
   const int n = std::max(drones(), static_cast<int>(space_.plans.size()));
   const std::vector<Vec3> at = drone_positions();
   const float line = 1.2f * static_cast<float>(context_.charHeight) / static_cast<float>(height_);
-  for (int i = 0; i < n; ++i) {
+  const std::string& top = text.heading.empty() ? text.labels : text.heading;
+  int table_lines = top.empty() ? 0 : 1 + static_cast<int>(std::count(top.begin(), top.end(), '\n'));
+  if (!text.heading.empty()) table_lines += 1 + static_cast<int>(text.banner_lines.size());
+  const int room = std::max(1, static_cast<int>((1.0f - 0.02f) / line) - table_lines - 1);
+  const int shown = n <= room ? n : room - 1;
+  if (shown < n) {
+    const std::string more = "... and " + std::to_string(n - shown) + " more drones";
+    mjr_text(mjFONT_SHADOW, more.c_str(), &context_, 0.01f, 0.02f, 1, 1, 1);
+  }
+  for (int i = 0; i < shown; ++i) {
     const Rgba c = drone_colour(i);
     std::string label = "drone " + std::to_string(i + 1);
     if (i < static_cast<int>(at.size())) {
@@ -65,7 +76,7 @@ void Renderer::draw_text(const FrameText& text) {
       std::snprintf(up, sizeof up, "  %.0f m up", at[i].z - space_.lower.z);
       label += up;
     }
-    const float y = 0.02f + line * static_cast<float>(n - 1 - i);
+    const float y = 0.02f + line * static_cast<float>((shown < n ? shown : n - 1) - i);
     mjr_text(mjFONT_SHADOW, label.c_str(), &context_, 0.01f, y, c.r, c.g, c.b);
   }
   // 2 - The banner (heading and its lines on a dark plate at the top left), else the left table.
