@@ -371,6 +371,36 @@ TEST(CompareCli, BothFlightsFlyTheSameAirWithTheGivenTurbulenceAndSeed) {
   EXPECT_FALSE(fs::exists(dir + "/bad"));
 }
 
+// Under deconfliction "time" each plan flies its own schedule: two flows crossing at one level,
+// both planners' drone 2 delayed, and both flights pass (flown without the departures, the
+// drones would meet at the crossing).
+TEST(CompareCli, PlansSeparatedInTimeFlyTheirSchedules) {
+  const std::string dir = testing::temp_dir("compare_cli_time");
+  testing::write_text(dir + "/s.toml", R"(name = "crossing"
+[space]
+lower = [0, 0, 0]
+upper = [1000, 1000, 300]
+[[drone]]
+start = [0, 500, 100]
+goal = [1000, 500, 100]
+[[drone]]
+start = [500, 0, 100]
+goal = [500, 1000, 100]
+[planner]
+waypoints = 3
+safety_distance = 20
+deconfliction = "time"
+)");
+  const auto r = testing::run_swarmsim("compare " + dir + "/s.toml --algos tangent,ompl-rrtstar --out " + dir + "/o");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* algo : {"tangent", "ompl-rrtstar"}) {
+    const auto j = nlohmann::json::parse(testing::read_text(dir + "/o/" + algo + "/summary.json"));
+    EXPECT_EQ(j["verdict"], "pass") << algo << ": " << j["reasons"];
+    const auto p = nlohmann::json::parse(testing::read_text(dir + "/o/" + algo + "/paths.json"));
+    EXPECT_EQ(j["drones"][1]["departure"], p["drones"][1]["departure"]) << algo;
+  }
+}
+
 TEST(CompareCli, BadWidthIsBadInputAndWritesNothing) {
   const std::string dir = testing::temp_dir("compare_cli_bad");
   testing::write_text(dir + "/s.toml", kFlightScene);

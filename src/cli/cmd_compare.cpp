@@ -160,6 +160,7 @@ double plan_and_fly_both(const Scene& scene, std::unique_ptr<Algorithm> (&algori
         r.plan = plan_swarm(scene, *algorithms[k], seed);
         r.paths = r.plan.paths();
         FlightOptions own = options;
+        own.departures = r.plan.departures();  // A plan separated in time flies its schedule.
         own.on_frame = [&r](const mjModel* m, const mjData* d, double t) { r.tape.on_frame(m, d, t); };
         r.result = fly(scene, r.paths, own);
       } catch (...) {
@@ -207,7 +208,7 @@ bool record_both(const Args& args, const Scene& scene, RecordOptions record, Run
   ComparedFlight panes[2];
   for (int k = 0; k < 2; ++k) {
     panes[k].tape = &runs[k].tape;
-    panes[k].space = FlyingSpace{scene.lower, scene.upper, runs[k].paths, {}};
+    panes[k].space = FlyingSpace{scene.lower, scene.upper, runs[k].paths, runs[k].plan.departures()};
     panes[k].heading = heading_of(runs[k].algo);
     panes[k].verdict_lines = verdict_lines(runs[k].result.summary);
     panes[k].pass = runs[k].result.summary.pass;
