@@ -241,6 +241,41 @@ TEST(BenchCliTest, OutputsAgreeWithEachOtherAndTheProtocol) {
   EXPECT_FALSE(fs::exists(out + "/figures"));
 }
 
+// bench --fly flies each run's plan on its own schedule: two flows crossing at one level under
+// deconfliction "time", where every certified plan delays one drone; flown with every drone
+// leaving at once (as bench did), each of them met the other at the crossing and failed.
+TEST(BenchCliTest, FlyFliesEachPlanOnItsSchedule) {
+  const std::string dir = testing::temp_dir("bench_time");
+  testing::write_text(dir + "/s.toml", R"(name = "crossing"
+[space]
+lower = [0, 0, 0]
+upper = [1000, 1000, 300]
+[[drone]]
+start = [0, 500, 100]
+goal = [1000, 500, 100]
+[[drone]]
+start = [500, 0, 100]
+goal = [500, 1000, 100]
+[planner]
+waypoints = 3
+safety_distance = 20
+deconfliction = "time"
+)");
+  const auto r = run_swarmsim("bench " + dir + "/s.toml --runs 2 --algos pso,isca --fly none --threads 2 --no-figures --out " + dir + "/o");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string flown = testing::read_text(dir + "/o/flown.csv");
+  int rows = 0, passed = 0;
+  std::istringstream in(flown);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    ++rows;
+    passed += line.find(",1,pass,") != std::string::npos;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(passed, 4) << flown;
+}
+
 TEST(BenchCliTest, IdenticalForAnyThreadCount) {
   std::string first_runs, first_curves;
   for (const char* threads : {"1", "2", "3"}) {

@@ -102,9 +102,11 @@ class ProgressLine {
 void fly_bench_plans(const Scene& scene, const ProtocolConfig& config, const ProtocolResult& result,
                      std::uint64_t fly_seed, const fs::path& dir, const std::string& level) {
   std::vector<std::vector<Path>> plans;
+  std::vector<std::vector<double>> departures;  // Each plan's schedule (deconfliction "time").
   std::vector<std::uint64_t> seeds;
   for (const RunRecord& r : result.records) {
     plans.push_back(r.plan.paths());
+    departures.push_back(r.plan.departures());
     seeds.push_back(trial_seed(fly_seed, r.run - 1));
   }
   std::printf("  flying %zu plans under %s turbulence (%s), base seed %s\n", plans.size(),
@@ -113,7 +115,7 @@ void fly_bench_plans(const Scene& scene, const ProtocolConfig& config, const Pro
   ProgressLine line;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<TrialRecord> flown = fly_plans(
-      scene, plans, seeds, config.threads, [&](int done, int total, int) {
+      scene, plans, departures, seeds, config.threads, [&](int done, int total, int) {
         line(done, total, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       });
   line.end_line();

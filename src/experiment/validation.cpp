@@ -93,12 +93,12 @@ std::uint64_t trial_seed(std::uint64_t base, int trial) {
 
 namespace {
 
-// Flies jobs 0..count-1 on `threads` workers: job k flies paths_of(k) with seed_of(k) (with the
-// shared `model` when given). Finished jobs in order; the rest (cancelled) are left unfinished.
+// Flies jobs 0..count-1 on `threads` workers: job k flies paths_of(k) on departures_of(k) with
+// seed_of(k) (with the shared `model` when given). Finished jobs in order; the rest (cancelled) are left unfinished.
 std::vector<TrialRecord> run_flights(const Scene& scene, int count,
                                      const std::function<const std::vector<Path>&(int)>& paths_of,
                                      const std::function<std::uint64_t(int)>& seed_of,
-                                     const std::vector<double>& departures,
+                                     const std::function<const std::vector<double>&(int)>& departures_of,
                                      const mjModel* model, int threads, int profile_bins,
                                      const std::function<void(int, int, int)>& on_progress,
                                      const std::atomic<bool>* cancel) {
@@ -107,7 +107,7 @@ std::vector<TrialRecord> run_flights(const Scene& scene, int count,
   auto run = [&](int k) {
     FlightOptions fo;
     fo.disturbance_seed = seed_of(k);
-    fo.departures = departures;
+    fo.departures = departures_of(k);
     fo.keep_log = false;
     fo.keep_mjcf = false;
     fo.model = model;
@@ -162,7 +162,8 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<TrialRecord> records = run_flights(
       scene, options.trials, [&](int) -> const std::vector<Path>& { return paths; },
-      [&](int k) { return trial_seed(options.seed, k); }, options.departures, model.get(),
+      [&](int k) { return trial_seed(options.seed, k); },
+      [&](int) -> const std::vector<double>& { return options.departures; }, model.get(),
       run.threads, options.profile_bins, options.on_progress, options.cancel);
   run.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -173,15 +174,19 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
 }
 
 std::vector<TrialRecord> fly_plans(const Scene& scene, const std::vector<std::vector<Path>>& plans,
+                                   const std::vector<std::vector<double>>& departures,
                                    const std::vector<std::uint64_t>& seeds, int threads,
                                    const std::function<void(int, int, int)>& on_progress,
                                    const std::atomic<bool>* cancel) {
-  if (plans.size() != seeds.size()) throw std::logic_error("fly_plans: one seed per plan");
+  if (plans.size() != seeds.size() || plans.size() != departures.size())
+    throw std::logic_error("fly_plans: one seed and one schedule per plan");
   check_airframe_can_fly(scene);
   const int count = static_cast<int>(plans.size());
   return run_flights(
       scene, count, [&](int k) -> const std::vector<Path>& { return plans[k]; },
-      [&](int k) { return seeds[k]; }, {}, nullptr, worker_count(threads, count), 0,
+      [&](int k) { return seeds[k]; },
+      [&](int k) -> const std::vector<double>& { return departures[k]; }, nullptr,
+      worker_count(threads, count), 0,
       on_progress, cancel);
 }
 

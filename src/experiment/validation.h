@@ -62,9 +62,11 @@ struct ValidationRun {
 ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
                             const ValidationOptions& options);
 
-// Flies each of `plans` once, plan k with disturbance seed seeds[k], on `threads` workers (0 =
-// every core): bench --fly. Records in plan order; `finished` false for those a cancel skipped.
+// Flies each of `plans` once, plan k on its schedule departures[k] (empty: every drone at 0) with
+// disturbance seed seeds[k], on `threads` workers (0 = every core): bench --fly. Records in plan
+// order; `finished` false for those a cancel skipped.
 std::vector<TrialRecord> fly_plans(const Scene& scene, const std::vector<std::vector<Path>>& plans,
+                                   const std::vector<std::vector<double>>& departures,
                                    const std::vector<std::uint64_t>& seeds, int threads,
                                    const std::function<void(int done, int total, int failed)>& on_progress = {},
                                    const std::atomic<bool>* cancel = nullptr);
