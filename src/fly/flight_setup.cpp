@@ -138,10 +138,16 @@ void set_time_limit(const FlightInput& in, FlightState& s) {
   if (!(clock.max_time > 0)) {
     const double v = fs.cruise_speed, w = norm(in.scene.disturbance.wind);
     const double headwind = w > 0 ? v / std::max(v - w, 0.2 * v) : 1.0;
+    // Each reference's duration: stepped here, or under a schedule its certificate's arrival
+    // less its departure (the same stepping, done once for both).
+    if (in.scene.planner.deconfliction == Deconfliction::kTime && !s.schedule)
+      s.schedule = check_schedule(in.scene, in.paths, in.options.departures);
     double latest = 0;
-    for (int i = 0; i < in.drones; ++i)
-      latest = std::max(latest, in.options.departure(i) +
-                                    1.25 * s.drones.references[i].duration(dt) * headwind);
+    for (int i = 0; i < in.drones; ++i) {
+      const double duration = s.schedule ? s.schedule->drones[i].arrival - in.options.departure(i)
+                                         : s.drones.references[i].duration(dt);
+      latest = std::max(latest, in.options.departure(i) + 1.25 * duration * headwind);
+    }
     clock.max_time = latest + 60;
   }
   clock.max_steps = static_cast<long long>(std::ceil(clock.max_time / dt - 1e-9));
@@ -201,7 +207,8 @@ void set_up_summary(const FlightInput& in, FlightState& s) {
   // Under deconfliction "time" its separation rule is the schedule's (plan/schedule.h).
   std::vector<DroneFeasibility> feasibility = check_feasibility(in.scene, in.paths);
   if (in.scene.planner.deconfliction == Deconfliction::kTime) {
-    use_schedule(feasibility, check_schedule(in.scene, in.paths, in.options.departures));
+    if (!s.schedule) s.schedule = check_schedule(in.scene, in.paths, in.options.departures);
+    use_schedule(feasibility, *s.schedule);
     const ScheduleRules rules = schedule_rules(in.scene);
     lim.scheduled = true;
     lim.schedule_allowance = rules.allowance;

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "fly/metrics.h"
 #include "fly/step_pool.h"
 #include "plan/reference.h"
+#include "plan/schedule.h"
 #include "fly/tracker.h"
 #include "model/mjcf.h"
 
@@ -134,6 +136,9 @@ struct ExternalControlState {
 struct FlightState {
   FlightPhysics physics;
   std::unique_ptr<StepPool> pool;  // options.threads > 1: the threads sharing a step's drones.
+  // Under deconfliction "time": the 4-D certificate of the paths and departures flown, computed
+  // once at set-up (its arrivals also give the time limit).
+  std::optional<ScheduleReport> schedule;
   FlightDrones drones;
   FlightClock clock;
   FlightDisturbance disturbance;
