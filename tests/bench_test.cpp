@@ -246,21 +246,7 @@ TEST(BenchCliTest, OutputsAgreeWithEachOtherAndTheProtocol) {
 // leaving at once (as bench did), each of them met the other at the crossing and failed.
 TEST(BenchCliTest, FlyFliesEachPlanOnItsSchedule) {
   const std::string dir = testing::temp_dir("bench_time");
-  testing::write_text(dir + "/s.toml", R"(name = "crossing"
-[space]
-lower = [0, 0, 0]
-upper = [1000, 1000, 300]
-[[drone]]
-start = [0, 500, 100]
-goal = [1000, 500, 100]
-[[drone]]
-start = [500, 0, 100]
-goal = [500, 1000, 100]
-[planner]
-waypoints = 3
-safety_distance = 20
-deconfliction = "time"
-)");
+  testing::write_text(dir + "/s.toml", testing::timed_crossing_scene());
   const auto r = run_swarmsim("bench " + dir + "/s.toml --runs 2 --algos pso,isca --fly none --threads 2 --no-figures --out " + dir + "/o");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string flown = testing::read_text(dir + "/o/flown.csv");

@@ -111,6 +111,26 @@ inline std::string planner_table() {
 }
 
 // A minimal valid scene: a 1000 m box, one obstacle, one drone; `extra` is appended.
+// Two straight flows crossing at right angles at one level, (500, 500, 100), with sd = 20 m and
+// deconfliction "time": drone 2 must wait 2.0 s (tests/schedule_test.cpp derives it).
+inline std::string timed_crossing_scene() {
+  return R"(name = "crossing"
+[space]
+lower = [0, 0, 0]
+upper = [1000, 1000, 300]
+[[drone]]
+start = [0, 500, 100]
+goal = [1000, 500, 100]
+[[drone]]
+start = [500, 0, 100]
+goal = [500, 1000, 100]
+[planner]
+waypoints = 3
+safety_distance = 20
+deconfliction = "time"
+)";
+}
+
 inline std::string small_scene(const std::string& planner_extra = "") {
   return R"(name = "small"
 [space]

@@ -376,21 +376,7 @@ TEST(CompareCli, BothFlightsFlyTheSameAirWithTheGivenTurbulenceAndSeed) {
 // drones would meet at the crossing).
 TEST(CompareCli, PlansSeparatedInTimeFlyTheirSchedules) {
   const std::string dir = testing::temp_dir("compare_cli_time");
-  testing::write_text(dir + "/s.toml", R"(name = "crossing"
-[space]
-lower = [0, 0, 0]
-upper = [1000, 1000, 300]
-[[drone]]
-start = [0, 500, 100]
-goal = [1000, 500, 100]
-[[drone]]
-start = [500, 0, 100]
-goal = [500, 1000, 100]
-[planner]
-waypoints = 3
-safety_distance = 20
-deconfliction = "time"
-)");
+  testing::write_text(dir + "/s.toml", testing::timed_crossing_scene());
   const auto r = testing::run_swarmsim("compare " + dir + "/s.toml --algos tangent,ompl-rrtstar --out " + dir + "/o");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* algo : {"tangent", "ompl-rrtstar"}) {
