@@ -419,3 +419,40 @@ TEST(FlightVerdictTest, PropertyHostilePolylinesInFullFlight) {
 
 }  // namespace
 }  // namespace swarmsim
+
+namespace swarmsim {
+namespace {
+
+// The terminal's table of a large swarm: 60 drones, 58 certified and home, drone 30 not at its
+// goal, drone 55 uncertified: rows for drones 1-25, 30 and 55, then "... 33 more drones"; 45
+// reasons: the first 40, then "... 5 more reasons".
+TEST(SummaryText, ALargeSwarmsTableShowsTheFirstAndTheNotableDrones) {
+  FlightSummary s;
+  s.drones.resize(60);
+  for (DroneSummary& d : s.drones) d.certified = true, d.reached_goal = true, d.arrival_time = 100;
+  s.drones[29].reached_goal = false;
+  s.drones[54].certified = false;
+  for (int k = 0; k < 45; ++k) s.reasons.push_back("reason " + std::to_string(k + 1));
+  const std::string text = summary_text(s);
+  auto row = [&](int number) {
+    char head[16];
+    std::snprintf(head, sizeof head, "\n  %5d  ", number);
+    return text.find(head) != std::string::npos;
+  };
+  for (int n = 1; n <= 25; ++n) EXPECT_TRUE(row(n)) << n;
+  EXPECT_TRUE(row(30));
+  EXPECT_TRUE(row(55));
+  EXPECT_FALSE(row(26));
+  EXPECT_FALSE(row(60));
+  EXPECT_NE(text.find("  ... 33 more drones (every drone is in summary.json)\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("    - reason 40\n"), std::string::npos);
+  EXPECT_EQ(text.find("    - reason 41\n"), std::string::npos);
+  EXPECT_NE(text.find("    ... 5 more reasons (every one is in summary.json)\n"), std::string::npos);
+  // A small swarm's table is whole.
+  s.drones.resize(25);
+  s.reasons.resize(3);
+  EXPECT_EQ(summary_text(s).find("more drones"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace swarmsim

@@ -231,8 +231,18 @@ std::string summary_text(const FlightSummary& s) {
                 "  drone  cert  goal  arrival(s)  flown(m)  track max/rms(m)  cross max/rms(m)  "
                 "tilt(deg)  ground(m)  clearance(m)  separation(m)\n");
   out << buf;
+  // A large swarm's table: the first kTableDrones drones, then those of the rest that are
+  // uncertified or not at their goal, up to as many again; summary.json has every drone.
+  constexpr std::size_t kTableDrones = 25;
+  std::size_t shown = 0, left_out = 0;
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     const DroneSummary& d = s.drones[i];
+    const bool notable = !d.certified || !d.reached_goal;
+    if (i >= kTableDrones && (!notable || shown >= 2 * kTableDrones)) {
+      ++left_out;
+      continue;
+    }
+    ++shown;
     char arrival[32] = "-", clear[32] = "-", sep[48] = "-";
     if (d.reached_goal) std::snprintf(arrival, sizeof arrival, "%.1f", d.arrival_time);
     if (std::isfinite(d.min_clearance))
@@ -248,12 +258,17 @@ std::string summary_text(const FlightSummary& s) {
                   d.rms_cross_track, d.max_tilt_deg, d.min_ground_clearance, clear, sep);
     out << buf;
   }
+  if (left_out > 0)
+    out << "  ... " << left_out << " more drones (every drone is in summary.json)\n";
   std::snprintf(buf, sizeof buf,
                 "  contacts: drone-obstacle %d, drone-drone %d, drone-ground %d\n",
                 s.contacts.drone_obstacle, s.contacts.drone_drone, s.contacts.drone_ground);
   out << buf;
   out << "  verdict: " << (s.pass ? "pass" : "FAIL") << "\n";
-  for (const std::string& r : s.reasons) out << "    - " << r << "\n";
+  constexpr std::size_t kReasons = 40;  // Then a count: summary.json has them all.
+  for (std::size_t k = 0; k < s.reasons.size() && k < kReasons; ++k) out << "    - " << s.reasons[k] << "\n";
+  if (s.reasons.size() > kReasons)
+    out << "    ... " << s.reasons.size() - kReasons << " more reasons (every one is in summary.json)\n";
   return out.str();
 }
 

@@ -169,7 +169,9 @@ std::string flight_bin(const FlightLog& log, int drones);
 // summary.json text.
 std::string summary_json(const FlightSummary& summary);
 
-// The few lines the terminal prints.
+// The few lines the terminal prints: a table of the drones (of a large swarm, the first 25 and
+// up to 25 more that are uncertified or not at their goal, then how many were left out) and the
+// verdict's reasons (the first 40, then how many more); summary.json has them all.
 std::string summary_text(const FlightSummary& summary);
 
 }  // namespace swarmsim
