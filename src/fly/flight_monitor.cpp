@@ -18,6 +18,7 @@ struct Measurement {
   double cos_tilt = 1;      // Cosine of the tilt.
   double separation = 0;    // To the nearest other drone (m).
   int other = -1;           // That drone's index.
+  double slip = NAN;        // From its scheduled position (m); NaN without a schedule.
 };
 
 double degrees(double cos_angle) { return std::acos(std::clamp(cos_angle, -1.0, 1.0)) * 180 / M_PI; }
@@ -43,6 +44,7 @@ Measurement measure_drone(const FlightInput& in, const FlightState& s, int i) {
   x.cos_tilt = cos_tilt(s.physics.d, s.drones.airframes[i]);
   x.separation = mon.nearest.distance()[i];
   x.other = mon.nearest.drone()[i];
+  if (!s.drones.schedules.empty()) x.slip = distance(x.position, s.drones.schedules[i].state().position);
   return x;
 }
 
@@ -122,8 +124,7 @@ LogRow log_row(const FlightInput& in, const FlightState& s, const ReferenceState
   row.wind = s.disturbance.model->wind(i);
   row.estimate_error = s.disturbance.model->position_estimate_error(i);
   row.waiting = t < in.options.departure(i);
-  if (!s.drones.schedules.empty())
-    row.schedule_slip = distance(x.position, s.drones.schedules[i].state().position);
+  row.schedule_slip = x.slip;
   return row;
 }
 
@@ -156,10 +157,9 @@ void measure(const FlightInput& in, FlightState& s, bool stats, bool log) {
         tally_errors(in, x, ds, ty);
         tally_limits(in, sum.limits, mon.cos_tilt_limit, x, t, ds, ty);
         tally_arrival(in, ref, x, i, t, ds, ty);
-        if (!s.drones.schedules.empty()) {
-          const double slip = distance(x.position, s.drones.schedules[i].state().position);
-          if (slip > ds.max_schedule_slip) ds.max_schedule_slip = slip, ds.max_schedule_slip_time = t;
-          if (ds.schedule_loss_time < 0 && slip > sum.limits.schedule_allowance) ds.schedule_loss_time = t;
+        if (!std::isnan(x.slip)) {
+          if (x.slip > ds.max_schedule_slip) ds.max_schedule_slip = x.slip, ds.max_schedule_slip_time = t;
+          if (ds.schedule_loss_time < 0 && x.slip > sum.limits.schedule_allowance) ds.schedule_loss_time = t;
         }
       }
       if (rows) mon.rows[i] = log_row(in, s, ref, x, i, t);

@@ -126,13 +126,16 @@ void set_up_drones(const FlightInput& in, FlightState& s) {
   dr.radius = m->geom_rbound[c.hull_geom[0]];
 }
 
-// Reads in, physics.dt, drones.references; writes clock.
+// Reads in, physics.dt, drones.references; writes schedule (under deconfliction "time": the 4-D
+// certificate of the paths and departures flown), clock.
 // Unless given: the latest of each drone's departure plus its reference's duration, a quarter
 // more for the governor to wait on a drone held back and as much more as a headwind of the mean
 // wind's speed slows it, plus a minute to arrive and settle.
 void set_time_limit(const FlightInput& in, FlightState& s) {
   const FlightSettings& fs = in.settings;
   const double dt = s.physics.dt;
+  if (in.scene.planner.deconfliction == Deconfliction::kTime)
+    s.schedule = check_schedule(in.scene, in.paths, in.options.departures);
   FlightClock& clock = s.clock;
   clock.max_time = in.options.max_time > 0 ? in.options.max_time : fs.max_time;
   if (!(clock.max_time > 0)) {
@@ -140,8 +143,6 @@ void set_time_limit(const FlightInput& in, FlightState& s) {
     const double headwind = w > 0 ? v / std::max(v - w, 0.2 * v) : 1.0;
     // Each reference's duration: stepped here, or under a schedule its certificate's arrival
     // less its departure (the same stepping, done once for both).
-    if (in.scene.planner.deconfliction == Deconfliction::kTime && !s.schedule)
-      s.schedule = check_schedule(in.scene, in.paths, in.options.departures);
     double latest = 0;
     for (int i = 0; i < in.drones; ++i) {
       const double duration = s.schedule ? s.schedule->drones[i].arrival - in.options.departure(i)
@@ -180,7 +181,7 @@ void set_up_disturbances(const FlightInput& in, FlightState& s) {
   fd.specific_force.assign(n, Eigen::Vector3d(0, 0, ph.gravity));
 }
 
-// Reads in, physics, drones, clock, disturbance.seed; writes result.summary (settings, limits,
+// Reads in, physics, drones, clock, schedule, disturbance.seed; writes result.summary (settings, limits,
 // certificate, per drone its start), result.log's capacity, monitor.
 void set_up_summary(const FlightInput& in, FlightState& s) {
   const FlightSettings& fs = in.settings;
@@ -207,7 +208,6 @@ void set_up_summary(const FlightInput& in, FlightState& s) {
   // Under deconfliction "time" its separation rule is the schedule's (plan/schedule.h).
   std::vector<DroneFeasibility> feasibility = check_feasibility(in.scene, in.paths);
   if (in.scene.planner.deconfliction == Deconfliction::kTime) {
-    if (!s.schedule) s.schedule = check_schedule(in.scene, in.paths, in.options.departures);
     use_schedule(feasibility, *s.schedule);
     const ScheduleRules rules = schedule_rules(in.scene);
     lim.scheduled = true;

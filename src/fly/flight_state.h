@@ -137,7 +137,7 @@ struct FlightState {
   FlightPhysics physics;
   std::unique_ptr<StepPool> pool;  // options.threads > 1: the threads sharing a step's drones.
   // Under deconfliction "time": the 4-D certificate of the paths and departures flown, computed
-  // once at set-up (its arrivals also give the time limit).
+  // once by set_time_limit (its arrivals give the time limit) and used by set_up_summary.
   std::optional<ScheduleReport> schedule;
   FlightDrones drones;
   FlightClock clock;

@@ -154,6 +154,10 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
   auto fail = [&](const std::string& field, const std::string& rule) -> void {
     throw InputError(source, field, rule);
   };
+  auto seconds = [&](const nlohmann::json& v, const std::string& field) {
+    if (!v.is_number()) fail(field, "must be a number of seconds");
+    return v.get<double>();
+  };
   if (!duplicate.empty()) fail(duplicate, "appears twice in one object (duplicate key)");
   if (!j.is_object()) fail("", "must be a JSON object with a \"drones\" array");
   if (!j.contains("drones") || !j["drones"].is_array()) fail("drones", "must be an array");
@@ -226,9 +230,7 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
     double departure = 0;
     const std::string fd = "drone[" + std::to_string(number_of(d)) + "].departure";
     if (drones[d].contains("departure")) {
-      const auto& dj = drones[d]["departure"];
-      if (!dj.is_number()) fail(fd, "must be a number of seconds");
-      departure = dj.get<double>();
+      departure = seconds(drones[d]["departure"], fd);
       if (!(departure >= 0 && departure <= kMaxDeparture)) fail(fd, "must be in [0, 1e7] s");
     } else if (timed) {
       fail(fd, "is missing: a plan separated in time gives every drone its departure");
@@ -241,14 +243,12 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
       const auto& sj = drones[d]["schedule"];
       if (!sj.is_object()) fail(fs, "must be an object");
       if (sj.contains("delay")) {
-        if (!sj["delay"].is_number()) fail(fs + ".delay", "must be a number of seconds");
-        const double delay = sj["delay"].get<double>();
+        const double delay = seconds(sj["delay"], fs + ".delay");
         if (!(delay >= 0 && delay <= departure))
           fail(fs + ".delay", format_doubles("must be in [0, %.6g] s (0 to the departure)", departure));
       }
       if (sj.contains("arrival")) {
-        if (!sj["arrival"].is_number()) fail(fs + ".arrival", "must be a number of seconds");
-        const double arrival = sj["arrival"].get<double>();
+        const double arrival = seconds(sj["arrival"], fs + ".arrival");
         const double soonest =
             departure + distance(paths.back().front(), paths.back().back()) / scene.flight.cruise_speed;
         if (!(arrival >= soonest - 1e-6))
