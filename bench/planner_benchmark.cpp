@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "common/rng.h"
+#include "plan/reference.h"
 #include "plan/schedule.h"
 #include "plan/swarm_planner.h"
 #include "scene/generate.h"
@@ -121,6 +122,29 @@ void BM_DeconflictCrossing(benchmark::State& state) {
   state.counters["undelayed_s"] = r.undelayed_makespan;
 }
 BENCHMARK(BM_DeconflictCrossing)->Arg(30)->Arg(100)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// One drone's flight reference stepped from start to rest at the default flight settings (5 ms
+// steps, 0.5 s smoothing): a 20 km straight leg (cruise, the case deconfliction steps most), and
+// a zig-zag of 40 legs of 50 m (arcs and brakings). Counter: time per step.
+void BM_ReferenceSteps(benchmark::State& state) {
+  const FlightSettings f;
+  Path path;
+  if (state.range(0) == 0) {
+    path = {{0, 0, 50}, {20000, 0, 50}};
+  } else {
+    for (int k = 0; k <= 40; ++k) path.push_back({50.0 * k, (k % 2) * 30.0, 50});
+  }
+  const ReferenceLimits limits = reference_limits(f);
+  long steps = 0;
+  for (auto _ : state) {
+    Reference ref(path, limits);
+    while (!ref.state().done) ref.advance(f.timestep), ++steps;
+    benchmark::DoNotOptimize(ref.state().position);
+  }
+  state.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ReferenceSteps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace swarmsim

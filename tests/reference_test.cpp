@@ -331,6 +331,45 @@ TEST(ReferencePropertyTest, ThousandsOfHostilePolylines) {
   EXPECT_EQ(tested, 4000);
 }
 
+// advance_steps(dt, n) is n calls of advance(dt), bit for bit, over hostile polylines smoothed
+// and not, in runs of random length; it stops after the step that brings the reference to rest.
+// (That its straight-cruise shortcut gives what the general law gives is held by the flights'
+// goldens, recorded before the shortcut existed.)
+TEST(ReferencePropertyTest, StepsInRunsAreStepsOneByOne) {
+  const std::uint64_t seed = 20261221;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  Rng rng(seed);
+  int mismatches = 0, runs = 0;
+  std::string first;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double side = std::pow(10.0, rng.uniform(0.5, 3.5));
+    testing::HostileBox box{{0, 0, 0}, {side, side * rng.uniform(0.5, 1), side * rng.uniform(0.3, 1)}};
+    const Path p = testing::hostile_polyline(rng, box, trial % 8, 8);
+    ReferenceLimits l = limits(rng.uniform(0.3, 5));
+    if (trial % 2 == 1) l.smoothing = rng.uniform(0.02, 1.5), l.step = kDt;
+    Reference one(p, l), many(p, l);
+    long steps = 0;
+    while (!many.state().done && steps < 10000000) {
+      const int n = 1 + static_cast<int>(rng.uniform(0, 200));
+      const int taken = many.advance_steps(kDt, n);
+      ++runs;
+      for (int k = 0; k < taken; ++k) one.advance(kDt);
+      steps += taken;
+      const ReferenceState &a = one.state(), &b = many.state();
+      const bool same = a.position == b.position && a.velocity == b.velocity &&
+                        a.acceleration == b.acceleration && a.done == b.done;
+      const bool stopped_right = taken == n || (b.done && taken < n);
+      if ((!same || !stopped_right) && mismatches++ == 0)
+        first = "trial " + std::to_string(trial) + " after " + std::to_string(steps) + " steps";
+    }
+    EXPECT_TRUE(many.state().done) << "trial " << trial;
+    // Once at rest, a run takes every step it is given.
+    EXPECT_EQ(many.advance_steps(kDt, 7), 7);
+  }
+  EXPECT_EQ(mismatches, 0) << first;
+  EXPECT_GT(runs, 1000);
+}
+
 TEST(ReferencePropertyTest, CheckerCatchesAViolation) {
   // The checker itself: a right angle with a 2.5 m offset passes; the same reference checked
   // against limits it does not keep (a 1 m offset, 10 m/s) is caught.

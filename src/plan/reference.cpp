@@ -236,28 +236,18 @@ double Reference::next_speed(double dt) const {
   return v;
 }
 
-const ReferenceState& Reference::advance(double dt) {
-  if (state_.done) {
-    state_.velocity = state_.acceleration = {};
-    return state_;
-  }
-  if (!(dt > 0)) return state_;  // Held (the flight's governor): nothing moves.
-  if (!base_.done) advance_law(dt);
-  if (window_ > 1) smooth();
-  else state_ = base_;
-  return state_;
-}
-
-void Reference::smooth() {
+[[gnu::always_inline]] inline void Reference::push(const Sample& in) {
   // The newest sample replaces the oldest in the ring and in the sums. Positions are kept from
   // the first waypoint, so the sums stay small beside the coordinates.
-  const Sample in{base_.position - origin_, base_.velocity, base_.acceleration};
   Sample& out = ring_[head_];
   sum_.position = sum_.position + (in.position - out.position);
   sum_.velocity = sum_.velocity + (in.velocity - out.velocity);
   sum_.acceleration = sum_.acceleration + (in.acceleration - out.acceleration);
   out = in;
   if (++head_ == ring_.size()) head_ = 0;
+}
+
+void Reference::average() {
   // Done once the window holds nothing but the C1 law at rest on the last waypoint: then it is
   // exactly there.
   if (base_.done && ++at_rest_ >= window_) {
@@ -268,6 +258,76 @@ void Reference::smooth() {
   state_.position = origin_ + w * sum_.position;
   state_.velocity = w * sum_.velocity;
   state_.acceleration = w * sum_.acceleration;
+}
+
+int Reference::cruise(double dt, int count) {
+  // advance_law()'s steps, and the window's, while next_speed() takes its cruise fast path and
+  // no step leaves the leg or ends on its stop: the same expressions, so the same numbers, with
+  // what does not change from step to step computed once, and state_ only after the last step
+  // (nothing reads it in between).
+  const double v_old = speed_, a = limits_.max_accel;
+  const Piece& q = pieces_[piece_];
+  if (q.arc || v_old != q.v_max) return 0;
+  const double need = (q.v_max * q.v_max - q.v_end * q.v_end) / (2 * a) + 4 * (q.v_max + a * dt) * dt;
+  const double v = std::max(0.0, q.v_max);  // advance_law()'s speed_ after the step
+  const double ds = 0.5 * (v_old + v) * dt;
+  const bool may_stop = q.stop && v_old <= a * dt;
+  const Vec3 curvature{};
+  const Vec3 velocity = v * q.u;
+  const double a_t = (v - v_old) / dt;
+  const Vec3 acceleration = a_t * q.u + (v * v) * curvature;
+  Vec3 position;
+  int k = 0;
+  for (; k < count; ++k) {
+    if (!(q.length - sigma_ > need)) break;
+    const double sigma = sigma_ + ds;
+    if (sigma >= q.length || (may_stop && q.length - sigma < kAtVertex)) break;
+    sigma_ = sigma;
+    position = q.a + sigma * q.u;
+    if (window_ > 1) push({position - origin_, velocity, acceleration});
+  }
+  if (k == 0) return 0;
+  speed_ = v;
+  base_.position = position, base_.velocity = velocity, base_.acceleration = acceleration;
+  if (window_ > 1) average();
+  else state_ = base_;
+  return k;
+}
+
+const ReferenceState& Reference::advance(double dt) {
+  if (state_.done) {
+    state_.velocity = state_.acceleration = {};
+    return state_;
+  }
+  if (!(dt > 0)) return state_;  // Held (the flight's governor): nothing moves.
+  if (!base_.done && cruise(dt, 1) == 1) return state_;
+  if (!base_.done) advance_law(dt);
+  if (window_ > 1) {
+    push({base_.position - origin_, base_.velocity, base_.acceleration});
+    average();
+  } else {
+    state_ = base_;
+  }
+  return state_;
+}
+
+int Reference::advance_steps(double dt, int count) {
+  int taken = 0;
+  while (taken < count) {
+    if (state_.done || !(dt > 0)) {
+      advance(dt);
+      return count;
+    }
+    if (!base_.done) {
+      const int k = cruise(dt, count - taken);
+      taken += k;
+      if (k > 0) continue;
+    }
+    advance(dt);
+    ++taken;
+    if (state_.done) break;
+  }
+  return taken;
 }
 
 void Reference::advance_law(double dt) {

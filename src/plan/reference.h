@@ -69,6 +69,10 @@ class Reference {
   // Moves the reference on by dt (s; dt <= 0 holds it where it is) and returns its new state.
   // The smoothing window counts calls that move it: one a physics step (ReferenceLimits::step).
   const ReferenceState& advance(double dt);
+  // advance(dt) `count` times, the same numbers, faster along straight cruise; stops after the
+  // step that brings it to rest (done), and returns how many steps it took (count when it was
+  // already done or dt <= 0: every step then holds it).
+  int advance_steps(double dt, int count);
   const ReferenceState& state() const { return state_; }
 
   double length() const { return total_; }  // Length of the smoothed path (m).
@@ -105,12 +109,15 @@ class Reference {
   void geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent, Vec3& curvature) const;
   // The C1 law's step: base_ moved on by dt > 0.
   void advance_law(double dt);
-  // The moving average: base_ into the window, state_ out of it.
-  void smooth();
-
+  // Up to `count` such steps, and the window's, while they are plain cruise along a leg, far from
+  // its end; returns how many (0: nothing is changed).
+  int cruise(double dt, int count);
   struct Sample {
     Vec3 position, velocity, acceleration;  // Position from the first waypoint (m).
   };
+  // The moving average: a sample into the window; state_ out of it.
+  void push(const Sample& in);
+  void average();
 
   ReferenceLimits limits_;
   std::vector<Piece> pieces_;

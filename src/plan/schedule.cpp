@@ -25,6 +25,17 @@ double closest_approach(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1, double* at) {
   return norm(r0 + u * d);
 }
 
+// A lower bound of the distance between any point of segment a0-a1 and any of b0-b1 (m): the
+// largest gap between their boxes along an axis (0 when the boxes overlap).
+double box_gap(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1) {
+  double gap = 0;
+  for (int i = 0; i < 3; ++i) {
+    gap = std::max(gap, std::min(b0[i], b1[i]) - std::max(a0[i], a1[i]));
+    gap = std::max(gap, std::min(a0[i], a1[i]) - std::max(b0[i], b1[i]));
+  }
+  return gap;
+}
+
 // Space cut into cubes; each holds, sorted by knot interval, the drones whose scheduled position
 // is in it at the start of the interval (moving entries), and the periods drones wait in it
 // (static entries: at the start before departure, at the goal after arrival).
@@ -39,21 +50,24 @@ class SpaceTimeIndex {
   void add(int drone, const ScheduledTrack& t) {
     if (static_cast<std::size_t>(drone) >= tracks_.size()) tracks_.resize(drone + 1);
     tracks_[drone] = &t;
-    std::vector<std::uint64_t> touched;
+    near_.valid = false;
+    std::vector<Cell*> touched;
+    std::uint64_t last_key = 0;
+    Cell* cell = nullptr;
     for (long k = t.first; k < t.last(); ++k) {
       const std::uint64_t c = key(t.at(k));
-      std::vector<Moving>& v = moving_[c];
-      if (v.empty() || v.back().k > k) touched.push_back(c);  // out of order: merge below
+      if (!cell || c != last_key) cell = &cells_[c], last_key = c;
+      std::vector<Moving>& v = cell->moving;
+      if (v.empty() || v.back().k > k) touched.push_back(cell);  // out of order: merge below
       v.push_back({k, drone});
     }
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    for (std::uint64_t c : touched) {
-      std::vector<Moving>& v = moving_[c];
-      std::stable_sort(v.begin(), v.end(), [](const Moving& a, const Moving& b) { return a.k < b.k; });
-    }
-    if (t.first > 0) statics_[key(t.q.front())].push_back({0, t.first, drone, t.q.front()});
-    statics_[key(t.q.back())].push_back({t.last(), LONG_MAX, drone, t.q.back()});
+    for (Cell* c : touched)
+      std::stable_sort(c->moving.begin(), c->moving.end(),
+                       [](const Moving& a, const Moving& b) { return a.k < b.k; });
+    if (t.first > 0) cells_[key(t.q.front())].statics.push_back({0, t.first, drone, t.q.front()});
+    cells_[key(t.q.back())].statics.push_back({t.last(), LONG_MAX, drone, t.q.back()});
   }
 
   // Calls f(other, dist, time) for every indexed drone other than `self` that comes within
@@ -136,6 +150,10 @@ class SpaceTimeIndex {
     int drone;
     Vec3 p;
   };
+  struct Cell {
+    std::vector<Moving> moving;  // By knot interval.
+    std::vector<Static> statics;
+  };
 
   static std::uint64_t pack(long x, long y, long z) {
     const auto u = [](long v) { return static_cast<std::uint64_t>(v + (1L << 20)) & 0x1FFFFF; };
@@ -151,23 +169,23 @@ class SpaceTimeIndex {
   template <class M, class S>
   void near_segment(Vec3 a0, Vec3 a1, int self, double within, double slack, long from, long to,
                     M&& on_moving, S&& on_static) const {
-    for_cells(a0, a1, [&](std::uint64_t c) {
-      if (auto it = moving_.find(c); it != moving_.end()) {
-        const auto [b, e] = interval_range(it->second, from, to);
-        for (auto x = b; x != e; ++x) {
-          if (x->drone == self) continue;
-          const ScheduledTrack& o = *tracks_[x->drone];
-          double u;
-          const double d = closest_approach(a0, a1, o.at(x->k), o.at(x->k + 1), &u) - slack;
-          if (d < within) on_moving(x->drone, x->k, d, u);
-        }
+    // The boxes' gap bounds each distance below: pairs it puts beyond within are skipped.
+    for_cells(a0, a1, [&](const Cell& c) {
+      const auto [b, e] = interval_range(c.moving, from, to);
+      for (auto x = b; x != e; ++x) {
+        if (x->drone == self) continue;
+        const ScheduledTrack& o = *tracks_[x->drone];
+        const Vec3 b0 = o.at(x->k), b1 = o.at(x->k + 1);
+        if (box_gap(a0, a1, b0, b1) - slack >= within) continue;
+        double u;
+        const double d = closest_approach(a0, a1, b0, b1, &u) - slack;
+        if (d < within) on_moving(x->drone, x->k, d, u);
       }
-      if (auto it = statics_.find(c); it != statics_.end())
-        for (const Static& st : it->second) {
-          if (st.drone == self) continue;
-          const double d = point_segment_distance(st.p, a0, a1) - slack;
-          if (d < within) on_static(st, d);
-        }
+      for (const Static& st : c.statics) {
+        if (st.drone == self || box_gap(a0, a1, st.p, st.p) - slack >= within) continue;
+        const double d = point_segment_distance(st.p, a0, a1) - slack;
+        if (d < within) on_static(st, d);
+      }
     });
   }
 
@@ -176,24 +194,25 @@ class SpaceTimeIndex {
   // wait within d < within of it.
   template <class M, class S>
   void near_point(Vec3 p, int self, double within, double slack, M&& on_moving, S&& on_static) const {
-    for_cells(p, p, [&](std::uint64_t c) {
-      if (auto it = moving_.find(c); it != moving_.end())
-        for (const Moving& x : it->second) {
-          if (x.drone == self) continue;
-          const ScheduledTrack& o = *tracks_[x.drone];
-          const double d = point_segment_distance(p, o.at(x.k), o.at(x.k + 1)) - slack;
-          if (d < within) on_moving(x.drone, x.k, d);
-        }
-      if (auto it = statics_.find(c); it != statics_.end())
-        for (const Static& st : it->second) {
-          if (st.drone == self) continue;
-          const double d = distance(st.p, p);
-          if (d < within) on_static(st, d);
-        }
+    for_cells(p, p, [&](const Cell& c) {
+      for (const Moving& x : c.moving) {
+        if (x.drone == self) continue;
+        const ScheduledTrack& o = *tracks_[x.drone];
+        const Vec3 b0 = o.at(x.k), b1 = o.at(x.k + 1);
+        if (box_gap(p, p, b0, b1) - slack >= within) continue;
+        const double d = point_segment_distance(p, b0, b1) - slack;
+        if (d < within) on_moving(x.drone, x.k, d);
+      }
+      for (const Static& st : c.statics) {
+        if (st.drone == self) continue;
+        const double d = distance(st.p, p);
+        if (d < within) on_static(st, d);
+      }
     });
   }
 
-  // f(cell) for every cell the box of a and b, grown by range + reach, overlaps.
+  // f(cell) for every non-empty cell the box of a and b, grown by range + reach, overlaps. The
+  // cells of the last box are kept: a track's next knots mostly ask for the same ones.
   template <class F>
   void for_cells(Vec3 a, Vec3 b, F&& f) const {
     const double g = range_ + reach_;
@@ -202,10 +221,18 @@ class SpaceTimeIndex {
       lo[i] = cell_of(std::min(a[i], b[i]) - g);
       hi[i] = cell_of(std::max(a[i], b[i]) + g);
     }
-    for (long x = lo[0]; x <= hi[0]; ++x)
-      for (long y = lo[1]; y <= hi[1]; ++y)
-        for (long z = lo[2]; z <= hi[2]; ++z)
-          f(pack(x, y, z));
+    if (!near_.valid || !std::equal(lo, lo + 3, near_.lo) || !std::equal(hi, hi + 3, near_.hi)) {
+      near_.cells.clear();
+      for (long x = lo[0]; x <= hi[0]; ++x)
+        for (long y = lo[1]; y <= hi[1]; ++y)
+          for (long z = lo[2]; z <= hi[2]; ++z)
+            if (auto it = cells_.find(pack(x, y, z)); it != cells_.end())
+              near_.cells.push_back(&it->second);
+      std::copy(lo, lo + 3, near_.lo);
+      std::copy(hi, hi + 3, near_.hi);
+      near_.valid = true;
+    }
+    for (const Cell* c : near_.cells) f(*c);
   }
 
   // The entries of a cell with knot interval in [from, to).
@@ -219,8 +246,13 @@ class SpaceTimeIndex {
 
   double range_, reach_, cell_;
   std::vector<const ScheduledTrack*> tracks_;
-  std::unordered_map<std::uint64_t, std::vector<Moving>> moving_;
-  std::unordered_map<std::uint64_t, std::vector<Static>> statics_;
+  std::unordered_map<std::uint64_t, Cell> cells_;  // Elements stay put as it grows.
+  // for_cells()'s last box and its cells (cleared by add(), which may make new ones).
+  mutable struct {
+    bool valid = false;
+    long lo[3], hi[3];
+    std::vector<const Cell*> cells;
+  } near_;
 };
 
 // The departures given, one per drone, 0 where none is.
@@ -314,12 +346,15 @@ ScheduledTrack scheduled_track(const Path& path, double departure, const Referen
   }
   // The flight's stepping (fly/flight_loop.cpp): at step n the reference moves by the part of
   // the step after the departure.
+  // Whole steps are taken together (Reference::advance_steps, the same numbers).
   long n = t.first * rules.knot_steps;
   while (true) {
-    for (int s = 0; s < rules.knot_steps; ++s) {
-      ++n;
-      const double moving = std::min(dt, n * dt - departure);
-      if (moving > 0) ref.advance(moving);
+    for (int s = 0; s < rules.knot_steps;) {
+      const double moving = std::min(dt, (n + 1) * dt - departure);
+      int taken = 1;
+      if (moving >= dt) taken = ref.advance_steps(dt, rules.knot_steps - s);
+      else if (moving > 0) ref.advance(moving);
+      n += taken, s += taken;
       if (ref.state().done && t.arrival == 0) t.arrival = n * dt;
     }
     t.q.push_back(ref.state().position);
