@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/rng.h"
 #include "fly/flight.h"
 #include "plan/reference.h"
 #include "plan/feasibility.h"
@@ -192,6 +193,62 @@ TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
 // = 12.5 s; at most until then plus the 3.75 s drone 1 takes to stop from cruise. And it is the
 // smallest such delay: stepped at every physics step, the two keep S apart with it, and not one
 // knot sooner (within the certificate's slack).
+// The index against all pairs: 40 drones on random two- and three-point paths in a 300 m box,
+// with random departures (waits at starts and goals overlap flights). For each drone, the
+// smallest distance over all others and all knot intervals, by the same closest approach of
+// the linear motions less the slack, taken here pair by pair with no index: the certificate's
+// bound is never above it (the index prunes nothing it should have kept), and every drone it
+// certifies is at least S from every other by that count. Then the same for a deconflicted swarm.
+TEST(ScheduleTest, IndexMissesNoPairThatAllPairsFind) {
+  const std::uint64_t seed = 20261221;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  Rng rng(seed);
+  std::vector<Path> paths;
+  std::vector<double> dep;
+  for (int i = 0; i < 40; ++i) {
+    auto point = [&] { return Vec3{rng.uniform(0, 300), rng.uniform(0, 300), rng.uniform(20, 80)}; };
+    Path p = {point(), point()};
+    if (i % 3 == 0) p.insert(p.begin() + 1, point());
+    paths.push_back(p);
+    dep.push_back(rng.uniform(0, 30));
+  }
+  const Scene s = testing::box_scene({0, 0, 0}, {300, 300, 100}, paths, {}, 12.0, "random");
+  auto all_pairs = [&](const std::vector<double>& departures, const ScheduleReport& r) {
+    const ReferenceLimits l = reference_limits(s.flight);
+    std::vector<ScheduledTrack> t;
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      t.push_back(scheduled_track(paths[i], departures[i], l, r.rules));
+    long end = 0;
+    for (const ScheduledTrack& x : t) end = std::max(end, x.last() + 1);
+    int above = 0, conflicts = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      double best = 1e300;
+      for (std::size_t j = 0; j < t.size(); ++j)
+        for (long k = 0; j != i && k <= end; ++k) {
+          const Vec3 a0 = t[i].at(k), a1 = t[i].at(k + 1), b0 = t[j].at(k), b1 = t[j].at(k + 1);
+          const Vec3 r0 = a0 - b0, d = (a1 - b1) - r0;
+          const double dd = dot(d, d), u = dd > 0 ? std::clamp(-dot(r0, d) / dd, 0.0, 1.0) : 0.0;
+          best = std::min(best, norm(r0 + u * d) - r.rules.slack);
+        }
+      const double reported = r.drones[i].min_separation;  // Capped at 2 S when none is near.
+      if (reported > std::min(best, 2 * r.rules.separation) + 1e-9) ++above;
+      if (r.drones[i].certified && best < r.rules.separation) ++conflicts;
+    }
+    EXPECT_EQ(above, 0);
+    EXPECT_EQ(conflicts, 0);
+  };
+  const ScheduleReport checked = check_schedule(s, paths, dep);
+  EXPECT_LT(checked.certified, 40);  // Some pairs do meet: the comparison means something.
+  all_pairs(dep, checked);
+  Scene timed = s;
+  timed.planner.deconfliction = Deconfliction::kTime;
+  const ScheduleReport r = deconflict(timed, paths, dep);
+  std::vector<double> deconflicted;
+  for (const DroneSchedule& d : r.drones) deconflicted.push_back(d.departure);
+  EXPECT_GT(r.certified, checked.certified);
+  all_pairs(deconflicted, r);
+}
+
 TEST(ScheduleTest, ADroneRestingInAnothersWayIsScheduledAfterIt) {
   Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
                                {{{400, 500, 100}, {600, 500, 100}}, {{600, 100, 100}, {600, 900, 100}}},

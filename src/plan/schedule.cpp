@@ -25,16 +25,20 @@ double closest_approach(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1, double* at) {
   return norm(r0 + u * d);
 }
 
-// A lower bound of the distance between any point of segment a0-a1 and any of b0-b1 (m): the
-// largest gap between their boxes along an axis (0 when the boxes overlap).
-double box_gap(Vec3 a0, Vec3 a1, Vec3 b0, Vec3 b1) {
-  double gap = 0;
-  for (int i = 0; i < 3; ++i) {
-    gap = std::max(gap, std::min(b0[i], b1[i]) - std::max(a0[i], a1[i]));
-    gap = std::max(gap, std::min(a0[i], a1[i]) - std::max(b0[i], b1[i]));
+// The box of a segment grown by g on every side: every point within g of the segment is in it,
+// so a segment with no point in it is farther than g from the segment.
+struct GrownBox {
+  Vec3 lo, hi;
+  GrownBox(Vec3 a0, Vec3 a1, double g)
+      : lo{std::min(a0.x, a1.x) - g, std::min(a0.y, a1.y) - g, std::min(a0.z, a1.z) - g},
+        hi{std::max(a0.x, a1.x) + g, std::max(a0.y, a1.y) + g, std::max(a0.z, a1.z) + g} {}
+  // False when segment b0-b1's box and this one are apart (then so are the segments).
+  bool meets(Vec3 b0, Vec3 b1) const {
+    return std::max(b0.x, b1.x) >= lo.x && std::min(b0.x, b1.x) <= hi.x &&
+           std::max(b0.y, b1.y) >= lo.y && std::min(b0.y, b1.y) <= hi.y &&
+           std::max(b0.z, b1.z) >= lo.z && std::min(b0.z, b1.z) <= hi.z;
   }
-  return gap;
-}
+};
 
 // Space cut into cubes; each holds, sorted by knot interval, the drones whose scheduled position
 // is in it at the start of the interval (moving entries), and the periods drones wait in it
@@ -169,20 +173,21 @@ class SpaceTimeIndex {
   template <class M, class S>
   void near_segment(Vec3 a0, Vec3 a1, int self, double within, double slack, long from, long to,
                     M&& on_moving, S&& on_static) const {
-    // The boxes' gap bounds each distance below: pairs it puts beyond within are skipped.
+    // Pairs whose boxes are apart by within + slack or more are farther: skipped.
+    const GrownBox box(a0, a1, within + slack);
     for_cells(a0, a1, [&](const Cell& c) {
       const auto [b, e] = interval_range(c.moving, from, to);
       for (auto x = b; x != e; ++x) {
         if (x->drone == self) continue;
         const ScheduledTrack& o = *tracks_[x->drone];
-        const Vec3 b0 = o.at(x->k), b1 = o.at(x->k + 1);
-        if (box_gap(a0, a1, b0, b1) - slack >= within) continue;
+        const Vec3* q = o.q.data() + (x->k - o.first);  // A moving interval: k in [first, last).
+        if (!box.meets(q[0], q[1])) continue;
         double u;
-        const double d = closest_approach(a0, a1, b0, b1, &u) - slack;
+        const double d = closest_approach(a0, a1, q[0], q[1], &u) - slack;
         if (d < within) on_moving(x->drone, x->k, d, u);
       }
       for (const Static& st : c.statics) {
-        if (st.drone == self || box_gap(a0, a1, st.p, st.p) - slack >= within) continue;
+        if (st.drone == self || !box.meets(st.p, st.p)) continue;
         const double d = point_segment_distance(st.p, a0, a1) - slack;
         if (d < within) on_static(st, d);
       }
@@ -194,13 +199,14 @@ class SpaceTimeIndex {
   // wait within d < within of it.
   template <class M, class S>
   void near_point(Vec3 p, int self, double within, double slack, M&& on_moving, S&& on_static) const {
+    const GrownBox box(p, p, within + slack);
     for_cells(p, p, [&](const Cell& c) {
       for (const Moving& x : c.moving) {
         if (x.drone == self) continue;
         const ScheduledTrack& o = *tracks_[x.drone];
-        const Vec3 b0 = o.at(x.k), b1 = o.at(x.k + 1);
-        if (box_gap(p, p, b0, b1) - slack >= within) continue;
-        const double d = point_segment_distance(p, b0, b1) - slack;
+        const Vec3* q = o.q.data() + (x.k - o.first);  // A moving interval: k in [first, last).
+        if (!box.meets(q[0], q[1])) continue;
+        const double d = point_segment_distance(p, q[0], q[1]) - slack;
         if (d < within) on_moving(x.drone, x.k, d);
       }
       for (const Static& st : c.statics) {
