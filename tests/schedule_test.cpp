@@ -13,6 +13,7 @@
 #include "plan/feasibility.h"
 #include "plan/schedule.h"
 #include "scene/generate.h"
+#include "scene/scene_validation.h"
 #include "test_util.h"
 
 namespace swarmsim {
@@ -64,6 +65,27 @@ TEST(ScheduleTest, RulesFollowTheCorridorAndTheSafetyDistance) {
   EXPECT_EQ(r.separation, 20);                   // sd above 2 (2.5 + 0.5) = 6
   EXPECT_EQ(r.knot_steps, 50);                   // 0.25 s of 5 ms steps
   EXPECT_NEAR(r.slack, 4 * 0.25 * 0.25 / 4, 1e-15);  // a_max h^2 / 4
+}
+
+TEST(ScheduleTest, AWiderAllowanceWidensTheSeparationOnlyBeyondTheSafetyDistance) {
+  Scene s = crossing();
+  s.planner.schedule_allowance = 6;  // sd 20 >= 2 (6 + 0.5) = 13: S unchanged
+  ScheduleRules r = schedule_rules(s);
+  EXPECT_EQ(r.allowance, 6);
+  EXPECT_EQ(r.separation, 20);
+  s.planner.schedule_allowance = 12;  // 2 (12 + 0.5) = 25 > sd
+  r = schedule_rules(s);
+  EXPECT_EQ(r.separation, 25);
+  // Less than half the corridor (a drone may be 2.5 m across its path) is refused.
+  s.planner.schedule_allowance = 2;
+  try {
+    validate_scene(s);
+    ADD_FAILURE() << "an allowance under half the corridor accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), std::string("planner.schedule_allowance"));
+    EXPECT_EQ(e.rule(), std::string("must be 0 (half of flight.corridor) or at least half of "
+                                    "flight.corridor (2.5 m): a drone may be that far across its path"));
+  }
 }
 
 TEST(ScheduleTest, SimultaneousCrossingIsNotCertifiedAndNamesTheOtherDroneAndTheTime) {

@@ -321,7 +321,8 @@ ScheduleReport report_of(const std::vector<ScheduledTrack>& tracks,
 ScheduleRules schedule_rules(const Scene& scene) {
   const CertificateRules c = certificate_rules(scene);
   ScheduleRules r;
-  r.allowance = 0.5 * scene.flight.corridor;
+  r.allowance = scene.planner.schedule_allowance > 0 ? scene.planner.schedule_allowance
+                                                     : 0.5 * scene.flight.corridor;
   r.drone_radius = c.drone_radius;
   r.separation = std::max(scene.planner.safety_distance, 2 * (r.allowance + r.drone_radius));
   r.step = scene.flight.timestep;

@@ -24,8 +24,9 @@
 namespace swarmsim {
 
 struct ScheduleRules {
-  double allowance = 0;     // How far a drone may be from its scheduled position (m): half the
-                            // corridor, the tracking half of it (the verdict holds it to that).
+  double allowance = 0;     // How far a drone may be from its scheduled position (m):
+                            // planner.schedule_allowance, by default half the corridor (the
+                            // verdict holds it to that).
   double drone_radius = 0;  // The certificate's drone radius (m).
   double separation = 0;    // Scheduled positions of two drones at least this apart at every
                             // instant (m): max(planner.safety_distance, 2 (allowance + radius)).

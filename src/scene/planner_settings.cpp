@@ -94,6 +94,10 @@ std::vector<PlannerSetting> make_table() {
             "\"space\" (paths apart) or \"time\" (scheduled positions apart: departure delays)"),
       number("max_delay", &P::max_delay, closed(0, 1e6), "must be in [0, 1e6] s",
              "longest departure delay deconfliction \"time\" may give a drone (s)"),
+      number("schedule_allowance", &P::schedule_allowance, closed(0, 1e4),
+             "must be in [0, 1e4] m (0 = half of flight.corridor)",
+             "how far a drone may be off its scheduled position under \"time\" (m); 0 = half "
+             "the corridor"),
   };
 }
 

@@ -69,6 +69,10 @@ struct PlannerSettings {
   // and the longest delay the latter may give a drone (s).
   Deconfliction deconfliction = Deconfliction::kSpace;
   double max_delay = 600;
+  // How far a drone may be from its scheduled position (m): the 4-D certificate's margin and the
+  // verdict's limit. 0 = half the corridor (the tracker's cross-track bound); larger values also
+  // cover along-track lag, which the corridor does not bound (docs/schedule.md).
+  double schedule_allowance = 0;
 };
 
 // A range of values: [lo, hi], either end open or unbounded.

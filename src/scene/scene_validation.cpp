@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/number_format.h"
 #include "common/numbering.h"
 
 namespace swarmsim {
@@ -83,6 +84,12 @@ void validate_scene(const Scene& s) {
   if (!(fl.tilt_limit_deg > 0 && fl.tilt_limit_deg <= 180))
     throw InputError(f, "flight.tilt_limit_deg", "must be in (0, 180] degrees");
   check_air_needs_drag(s);
+  const double half_corridor = 0.5 * fl.corridor;
+  if (s.planner.schedule_allowance != 0 && s.planner.schedule_allowance < half_corridor)
+    throw InputError(f, "planner.schedule_allowance",
+                     format_doubles("must be 0 (half of flight.corridor) or at least half of "
+                                    "flight.corridor (%g m): a drone may be that far across its path",
+                                    half_corridor));
 }
 
 void check_air_needs_drag(const Scene& s) {
