@@ -326,6 +326,38 @@ TEST(ScheduleTest, HubIsSeparatedInTimeAndFliesSafe) {
   }
 }
 
+// A headwind gust holds a drone back beyond what the governor tolerates, so its reference falls
+// behind the schedule; at pace 1 it would stay behind for the rest of the flight. It catches up
+// (fly/flight_control.cpp): the slip peaks in the gust, then shrinks to what still air leaves,
+// well before the goal.
+TEST(ScheduleTest, AReferenceHeldBackByAGustCatchesUpWithTheSchedule) {
+  const std::vector<Path> paths = {{{20, 100, 60}, {1520, 100, 60}}};
+  Scene s = testing::box_scene({0, 0, 0}, {1540, 200, 120}, paths, {}, 12.0, "gust");
+  s.planner.deconfliction = Deconfliction::kTime;
+  s.planner.schedule_allowance = 30;  // The verdict lets it be that far behind: slip is measured.
+  s.disturbance.gust.amplitude = 7;
+  s.disturbance.gust.length = 80;
+  s.disturbance.gust.times = {20};
+  s.disturbance.gust.direction = {-1, 0, 0};
+  validate_scene(s);
+  FlightOptions o;
+  o.departures = {0.0};
+  const FlightResult f = fly(s, paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  double peak = 0, peak_time = 0, late = 0;
+  int rows = 0;
+  for (const LogRow& row : f.log) {
+    if (row.schedule_slip > peak) peak = row.schedule_slip, peak_time = row.time;
+    if (row.time > 70 && row.time < 95) late = std::max(late, row.schedule_slip), ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  std::printf("slip peak %.2f m at %.1f s, largest from 70 to 95 s %.3f m (%d rows); arrival %.1f s\n",
+              peak, peak_time, late, rows, f.summary.drones[0].arrival_time);
+  EXPECT_GT(peak, 2 * std::max(0.25 * s.flight.corridor, 1.0));  // beyond where the governor stops it
+  EXPECT_LT(late, 0.2);
+  EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
+}
+
 TEST(ScheduleTest, AScheduleFlownPerturbedBeyondItsSlackIsCaughtByTheVerdict) {
   // The certified schedule departs drone 2 at 2.0 s; flown at 0.5 s instead, the drones pass the
   // crossing v 0.5 / sqrt(2) = 5.3 m apart in schedule, so in flight under 15 m (S less two

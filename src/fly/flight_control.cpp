@@ -12,17 +12,36 @@ Eigen::Vector3d eig(Vec3 v) { return {v.x, v.y, v.z}; }
 // farther stops it, so a drone held back by wind or drag is waited for instead of cutting
 // corners to catch up. Below governor_slow (every nominal flight measured) it changes nothing.
 // It acts on what the drone knows of itself (the estimate). Returns the governed reference and
-// in *pace the reference's pace in [0, 1].
+// in *pace the reference's pace: k in [0, 1] times catch_up (below; 1 but on a schedule).
 ReferenceState governed_reference(const ReferenceState& ref, const BodyState& sensed,
-                                  double corridor, double* pace) {
+                                  double corridor, double catch_up, double* pace) {
   const double lag = (sensed.position - eig(ref.position)).norm();  // (m)
   const double slow = std::max(0.25 * corridor, 1.0), stop = 2 * slow;
-  const double k = std::clamp((stop - lag) / (stop - slow), 0.0, 1.0);
+  // The catch-up only while the drone keeps within slow / 2 of its reference, fading to none at
+  // slow, where the governor begins: a drone that cannot fly faster is not asked to.
+  const double room = std::clamp((slow - lag) / (0.5 * slow), 0.0, 1.0);
+  const double k = std::clamp((stop - lag) / (stop - slow), 0.0, 1.0) *
+                   (catch_up == 1.0 ? 1.0 : 1.0 + (catch_up - 1.0) * room);
   *pace = k;
   ReferenceState governed = ref;
   governed.velocity = k * ref.velocity;
   governed.acceleration = (k * k) * ref.acceleration;
   return governed;
+}
+
+// On a schedule (deconfliction "time"), a reference the governor held back is behind the
+// scheduled position, and at pace 1 it would stay behind for the rest of the flight (every gust
+// adding to it). It catches up instead: pace 1 + gap / (v_cruise tau), at most kCatchUpMax, so
+// each step closes at most dt / tau of the gap (it never passes the schedule) and the drone flies
+// at most kCatchUpMax times the cruise speed meanwhile. 1 exactly when the reference is on the
+// schedule (every flight the governor leaves alone).
+constexpr double kCatchUpMax = 1.1;
+constexpr double kCatchUpSeconds = 2.0;  // tau (s)
+double catch_up_pace(const ReferenceState& schedule, const ReferenceState& reference,
+                     double cruise_speed) {
+  const double gap = distance(schedule.position, reference.position);
+  if (!(gap > 0)) return 1.0;
+  return std::min(kCatchUpMax, 1.0 + gap / (cruise_speed * kCatchUpSeconds));
 }
 
 // The drag on drone i in the coming step: its own in varying wind or air from altitude (updated
@@ -102,7 +121,11 @@ TrackerStep tracker_step(const FlightInput& in, FlightState& s, int i) {
   t.truth = body_state(s.physics.d, a);
   t.wind = dist.advance_wind(i, t.truth.position, t.truth.velocity, dt);
   t.sensed = dist.sensed(i, t.truth, s.disturbance.specific_force[i], gravity);
-  t.reference = governed_reference(dr.references[i].state(), t.sensed, in.settings.corridor, &dr.pace[i]);
+  const double catch_up = dr.schedules.empty() ? 1.0
+                         : catch_up_pace(dr.schedules[i].state(), dr.references[i].state(),
+                                         in.settings.cruise_speed);
+  t.reference = governed_reference(dr.references[i].state(), t.sensed, in.settings.corridor,
+                                   catch_up, &dr.pace[i]);
   t.rotors = track(t.sensed, gravity, a, dr.gains[i], t.reference, dt, dr.tracker_states[i]);
   return t;
 }

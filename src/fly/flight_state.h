@@ -64,7 +64,8 @@ struct FlightDrones {
   // (pace 1, not governed); empty otherwise.
   std::vector<Reference> schedules;
   std::vector<TrackerState> tracker_states;
-  std::vector<double> pace;   // Reference time per simulated time, in [0, 1] (the governor).
+  std::vector<double> pace;   // Reference time per simulated time: the governor, in [0, 1], and
+                              // on a schedule its catch-up, up to 1.1 (fly/flight_control.cpp).
   double radius = 0;          // Bounding radius of a hull (m): clearances are measured from it.
 };
 
