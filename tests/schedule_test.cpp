@@ -161,17 +161,49 @@ TEST(ScheduleTest, LowerBoundHoldsOnCurvedAndStoppingPaths) {
 
 TEST(ScheduleTest, HeadOnOnOneLineIsUnresolvedAndSaysWhy) {
   // B starts on A's line, ahead of it, and flies back along it: whenever B leaves, the two meet
-  // on the line (or A passes B waiting). No delay separates them; B keeps its departure and the
-  // report names A.
-  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+  // on the line (or A passes B waiting). No delay separates them, and in a tube 40 m across no
+  // offset fits (up, down, left and right all leave the space): B keeps its departure and path,
+  // and the report names A.
+  Scene s = testing::box_scene({0, 480, 80}, {1000, 520, 120},
                                {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}},
                                {}, 20.0, "head-on");
   s.planner.max_delay = 120;
   const ScheduleReport r = deconflict(s, straight(s), {});
   EXPECT_EQ(r.unresolved, 1);
+  EXPECT_EQ(r.offset, 0);
   EXPECT_EQ(r.drones[1].delay, 0);
   EXPECT_FALSE(r.drones[1].certified);
+  EXPECT_EQ(r.paths[1], straight(s)[1]);
   EXPECT_NE(r.drones[1].why.find("drone 1"), std::string::npos) << r.drones[1].why;
+}
+
+TEST(ScheduleTest, HeadOnWithRoomIsMovedAsideAndFliesSafe) {
+  // The same pair in open space: B's path moved up by S + 2 A = 20 + 2 x 2.5 = 25 m (start,
+  // start + 25 m up, goal + 25 m up, goal), which keeps S from A's line whenever they pass, and
+  // B's climb at x = 800 is done long before A gets there (800 m at 15 m/s). Both certified; flown
+  // in physics both pass, at least S - 2 A apart.
+  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                               {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}},
+                               {}, 20.0, "head-on");
+  s.planner.deconfliction = Deconfliction::kTime;
+  s.planner.max_delay = 120;
+  const ScheduleReport r = deconflict(s, straight(s), {});
+  EXPECT_EQ(r.unresolved, 0);
+  EXPECT_EQ(r.offset, 1);
+  EXPECT_EQ(r.certified, 2);
+  EXPECT_STREQ(r.drones[1].offset, "up");
+  EXPECT_STREQ(r.drones[0].offset, "");
+  const Path up = {{800, 500, 100}, {800, 500, 125}, {100, 500, 125}, {100, 500, 100}};
+  EXPECT_EQ(r.paths[1], up);
+  EXPECT_EQ(r.paths[0], straight(s)[0]);
+  FlightOptions o;
+  o.keep_log = false;
+  for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
+  const FlightResult f = fly(s, r.paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
+  for (const DroneSummary& d : f.summary.drones)
+    EXPECT_GE(d.min_separation, r.rules.separation - 2 * r.rules.allowance);
 }
 
 TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
@@ -235,7 +267,8 @@ TEST(ScheduleTest, IndexMissesNoPairThatAllPairsFind) {
     dep.push_back(rng.uniform(0, 30));
   }
   const Scene s = testing::box_scene({0, 0, 0}, {300, 300, 100}, paths, {}, 12.0, "random");
-  auto all_pairs = [&](const std::vector<double>& departures, const ScheduleReport& r) {
+  auto all_pairs = [&](const std::vector<double>& departures, const ScheduleReport& r,
+                       const std::vector<Path>& paths) {
     const ReferenceLimits l = reference_limits(s.flight);
     std::vector<ScheduledTrack> t;
     for (std::size_t i = 0; i < paths.size(); ++i)
@@ -261,14 +294,14 @@ TEST(ScheduleTest, IndexMissesNoPairThatAllPairsFind) {
   };
   const ScheduleReport checked = check_schedule(s, paths, dep);
   EXPECT_LT(checked.certified, 40);  // Some pairs do meet: the comparison means something.
-  all_pairs(dep, checked);
+  all_pairs(dep, checked, paths);
   Scene timed = s;
   timed.planner.deconfliction = Deconfliction::kTime;
   const ScheduleReport r = deconflict(timed, paths, dep);
   std::vector<double> deconflicted;
   for (const DroneSchedule& d : r.drones) deconflicted.push_back(d.departure);
   EXPECT_GT(r.certified, checked.certified);
-  all_pairs(deconflicted, r);
+  all_pairs(deconflicted, r, r.paths);  // Those moved aside included.
 }
 
 TEST(ScheduleTest, ADroneRestingInAnothersWayIsScheduledAfterIt) {

@@ -88,8 +88,9 @@ int run_plan(int argc, char** argv) {
   if (plan.scheduled) {
     const ScheduleReport& r = plan.schedule;
     std::printf("  schedule (deconfliction \"time\"): %d delayed, total delay %.2f s, largest %.2f s; "
-                "makespan %.2f s (%.2f s undelayed); %d unresolved\n",
-                r.delayed, r.total_delay, r.max_delay, r.makespan, r.undelayed_makespan, r.unresolved);
+                "makespan %.2f s (%.2f s undelayed); %d moved aside, %d unresolved\n",
+                r.delayed, r.total_delay, r.max_delay, r.makespan, r.undelayed_makespan, r.offset,
+                r.unresolved);
   }
   std::printf("  formation FV %.5f, %lld evaluations, wall time %.3f s\n", formation,
               plan.evaluations(), plan.seconds);

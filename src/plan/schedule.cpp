@@ -383,6 +383,32 @@ ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths
 // Rounds of deconfliction at most: the scene's order and up to three repairs of it.
 constexpr int kOrderRounds = 4;
 
+namespace {
+
+// Path p moved aside by o: its first and last points kept, every point between them and copies
+// of the two ends moved by o: start, start + o, ..., goal + o, goal.
+Path moved_aside(const Path& p, Vec3 o) {
+  Path q = {p.front()};
+  for (const Vec3& w : p) q.push_back(w + o);
+  q.push_back(p.back());
+  return q;
+}
+
+// The offsets tried, in order, for a path from a to b: up, down, then left and right of the
+// horizontal direction from a to b (none when it is vertical), each of length d.
+std::vector<std::pair<const char*, Vec3>> offsets(Vec3 a, Vec3 b, double d) {
+  std::vector<std::pair<const char*, Vec3>> o = {{"up", {0, 0, d}}, {"down", {0, 0, -d}}};
+  const double hx = b.x - a.x, hy = b.y - a.y, h = std::hypot(hx, hy);
+  if (h > 1e-9) {
+    const Vec3 left{-hy / h * d, hx / h * d, 0};
+    o.push_back({"left", left});
+    o.push_back({"right", -1.0 * left});
+  }
+  return o;
+}
+
+}  // namespace
+
 ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
                           const std::vector<double>& departures) {
   const ScheduleRules rules = schedule_rules(scene);
@@ -431,10 +457,57 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
     best = std::move(r);
     order = std::move(next);
   }
+  // The drones still unresolved, in order, against every other drone as scheduled: their own
+  // path, else moved aside by S + 2 A (so its inner part keeps S from the old line and from a
+  // drone tracking it, whatever the timing), when that path keeps its obstacle, ground and space
+  // rules. The drones already taken are in the index; an unresolved one enters it once taken.
+  std::vector<Path> flown = paths;
+  std::vector<const char*> moved(paths.size(), "");
+  std::vector<ScheduledTrack> offset_tracks(paths.size());
+  std::vector<int> still;
+  if (!best.unresolved.empty()) {
+    std::vector<char> open(paths.size(), 0);
+    for (const int i : best.unresolved) open[i] = 1;
+    SpaceTimeIndex index(rules.separation, rules.reach);
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      if (!open[i]) index.add(static_cast<int>(i), best.tracks[i]);
+    const ReferenceLimits limits = reference_limits(scene.flight);
+    const double d = rules.separation + 2 * rules.allowance;
+    std::vector<int> diff;
+    for (const int i : best.unresolved) {
+      long j = index.smallest_free_delay(i, undelayed[i], rules.separation, rules.slack,
+                                         max_knots, diff);
+      if (j >= 0) {
+        best.tracks[i] = undelayed[i].delayed(j, rules.knot);
+      } else if (paths[i].size() >= 2) {
+        for (const auto& [name, o] : offsets(paths[i].front(), paths[i].back(), d)) {
+          const Path q = moved_aside(paths[i], o);
+          const DroneFeasibility f = check_feasibility(scene, {q})[0];
+          if (f.obstacle_crossings || f.ground_crossings || f.outside_space) continue;
+          ScheduledTrack t = scheduled_track(q, asked[i], limits, rules);
+          j = index.smallest_free_delay(i, t, rules.separation, rules.slack, max_knots, diff);
+          if (j < 0) continue;
+          flown[i] = q;
+          moved[i] = name;
+          offset_tracks[i] = std::move(t);
+          best.tracks[i] = offset_tracks[i].delayed(j, rules.knot);
+          break;
+        }
+      }
+      if (j < 0) still.push_back(i);
+      else best.dep[i] = asked[i] + j * rules.knot;
+      index.add(i, best.tracks[i]);
+    }
+  }
   std::vector<double> arrivals;
   for (const ScheduledTrack& t : undelayed) arrivals.push_back(t.arrival);
   ScheduleReport r = report_of(best.tracks, best.dep, asked, arrivals, rules);
-  r.unresolved = static_cast<int>(best.unresolved.size());
+  r.unresolved = static_cast<int>(still.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    r.drones[i].offset = moved[i];
+    r.offset += *moved[i] != '\0';
+  }
+  r.paths = std::move(flown);
   return r;
 }
 

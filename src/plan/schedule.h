@@ -70,6 +70,8 @@ struct DroneSchedule {
   double time = 0;
   bool certified = false;     // min_separation >= rules.separation.
   std::string why;            // Empty when certified, else the rule, the neighbour and the time.
+  const char* offset = "";    // "up", "down", "left" or "right" when deconflict() moved its path
+                              // aside (ScheduleReport::paths), else "".
 };
 
 struct ScheduleReport {
@@ -82,6 +84,9 @@ struct ScheduleReport {
   int delayed = 0;                // Drones with a delay.
   int certified = 0;              // Drones 4-D certified.
   int unresolved = 0;             // Drones deconfliction found no delay for within max_delay.
+  int offset = 0;                 // Drones whose path deconfliction moved aside.
+  std::vector<Path> paths;        // deconflict(): the paths the schedule is for (those given, but
+                                  // the ones moved aside).
 };
 
 // The 4-D certificate of `paths` flown on `departures` (s; empty: all 0).
@@ -94,7 +99,12 @@ ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths
 // departure asked and is reported unresolved. The order is the scene's, then repaired: while it
 // lowers their number, the drones left unresolved go first in a next round (up to four rounds;
 // a drone that must pass before another comes to rest in its way). Minimises each drone's delay
-// in turn (not the makespan); both are reported. Then check_schedule() of the result.
+// in turn (not the makespan); both are reported. Then each drone still unresolved, in order,
+// against every other drone as scheduled: its own path again, else that path moved aside
+// (where timing cannot separate, as head-on on one line): its inner part raised, lowered or
+// shifted left or right by an offset (below), the ends joined to it, kept only if its obstacle,
+// ground and space rules hold and a delay then separates it. Then check_schedule() of the
+// result (paths in ScheduleReport::paths).
 ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
                           const std::vector<double>& departures);
 

@@ -50,6 +50,10 @@ void certify_plan(const Scene& scene, SwarmPlan& plan) {
   if (scene.planner.deconfliction != Deconfliction::kTime) return;
   const auto t0 = std::chrono::steady_clock::now();
   plan.schedule = deconflict(scene, paths, {});
+  if (plan.schedule.offset > 0) {  // Paths moved aside: theirs are the plan's, certified anew.
+    for (std::size_t i = 0; i < plan.drones.size(); ++i) plan.drones[i].path = plan.schedule.paths[i];
+    plan.feasibility = check_feasibility(scene, plan.schedule.paths);
+  }
   plan.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   plan.scheduled = true;
   use_schedule(plan.feasibility, plan.schedule);
