@@ -2,7 +2,7 @@
 """Re-fly the certified drones of past headline campaigns that tilted beyond a threshold.
 
 For every certified drone whose max_tilt_deg exceeded --threshold (default 55) in any of the
-campaign runs read (default: campaigns/runs/headline and campaigns/runs/headline-mixer-trial),
+campaign runs read (default: campaigns/runs/headline-tracker-before and campaigns/runs/headline-mixer-trial),
 this script, with the binary given by --swarmsim:
 
   1. regenerates the job's scene with `swarmsim scene generate`, using the command the run's
@@ -43,7 +43,7 @@ import sys
 import tomllib
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_RUNS = [os.path.join(REPO, "campaigns", "runs", "headline"),
+DEFAULT_RUNS = [os.path.join(REPO, "campaigns", "runs", "headline-tracker-before"),
                 os.path.join(REPO, "campaigns", "runs", "headline-mixer-trial")]
 
 
