@@ -6,6 +6,9 @@
 
 #include "common/error.h"
 #include "plan/paths_io.h"
+#include "planners/registry.h"
+#include "plan/swarm_planner.h"
+#include <nlohmann/json.hpp>
 #include "test_util.h"
 
 namespace swarmsim {
@@ -125,6 +128,27 @@ TEST(PathsIoTest, ScheduleRejections) {
     EXPECT_NE(std::string(e.what()).find("field 'drone[1].departure': is missing"), std::string::npos)
         << e.what();
   }
+}
+
+// A head-on pair planned under "time" (the tangent planner's straight lines, then deconflict):
+// paths.json carries the second drone's path moved up, says so, and reads back to the path flown.
+TEST(PathsIoTest, APathMovedAsideIsWrittenAndReadBack) {
+  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                               {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}},
+                               {}, 20.0, "head-on");
+  s.planner.deconfliction = Deconfliction::kTime;
+  s.planner.max_delay = 120;
+  const SwarmPlan plan = plan_swarm(s, *make_algorithm("tangent", s.planner), 1);
+  const nlohmann::json j = nlohmann::json::parse(paths_json(plan, s));
+  EXPECT_EQ(j["schedule"]["moved_aside_drones"], 1);
+  EXPECT_EQ(j["schedule"]["unresolved_drones"], 0);
+  EXPECT_TRUE(j["drones"][0]["schedule"]["moved_aside"].is_null());
+  EXPECT_EQ(j["drones"][1]["schedule"]["moved_aside"], "up");
+  EXPECT_EQ(j["drones"][1]["certified"], true);
+  const std::vector<Path> back = parse_paths(paths_json(plan, s), "paths.json", s);
+  const Path up = {{800, 500, 100}, {800, 500, 125}, {100, 500, 125}, {100, 500, 100}};
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1], up);
 }
 
 TEST(PathsIoTest, SeedAndAlgorithmReadInEveryForm) {

@@ -34,6 +34,7 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
                      {"knot", r.rules.knot},
                      {"certified_drones", r.certified},
                      {"unresolved_drones", r.unresolved},
+                     {"moved_aside_drones", r.offset},
                      {"makespan", r.makespan},
                      {"undelayed_makespan", r.undelayed_makespan},
                      {"total_delay", r.total_delay},
@@ -79,7 +80,8 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
                         {"certified", s.certified},
                         {"min_separation", s.min_separation},
                         {"closest_drone", number_or_null(s.neighbour)},
-                        {"time", s.time}};
+                        {"time", s.time},
+                        {"moved_aside", *s.offset ? nlohmann::ordered_json(s.offset) : nlohmann::ordered_json()}};
     }
     j["drones"].push_back(dj);
   }
