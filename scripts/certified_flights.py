@@ -11,15 +11,10 @@ smallest tilt at least 99 % of the certified drones' tilts do not exceed.
 import argparse
 import collections
 import csv
-import gzip
 import math
 import sys
 
-
-def read_rows(path):
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rt", newline="") as f:
-        return list(csv.DictReader(f))
+from campaign_rows import emit, read_rows
 
 
 def nearest_rank(sorted_values, q):
@@ -64,11 +59,7 @@ def main():
     failed = [f for c in cells.values() for f in c["failed"]]
     if failed:
         out += ["", "Certified drones that failed in flight:"] + ["- " + f for f in failed]
-    text = "\n".join(out) + "\n"
-    sys.stdout.write(text)
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
+    emit(out, a.out)
     return 0
 
 

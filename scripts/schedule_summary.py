@@ -14,15 +14,10 @@ sizes.
 import argparse
 import collections
 import csv
-import gzip
 import statistics
 import sys
 
-
-def read_rows(path):
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rt", newline="") as f:
-        return list(csv.DictReader(f))
+from campaign_rows import emit, read_rows
 
 
 def median(values):
@@ -86,11 +81,7 @@ def main():
             median(c["plan_s"])))
     if failed:
         out += ["", "Failed jobs (in no denominator):"] + ["- " + f for f in failed]
-    text = "\n".join(out) + "\n"
-    sys.stdout.write(text)
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
+    emit(out, a.out)
     return 0
 
 
