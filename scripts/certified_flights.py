@@ -8,13 +8,11 @@ their largest tilt: p50, p99 and maximum, and how many passed 55 and 70 degrees.
 Rows of failed jobs and drones not flown are left out. p99 is the nearest-rank percentile: the
 smallest tilt at least 99 % of the certified drones' tilts do not exceed.
 """
-import argparse
 import collections
-import csv
 import math
 import sys
 
-from campaign_rows import emit, read_rows
+from campaign_rows import arguments_and_rows, emit
 
 
 def nearest_rank(sorted_values, q):
@@ -25,15 +23,7 @@ def nearest_rank(sorted_values, q):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("results")
-    p.add_argument("--out", help="write the table here too (Markdown)")
-    a = p.parse_args()
-    try:
-        rows = read_rows(a.results)
-    except (OSError, csv.Error, EOFError) as e:
-        print("certified_flights: error: %s" % e, file=sys.stderr)
-        return 2
+    a, rows = arguments_and_rows(__doc__, "certified_flights")
     for field in ("planner", "status", "certified", "flights", "drone_pass", "max_tilt_deg"):
         if rows and field not in rows[0]:
             print("certified_flights: error: %s: field '%s': missing (not a campaign's results.csv)"

@@ -11,13 +11,11 @@ makespan is its latest scheduled arrival, its undelayed makespan the latest (arr
 its total delay the sum of delays. Medians over the formations of a cell; no pooling across
 sizes.
 """
-import argparse
 import collections
-import csv
 import statistics
 import sys
 
-from campaign_rows import emit, read_rows
+from campaign_rows import arguments_and_rows, emit
 
 
 def median(values):
@@ -25,15 +23,7 @@ def median(values):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("results")
-    p.add_argument("--out", help="write the table here too (Markdown)")
-    a = p.parse_args()
-    try:
-        rows = read_rows(a.results)
-    except (OSError, csv.Error) as e:
-        print("schedule_summary: error: %s" % e, file=sys.stderr)
-        return 2
+    a, rows = arguments_and_rows(__doc__, "schedule_summary")
     if rows and "delay" not in rows[0]:
         print("schedule_summary: error: %s: field 'delay': missing (results.csv of a build before "
               "schedules)" % a.results, file=sys.stderr)
