@@ -110,7 +110,6 @@ inline std::string planner_table() {
          "iterations = 10\nbeta = 2.0\ngamma = 1.0\nmu = 4.0\nfailure_threshold = 1.13\n";
 }
 
-// A minimal valid scene: a 1000 m box, one obstacle, one drone; `extra` is appended.
 // Two straight flows crossing at right angles at one level, (500, 500, 100), with sd = 20 m and
 // deconfliction "time": drone 2 must wait 2.0 s (tests/schedule_test.cpp derives it).
 inline std::string timed_crossing_scene() {
@@ -131,6 +130,8 @@ deconfliction = "time"
 )";
 }
 
+// A minimal valid scene: a 1000 m box, one obstacle, one drone; `planner_extra` is appended to
+// its [planner] table.
 inline std::string small_scene(const std::string& planner_extra = "") {
   return R"(name = "small"
 [space]

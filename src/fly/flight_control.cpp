@@ -21,7 +21,7 @@ ReferenceState governed_reference(const ReferenceState& ref, const BodyState& se
   // slow, where the governor begins: a drone that cannot fly faster is not asked to.
   const double room = std::clamp((slow - lag) / (0.5 * slow), 0.0, 1.0);
   const double k = std::clamp((stop - lag) / (stop - slow), 0.0, 1.0) *
-                   (catch_up == 1.0 ? 1.0 : 1.0 + (catch_up - 1.0) * room);
+                   (1.0 + (catch_up - 1.0) * room);  // exactly k's first factor at catch_up 1
   *pace = k;
   ReferenceState governed = ref;
   governed.velocity = k * ref.velocity;

@@ -170,6 +170,10 @@ void Reference::geometry(std::size_t k, double sigma, Vec3& p, Vec3& tangent,
   curvature = (-1.0 / q.radius) * radial;
 }
 
+double Reference::cruise_need(const Piece& q, double a, double dt) {
+  return (q.v_max * q.v_max - q.v_end * q.v_end) / (2 * a) + 4 * (q.v_max + a * dt) * dt;
+}
+
 double Reference::next_speed(double dt) const {
   const double v_old = speed_, a = limits_.max_accel;
   // Cruising on a leg, far from its end: nothing but the leg's limit binds (the step stays on the
@@ -178,9 +182,7 @@ double Reference::next_speed(double dt) const {
   {
     const Piece& q = pieces_[piece_];
     const double rest = q.length - sigma_;
-    if (!q.arc && v_old == q.v_max &&
-        rest > (q.v_max * q.v_max - q.v_end * q.v_end) / (2 * a) + 4 * (q.v_max + a * dt) * dt)
-      return q.v_max;
+    if (!q.arc && v_old == q.v_max && rest > cruise_need(q, a, dt)) return q.v_max;
   }
   const double s0 = start_[piece_] + sigma_;  // Arc length from the start (m).
   // Up by at most a_max dt; at most the limit of every piece the step reaches and the
@@ -268,7 +270,7 @@ int Reference::cruise(double dt, int count) {
   const double v_old = speed_, a = limits_.max_accel;
   const Piece& q = pieces_[piece_];
   if (q.arc || v_old != q.v_max) return 0;
-  const double need = (q.v_max * q.v_max - q.v_end * q.v_end) / (2 * a) + 4 * (q.v_max + a * dt) * dt;
+  const double need = cruise_need(q, a, dt);
   const double v = std::max(0.0, q.v_max);  // advance_law()'s speed_ after the step
   const double ds = 0.5 * (v_old + v) * dt;
   const bool may_stop = q.stop && v_old <= a * dt;

@@ -102,6 +102,10 @@ class Reference {
   };
   // The constructor's backward pass: each piece's v_end.
   void set_end_speeds();
+  // What must be left of line q ahead of a step of dt (s) at its limit for that limit alone to
+  // bind (m): braking from it to its end speed at a, and four steps' margin (next_speed()'s
+  // cruise fast path, and cruise()).
+  static double cruise_need(const Piece& q, double a, double dt);
   // The speed at the end of the coming step of dt (s) from speed_, before advance() clamps it at
   // 0 (m/s).
   double next_speed(double dt) const;

@@ -463,7 +463,6 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
   // rules. The drones already taken are in the index; an unresolved one enters it once taken.
   std::vector<Path> flown = paths;
   std::vector<const char*> moved(paths.size(), "");
-  std::vector<ScheduledTrack> offset_tracks(paths.size());
   std::vector<int> still;
   if (!best.unresolved.empty()) {
     std::vector<char> open(paths.size(), 0);
@@ -484,13 +483,12 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
           const Path q = moved_aside(paths[i], o);
           const DroneFeasibility f = check_feasibility(scene, {q})[0];
           if (f.obstacle_crossings || f.ground_crossings || f.outside_space) continue;
-          ScheduledTrack t = scheduled_track(q, asked[i], limits, rules);
+          const ScheduledTrack t = scheduled_track(q, asked[i], limits, rules);
           j = index.smallest_free_delay(i, t, rules.separation, rules.slack, max_knots, diff);
           if (j < 0) continue;
           flown[i] = q;
           moved[i] = name;
-          offset_tracks[i] = std::move(t);
-          best.tracks[i] = offset_tracks[i].delayed(j, rules.knot);
+          best.tracks[i] = t.delayed(j, rules.knot);
           break;
         }
       }
