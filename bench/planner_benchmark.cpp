@@ -4,6 +4,8 @@
 // build/bench/planner_benchmark (--benchmark_filter=Tangent for the tangent planner alone).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include "common/rng.h"
 #include "plan/reference.h"
 #include "plan/schedule.h"
@@ -82,12 +84,23 @@ void BM_TangentLanes(benchmark::State& state, bool obstacles) {
   const Scene s = lanes(static_cast<int>(state.range(0)), obstacles);
   const auto a = make_algorithm("tangent", s.planner);
   int certified = 0;
+  double search = 0, formation = 0, total = 0;  // Sums over the iterations (s).
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     const SwarmPlan p = plan_swarm(s, *a, 1);
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    formation += p.seconds;
+    for (const auto& d : p.drones) search += d.seconds;
     certified = 0;
     for (const auto& f : p.feasibility) certified += f.certified;
     benchmark::DoNotOptimize(p.drones.back().path.size());
   }
+  // Per drone (us): the search (the drones' own times), the paper's cost F of every path (the
+  // rest of the formation's time) and the certificate (the rest of plan_swarm's).
+  const double per = 1e6 / (static_cast<double>(state.iterations()) * state.range(0));
+  state.counters["search_us"] = search * per;
+  state.counters["paper_cost_us"] = (formation - search) * per;
+  state.counters["certificate_us"] = (total - formation) * per;
   state.counters["certified"] = certified;
   state.counters["per_drone"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * state.range(0),

@@ -18,6 +18,7 @@ set(fuzz_core
   ${PROJECT_SOURCE_DIR}/src/plan/cost.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/reference.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/schedule.cpp
+  ${PROJECT_SOURCE_DIR}/src/plan/segment_index.cpp
   ${PROJECT_SOURCE_DIR}/src/plan/swarm_planner.cpp
 )
 foreach(name scene_fuzzer paths_fuzzer)

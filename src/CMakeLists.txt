@@ -31,6 +31,7 @@ add_library(swarmsim_core
   plan/recommended.cpp
   plan/shortcut.cpp
   plan/schedule.cpp
+  plan/segment_index.cpp
   plan/sine_cosine.cpp
   plan/swarm_planner.cpp
   plan/tangent_graph.cpp

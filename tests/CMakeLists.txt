@@ -58,6 +58,7 @@ add_test(NAME DepsGuard.FailsWhenAPackageIsMissing
          COMMAND ${PROJECT_SOURCE_DIR}/tests/deps_guard_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 swarmsim_test(cli_input_test cli_input_test.cpp)
 swarmsim_test(tangent_graph_test tangent_graph_test.cpp LIBS swarmsim_experiment)
+swarmsim_test(segment_index_test segment_index_test.cpp)
 swarmsim_test(worker_pool_test worker_pool_test.cpp LIBS swarmsim_experiment)
 swarmsim_test(scheduler_test scheduler_test.cpp LIBS swarmsim_experiment)
 swarmsim_test(scene_reader_test scene_reader_test.cpp)

@@ -4,8 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <tuple>
+#include <utility>
 
 #include "common/numbering.h"
+#include "plan/segment_index.h"
 
 namespace swarmsim {
 
@@ -81,6 +85,94 @@ double box_gap(const Box& a, const Box& b) {
   return std::sqrt(s);
 }
 
+// The separation of every path to the others, exactly: for each path the smallest distance from
+// one of its segments to a segment of another path, and the other's index (the first in the
+// order segment of this path, other path, its segment, among those at that distance).
+class Separations {
+ public:
+  explicit Separations(const std::vector<Path>& paths) : paths_(paths) {
+    for (const Path& p : paths) boxes_.push_back(box_of(p.data(), p.size()));
+    // A grid of every segment (plan/segment_index.h), with cells of the order of a segment
+    // (a quarter of the mean length, at least 1 mm): separated paths are then candidates of
+    // each other's queries only when near. Reach is half a cell.
+    double total = 0;
+    std::size_t count = 0;
+    for (const Path& p : paths)
+      for (std::size_t j = 0; j + 1 < p.size(); ++j) total += distance(p[j], p[j + 1]), ++count;
+    indexed_ = count > kLinearSegments && std::isfinite(total);
+    if (!indexed_) return;
+    const double cell = std::max(1e-3, total / count / 4);
+    index_.emplace(cell / 2, cell);
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      for (std::size_t j = 0; j + 1 < paths[i].size(); ++j)
+        index_->add(paths[i][j], paths[i][j + 1]), owner_.push_back({static_cast<int>(i), static_cast<int>(j)});
+  }
+
+  // Path i's smallest distance to another path (m, infinity when alone) and that path's index.
+  std::pair<double, int> of(std::size_t i) {
+    if (indexed_ && from_candidates(i)) return best_;
+    return all_pairs(i);
+  }
+
+ private:
+  static constexpr std::size_t kLinearSegments = 64;
+
+  // Every pair, a path skipped whose box is no nearer than the smallest distance so far (no
+  // segment of it can be nearer).
+  std::pair<double, int> all_pairs(std::size_t i) const {
+    const Path& p = paths_[i];
+    double best = std::numeric_limits<double>::infinity();
+    int drone = -1;
+    for (std::size_t j = 0; j + 1 < p.size(); ++j) {
+      const Box segment = box_of(&p[j], 2);
+      for (std::size_t o = 0; o < paths_.size(); ++o) {
+        if (o == i || box_gap(segment, boxes_[o]) >= best) continue;
+        for (std::size_t m = 0; m + 1 < paths_[o].size(); ++m) {
+          const double d = segment_segment_distance(p[j], p[j + 1], paths_[o][m], paths_[o][m + 1]);
+          if (d < best) best = d, drone = static_cast<int>(o);
+        }
+      }
+    }
+    return {best, drone};
+  }
+
+  // The grid's candidates of path i within reach + extra, extra 0, 1, 3, 7, ... cells:
+  // once the nearest candidate is nearer than reach + extra, every segment at least as near is
+  // a candidate, so it is the nearest of all, and the same one the scan of every pair finds
+  // (candidates are measured in that order). False when the rounds would visit more cells than
+  // the grid holds (a scan of every pair is then no dearer).
+  bool from_candidates(std::size_t i) {
+    const Path& p = paths_[i];
+    if (p.size() < 2) return false;
+    const long max_cells = 4 * static_cast<long>(index_->occupied_cells()) + 64;
+    for (double extra = 0;; extra = 2 * extra + index_->cell()) {
+      candidates_.clear();
+      for (std::size_t j = 0; j + 1 < p.size(); ++j)
+        if (!index_->near(p[j], p[j + 1], extra, candidates_, max_cells)) return false;
+      std::sort(candidates_.begin(), candidates_.end());
+      candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+      best_ = {std::numeric_limits<double>::infinity(), -1};
+      for (std::size_t j = 0; j + 1 < p.size(); ++j)
+        for (const int c : candidates_) {
+          const auto [o, m] = owner_[c];
+          if (o == static_cast<int>(i)) continue;
+          const Path& q = paths_[o];
+          const double d = segment_segment_distance(p[j], p[j + 1], q[m], q[m + 1]);
+          if (d < best_.first) best_ = {d, o};
+        }
+      if (best_.first < index_->reach() + extra) return true;
+    }
+  }
+
+  const std::vector<Path>& paths_;
+  std::vector<Box> boxes_;
+  bool indexed_ = false;
+  std::optional<SegmentIndex> index_;
+  std::vector<std::pair<int, int>> owner_;  // Each indexed segment's path and number in it.
+  std::vector<int> candidates_;
+  std::pair<double, int> best_;
+};
+
 }  // namespace
 
 std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
@@ -88,8 +180,7 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
   const CertificateRules rules = certificate_rules(scene);
   const double ground = scene.lower.z;
   std::vector<DroneFeasibility> out(paths.size());
-  std::vector<Box> boxes;
-  for (const Path& p : paths) boxes.push_back(box_of(p.data(), p.size()));
+  Separations separations(paths);
   for (std::size_t i = 0; i < paths.size(); ++i) {
     DroneFeasibility& f = out[i];
     f.min_clearance = std::numeric_limits<double>::infinity();
@@ -113,19 +204,8 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
       f.obstacle_crossings += crosses;
       // A segment's lowest point is one of its ends.
       f.ground_crossings += std::min(p[j].z, p[j + 1].z) - ground < rules.ground_margin;
-      const Box segment = box_of(&p[j], 2);
-      for (std::size_t o = 0; o < paths.size(); ++o) {
-        if (o == i) continue;
-        // No segment of path o is nearer than the gap between the boxes: when that is no less
-        // than the smallest separation so far, none can lower it (the result is the same as
-        // measuring every pair, only sooner).
-        if (box_gap(segment, boxes[o]) >= f.min_separation) continue;
-        for (std::size_t m = 0; m + 1 < paths[o].size(); ++m) {
-          const double d = segment_segment_distance(p[j], p[j + 1], paths[o][m], paths[o][m + 1]);
-          if (d < f.min_separation) f.min_separation = d, f.separation_drone = static_cast<int>(o);
-        }
-      }
     }
+    std::tie(f.min_separation, f.separation_drone) = separations.of(i);
     char buf[200] = "";
     if (f.obstacle_crossings > 0)
       std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of an obstacle (closest %.2f m, obstacle %d)",

@@ -9,6 +9,7 @@
 
 #include "common/vec3.h"
 #include "plan/cost.h"
+#include "plan/segment_index.h"
 #include "scene/scene.h"
 
 namespace swarmsim {
@@ -47,10 +48,24 @@ class FreeSpace {
   long long checks() const { return checks_; }
 
  private:
+  // The first i < n in order with hit(i): of the grid's candidates when it holds the n items
+  // (and there are more than kLinearPriors), else of them all; -1 when none.
+  template <class Hit>
+  int first_of(const SegmentIndex& index, std::size_t n, Vec3 a, Vec3 b, Hit&& hit) const;
+
   std::vector<Obstacle> spheres_;  // Radii inflated by the obstacle margin (m).
   Vec3 lower_, upper_;             // The flying space, its floor raised to the ground margin (m).
   std::vector<std::pair<Vec3, Vec3>> prior_;
   std::vector<std::pair<Vec3, Vec3>> prior_boxes_;  // Each prior segment's box, grown by sd.
+  // The prior segments in a grid, built when first asked for with more than kLinearPriors of
+  // them (below that a scan is quicker) and kept up to date from then on; the same blocker
+  // either way.
+  static constexpr std::size_t kLinearPriors = 32;
+  mutable SegmentIndex index_{0, 1};
+  // The inflated spheres in a grid of the same cells (each sphere a point with its radius as
+  // reach), asked once there are more than kLinearPriors of them.
+  SegmentIndex spheres_index_{0, 1};
+  mutable std::vector<int> candidates_;
   double separation_ = 0;  // Segments of two paths at least this apart (m).
   bool separate_ = true;   // False under deconfliction "time": prior paths are not kept.
   mutable long long checks_ = 0;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "common/grid_key.h"
 #include "common/numbering.h"
 #include "plan/feasibility.h"
 
@@ -159,12 +160,8 @@ class SpaceTimeIndex {
     std::vector<Static> statics;
   };
 
-  static std::uint64_t pack(long x, long y, long z) {
-    const auto u = [](long v) { return static_cast<std::uint64_t>(v + (1L << 20)) & 0x1FFFFF; };
-    return u(x) | (u(y) << 21) | (u(z) << 42);
-  }
   long cell_of(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  std::uint64_t key(Vec3 p) const { return pack(cell_of(p.x), cell_of(p.y), cell_of(p.z)); }
+  std::uint64_t key(Vec3 p) const { return grid_key(cell_of(p.x), cell_of(p.y), cell_of(p.z)); }
 
   // The indexed drones near segment a0-a1 flown over one knot interval: on_moving(other, g, d, u)
   // for every other drone's knot interval g in [from, to) whose closest approach to it, taken as
@@ -232,7 +229,7 @@ class SpaceTimeIndex {
       for (long x = lo[0]; x <= hi[0]; ++x)
         for (long y = lo[1]; y <= hi[1]; ++y)
           for (long z = lo[2]; z <= hi[2]; ++z)
-            if (auto it = cells_.find(pack(x, y, z)); it != cells_.end())
+            if (auto it = cells_.find(grid_key(x, y, z)); it != cells_.end())
               near_.cells.push_back(&it->second);
       std::copy(lo, lo + 3, near_.lo);
       std::copy(hi, hi + 3, near_.hi);
