@@ -127,25 +127,25 @@ TEST(SegmentIndexTest, TheCertificatesSeparationsAreThoseOfEveryPair) {
     // the nearest path is many cells away), coincident paths, an isolated drone far from the
     // rest, and a path of one waypoint.
     std::vector<Path> paths;
-    for (int k = 0; k < 60; ++k) paths.push_back({{0, 30.0 * k, 50}, {1800, 30.0 * k, 50}});
-    for (int k = 0; k < 40; ++k) {
-      Path p{random_point(rng, 2000)};
-      for (int w = 0; w < 1 + k % 5; ++w) p.push_back(random_point(rng, 2000));
+    for (int k = 0; k < 200; ++k) paths.push_back({{0, 30.0 * k, 50}, {1800, 30.0 * k, 50}});
+    for (int k = 0; k < 60; ++k) {
+      Path p{random_point(rng, 6000)};
+      for (int w = 0; w < 1 + k % 5; ++w) p.push_back(random_point(rng, 6000));
       paths.push_back(p);
     }
     if (trial % 2) {
       paths.clear();
-      for (int k = 0; k < 200; ++k) {
+      for (int k = 0; k < 400; ++k) {
         const Vec3 a{rng.uniform(50, 1950), rng.uniform(50, 1950), rng.uniform(50, 52)};
         paths.push_back({a, a + Vec3{rng.uniform(-40, 40), rng.uniform(-40, 40), 0}});
       }
     }
     paths.push_back(paths[3]);
-    paths.push_back(paths[70]);
+    paths.push_back(paths[210]);
     paths.push_back({{19000, 19000, 100}, {19500, 19000, 100}});
     paths.push_back({{900, 900, 60}});
     const std::vector<Path> drones(paths.begin(), paths.end() - 1);  // a drone needs a leg
-    const Scene s = testing::box_scene({-1, -1, 0}, {20000, 20000, 400}, drones, {}, 20);
+    const Scene s = testing::box_scene({-1, -1, 0}, {20000, 20000, 1000}, drones, {}, 20);
     const auto f = check_feasibility(s, paths);
     const auto expected = separations_by_scan(paths);
     for (std::size_t i = 0; i < paths.size(); ++i) {

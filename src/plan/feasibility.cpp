@@ -115,7 +115,7 @@ class Separations {
   }
 
  private:
-  static constexpr std::size_t kLinearSegments = 64;
+  static constexpr std::size_t kLinearSegments = 256;
 
   // Every pair, a path skipped whose box is no nearer than the smallest distance so far (no
   // segment of it can be nearer).
