@@ -52,7 +52,7 @@ const char* kPaths = R"({"drones": [
 
 const char* kHeader =
     "trial,seed,drone,reached,arrival_time,min_clearance,min_ground_clearance,min_separation,"
-    "max_cross_track,max_tilt_deg,contacts,verdict,reasons";
+    "max_cross_track,max_tilt_deg,contacts,verdict,reasons,max_schedule_slip";
 
 // Comma-separated fields, empty ones kept.
 std::vector<std::string> split(const std::string& line) {
@@ -129,7 +129,8 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
   int smallest_trial = -1;
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const std::vector<std::string> f = split(rows[k]);
-    ASSERT_EQ(f.size(), 13u) << rows[k];
+    ASSERT_EQ(f.size(), 14u) << rows[k];
+    EXPECT_EQ(f[13], "") << rows[k];         // no schedule under deconfliction "space"
     const int trial = std::stoi(f[0]);
     EXPECT_EQ(std::stoi(f[2]), static_cast<int>(by_trial[trial].size()) + 1) << rows[k];  // From 1.
     by_trial[trial].push_back(f);
@@ -198,6 +199,30 @@ TEST_F(ValidateCliTest, OutputsDoNotDependOnThreadsAndTheWorstTrialReplays) {
   ASSERT_EQ(j1["drones"].size(), 2u);
   EXPECT_EQ(j1["drones"][0]["p_pass"]["count"], 3);
   EXPECT_EQ(j1["failed_trials"].size(), 0u);
+}
+
+// Under deconfliction "time" trials.csv gives each drone's largest distance from its scheduled
+// position: two flows crossing at one level (one drone delayed), flown in light turbulence. A
+// drone that passes kept within the schedule's allowance, half the 5 m corridor (the verdict's
+// rule); a gust moves every drone off its schedule by something.
+TEST_F(ValidateCliTest, UnderTimeTrialsCsvGivesEachDronesScheduleSlip) {
+  const std::string scene = dir_ + "/t.toml";
+  testing::write_text(scene, testing::timed_crossing_scene() + kDisturbance);
+  ASSERT_EQ(run_swarmsim("plan " + scene + " --algo tangent --out " + dir_ + "/plan").exit_code, 0);
+  const auto r = run_swarmsim("validate " + scene + " --paths " + dir_ + "/plan/paths.json --trials 2 --out " + dir_ + "/v");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> rows = lines(testing::read_text(dir_ + "/v/trials.csv"));
+  ASSERT_EQ(rows.size(), 1u + 2 * 2);
+  EXPECT_EQ(rows[0], kHeader);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const std::vector<std::string> f = split(rows[k]);
+    ASSERT_EQ(f.size(), 14u) << rows[k];
+    ASSERT_FALSE(f[13].empty()) << rows[k];
+    const double slip = std::stod(f[13]);
+    EXPECT_GT(slip, 0.0) << rows[k];
+    if (f[11] == "pass") EXPECT_LE(slip, 2.5) << rows[k];
+    else EXPECT_NE(f[12].find("schedule"), std::string::npos) << rows[k];
+  }
 }
 
 TEST_F(ValidateCliTest, BadInputIsOneLineNamingTheFieldAndWritesNothing) {

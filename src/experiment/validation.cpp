@@ -158,6 +158,7 @@ ValidationRun validate_plan(const Scene& scene, const std::vector<Path>& paths,
   run.drone_radius =
       model->geom_rbound[mj_name2id(model.get(), mjOBJ_GEOM, (drone_name(0) + "_hull").c_str())];
   check_airframe_can_fly(scene);
+  run.scheduled = scene.planner.deconfliction == Deconfliction::kTime;
   run.threads = worker_count(options.threads, options.trials);
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<TrialRecord> records = run_flights(
@@ -193,7 +194,7 @@ std::vector<TrialRecord> fly_plans(const Scene& scene, const std::vector<std::ve
 std::string trials_csv(const ValidationRun& run) {
   std::string o =
       "trial,seed,drone,reached,arrival_time,min_clearance,min_ground_clearance,min_separation,"
-      "max_cross_track,max_tilt_deg,contacts,verdict,reasons\n";
+      "max_cross_track,max_tilt_deg,contacts,verdict,reasons,max_schedule_slip\n";
   for (const TrialRecord& t : run.trials)
     for (std::size_t i = 0; i < t.drones.size(); ++i) {
       const DroneSummary& d = t.drones[i];
@@ -208,7 +209,8 @@ std::string trials_csv(const ValidationRun& run) {
            num(d.min_separation) + "," + num(d.max_cross_track) + "," + num(d.max_tilt_deg) + "," +
            std::to_string(d.contacts.drone_obstacle + d.contacts.drone_ground +
                           d.contacts.drone_drone) +
-           "," + (d.failures.empty() && t.error.empty() ? "pass" : "fail") + "," + reasons + "\n";
+           "," + (d.failures.empty() && t.error.empty() ? "pass" : "fail") + "," + reasons + "," +
+           (run.scheduled ? num(d.max_schedule_slip) : "") + "\n";
     }
   return o;
 }

@@ -56,6 +56,8 @@ struct ValidationRun {
   double wall_seconds = 0;
   bool cancelled = false;
   double drone_radius = 0;          // Of the model flown (m).
+  bool scheduled = false;           // Under deconfliction "time": trials.csv gives each drone's
+                                    // largest schedule slip.
 };
 
 // Flies the trials. Throws InputError for paths that do not fit the scene, as fly() does.
