@@ -1,6 +1,7 @@
 #include "plan/reference.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 
 namespace swarmsim {
@@ -241,6 +242,7 @@ double Reference::next_speed(double dt) const {
 [[gnu::always_inline]] inline void Reference::push(const Sample& in) {
   // The newest sample replaces the oldest in the ring and in the sums. Positions are kept from
   // the first waypoint, so the sums stay small beside the coordinates.
+  cruise_fill_ = 0;
   Sample& out = ring_[head_];
   sum_.position = sum_.position + (in.position - out.position);
   sum_.velocity = sum_.velocity + (in.velocity - out.velocity);
@@ -279,6 +281,13 @@ int Reference::cruise(double dt, int count) {
   const double a_t = (v - v_old) / dt;
   const Vec3 acceleration = a_t * q.u + (v * v) * curvature;
   Vec3 position;
+  const auto same_bits = [](const Vec3& x, const Vec3& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  // A single step (the flight's advance()) pushes as any step does; runs keep count of the
+  // samples of this cruise in the window.
+  const bool run = window_ > 1 && count > 1;
+  int fill = 0;
+  if (run && same_bits(velocity, cruise_v_) && same_bits(acceleration, cruise_a_)) fill = cruise_fill_;
+  bool zeroed = false;
   int k = 0;
   for (; k < count; ++k) {
     if (!(q.length - sigma_ > need)) break;
@@ -286,9 +295,33 @@ int Reference::cruise(double dt, int count) {
     if (sigma >= q.length || (may_stop && q.length - sigma < kAtVertex)) break;
     sigma_ = sigma;
     position = q.a + sigma * q.u;
-    if (window_ > 1) push({position - origin_, velocity, acceleration});
+    if (!run) {
+      if (window_ > 1) push({position - origin_, velocity, acceleration});
+      continue;
+    }
+    Sample& out = ring_[head_];
+    const Vec3 in = position - origin_;
+    if (fill < window_) {
+      sum_.position = sum_.position + (in - out.position);
+      sum_.velocity = sum_.velocity + (velocity - out.velocity);
+      sum_.acceleration = sum_.acceleration + (acceleration - out.acceleration);
+      out = {in, velocity, acceleration};
+      ++fill;
+    } else {
+      if (!zeroed) {
+        // What each of these pushes adds to those sums is +0: only the first changes them (a
+        // -0 into +0).
+        sum_.velocity = sum_.velocity + Vec3{};
+        sum_.acceleration = sum_.acceleration + Vec3{};
+        zeroed = true;
+      }
+      sum_.position = sum_.position + (in - out.position);
+      out.position = in;
+    }
+    if (++head_ == ring_.size()) head_ = 0;
   }
   if (k == 0) return 0;
+  if (run) cruise_fill_ = fill, cruise_v_ = velocity, cruise_a_ = acceleration;
   speed_ = v;
   base_.position = position, base_.velocity = velocity, base_.acceleration = acceleration;
   if (window_ > 1) average();

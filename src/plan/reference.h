@@ -141,6 +141,11 @@ class Reference {
   Sample sum_;
   int at_rest_ = 0;
   Vec3 origin_;
+  // cruise(): how many of the latest samples hold exactly (bit for bit) its velocity and
+  // acceleration, cruise_v_ and cruise_a_. Once all window_ do, (in - out) of those two is 0 and
+  // leaves their sums as they are, so only positions are pushed.
+  int cruise_fill_ = 0;
+  Vec3 cruise_v_, cruise_a_;
 };
 
 }  // namespace swarmsim
