@@ -481,6 +481,7 @@ void bind_settings(py::module_& m) {
       .def_readwrite("clearance_margin", &PlannerSettings::clearance_margin)
       .def_readwrite("ompl_seconds", &PlannerSettings::ompl_seconds)
       .def_readwrite("ompl_iterations", &PlannerSettings::ompl_iterations)
+      .def_readwrite("tangent_rescue", &PlannerSettings::tangent_rescue)
       .def_readwrite("recommended_population", &PlannerSettings::recommended_population)
       .def_readwrite("recommended_iterations", &PlannerSettings::recommended_iterations);
 

@@ -121,6 +121,51 @@ TEST(TangentGraph, ADroneThatCannotBeCertifiedIsReportedWithItsNeighbour) {
   EXPECT_NE(plan.feasibility[1].why.find("drone 1"), std::string::npos) << plan.feasibility[1].why;
 }
 
+// A row of 49 spheres along the drone's line, one more than the graph takes, and a wall of
+// overlapping spheres with one gap of 10 m radius (4.5 m once inflated) off the drone's line:
+// the graph gives up on both. With the RRT* rescue both are certified (and clear by the
+// independent segment test), the same paths twice; without it, neither is, and the reason says
+// that no free path was found. A wall without the gap: not certified with the rescue either.
+#ifdef SWARMSIM_HAVE_OMPL
+TEST(TangentGraph, TheRescueCertifiesWhatTheGraphGivesUpOn) {
+  Scene rod;
+  rod.name = "rod";
+  rod.lower = {0, 0, 0};
+  rod.upper = {500, 200, 200};
+  rod.planner.safety_distance = 20;
+  for (int k = 0; k < 49; ++k) rod.obstacles.push_back({{60 + 7.5 * k, 100, 100}, 5});
+  rod.drones = {{{20, 100, 100}, {480, 100, 100}}};
+  Scene wall;
+  wall.name = "wall";
+  wall.lower = {0, 0, 0};
+  wall.upper = {500, 200, 100};
+  wall.planner.safety_distance = 20;
+  for (int y = 0; y <= 200; y += 40)
+    for (int z = 0; z <= 80; z += 40)
+      if (!(y == 160 && z == 80)) wall.obstacles.push_back({{250, double(y), double(z)}, 30});
+  wall.drones = {{{50, 40, 50}, {450, 40, 50}}};
+  Scene closed = wall;
+  closed.obstacles.push_back({{250, 160, 80}, 30});
+  for (Scene* s : {&rod, &wall, &closed}) validate_scene(*s);
+
+  for (const Scene* s : {&rod, &wall}) {
+    const SwarmPlan plan = plan_tangent(*s);
+    expect_certified_and_clear(*s, plan);
+    EXPECT_EQ(plan_tangent(*s).paths(), plan.paths()) << s->name;
+    Scene off = *s;
+    off.planner.tangent_rescue = 0;
+    const SwarmPlan alone = plan_tangent(off);
+    EXPECT_FALSE(alone.feasibility[0].certified) << s->name;
+    EXPECT_EQ(alone.feasibility[0].why.rfind("no free path found (the tangent graph gave up", 0), 0u)
+        << alone.feasibility[0].why;
+  }
+  const SwarmPlan shut = plan_tangent(closed);
+  EXPECT_FALSE(shut.feasibility[0].certified);
+  EXPECT_NE(shut.feasibility[0].why.find("and so did the RRT* rescue): 1 segment(s) within 5.50 m of an obstacle"),
+            std::string::npos) << shut.feasibility[0].why;
+}
+#endif
+
 // Under deconfliction "time" the schedule keeps the drones apart, so a planner plans against
 // obstacles and the ground alone: two flows crossing at one level, with no obstacle, get their
 // straight lines (each path its start and goal), which cross, and every drone is certified by

@@ -44,10 +44,17 @@ namespace {
 
 // The certificate of a complete plan; under deconfliction "time" the departures first
 // (deconflict(), timed into plan.seconds) and the 4-D rule for the separation.
+// The planner's notes before the certificate's reasons, for the drones not certified.
+void add_notes(SwarmPlan& plan) {
+  for (std::size_t i = 0; i < plan.drones.size(); ++i)
+    if (!plan.feasibility[i].certified && !plan.drones[i].note.empty())
+      plan.feasibility[i].why = plan.drones[i].note + ": " + plan.feasibility[i].why;
+}
+
 void certify_plan(const Scene& scene, SwarmPlan& plan) {
   const std::vector<Path> paths = plan.paths();
   plan.feasibility = check_feasibility(scene, paths);
-  if (scene.planner.deconfliction != Deconfliction::kTime) return;
+  if (scene.planner.deconfliction != Deconfliction::kTime) return add_notes(plan);
   const auto t0 = std::chrono::steady_clock::now();
   plan.schedule = deconflict(scene, paths, {});
   if (plan.schedule.offset > 0) {  // Paths moved aside: theirs are the plan's, certified anew.
@@ -57,6 +64,7 @@ void certify_plan(const Scene& scene, SwarmPlan& plan) {
   plan.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   plan.scheduled = true;
   use_schedule(plan.feasibility, plan.schedule);
+  add_notes(plan);
 }
 
 }  // namespace

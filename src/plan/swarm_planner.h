@@ -38,6 +38,9 @@ struct DronePlan {
   // the best FV so far, except for the recommended planner (src/plan/recommended.h).
   std::vector<double> curve;
   double seconds = 0;         // Wall time of this drone's optimisation (s).
+  // What the planner could not do for this drone, said before the certificate's reason when the
+  // path is not certified (empty: nothing).
+  std::string note;
 };
 
 struct SwarmPlan {

@@ -291,19 +291,40 @@ Path tangent_path(const Scene& scene, int drone, const std::vector<Path>& prior,
   return p;
 }
 
+// The note of a drone left with its path against the obstacles alone (or its straight line).
+std::string no_free_path_note(bool rescue) {
+  return std::string("no free path found (the tangent graph gave up after at most ") +
+         std::to_string(kMaxGraphRounds) + " rounds and " + std::to_string(kMaxObstaclesInGraph) +
+         " obstacles" + (rescue ? ", and so did the RRT* rescue" : "") + ")";
+}
+
+Path TangentGraph::rescued(const Scene& scene, int k, const std::vector<Path>& prior,
+                           const FreeSpace& free, Rng& rng) const {
+  if (!rescue_) return {};
+  Path p = rescue_->plan_drone(scene, k, prior, rng).path;
+  if (p.size() < 2) return {};
+  for (std::size_t j = 0; j + 1 < p.size(); ++j)
+    if (!free.segment_free(p[j], p[j + 1])) return {};
+  p = pull_taut(free, p);
+  p.front() = scene.drones[k].start, p.back() = scene.drones[k].goal;
+  return p;
+}
+
 OptimizeResult TangentGraph::optimize(const Problem&, Rng&) const {
   throw std::logic_error("tangent plans geometry (plan_drone), not a decision vector");
 }
 
 DronePlan TangentGraph::plan_drone(const Scene& scene, int drone, const std::vector<Path>& prior,
-                                   Rng&) const {
+                                   Rng& rng) const {
   long long checks = 0;
   DronePlan dp;
   dp.path = tangent_path(scene, drone, prior, &checks);
+  if (dp.path.empty()) dp.path = rescued(scene, drone, prior, FreeSpace(scene, prior), rng);
   if (dp.path.empty()) {
     const FreeSpace obstacles_only(scene, {});
     dp.path = path_ignoring_others(obstacles_only, scene.drones[drone].start, scene.drones[drone].goal);
     checks += obstacles_only.checks();
+    dp.note = no_free_path_note(rescue_ != nullptr);
   }
   dp.cost = path_cost(scene, drone, dp.path, prior);
   dp.evaluations = checks;
@@ -320,6 +341,7 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
   std::vector<Path> paths(n);
   std::vector<long long> checks(n, 0);
   std::vector<double> seconds(n, 0);
+  std::vector<std::string> notes(n);
   // One free space for the swarm: the paths of the drones before position q in the order are
   // its first segments_before[q] prior segments.
   FreeSpace free(scene, {});
@@ -330,6 +352,7 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
   while (pos < n) {
     const int k = order[pos];
     const Vec3 start = scene.drones[k].start, goal = scene.drones[k].goal;
+    notes[k].clear();
     free.keep_priors(segments_before[pos]);
     const auto t0 = Clock::now();
     const long long c0 = free.checks(), a0 = obstacles_only.checks();
@@ -358,7 +381,17 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
         pos = blocker_pos;
         continue;
       }
-      p = alone;  // Uncertified: the certificate names the neighbour.
+      // The rescue, against the drones before it in the order; else uncertified (the
+      // certificate names the neighbour or obstacle).
+      const auto t1 = Clock::now();
+      std::vector<Path> before;
+      for (int q = 0; q < pos; ++q) before.push_back(paths[order[q]]);
+      p = rescued(scene, k, before, free, rng);
+      seconds[k] += std::chrono::duration<double>(Clock::now() - t1).count();
+      if (p.empty()) {
+        p = alone;
+        notes[k] = no_free_path_note(rescue_ != nullptr);
+      }
     } else {
       checks[k] += free.checks() - c0;
       seconds[k] += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -381,11 +414,11 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
     dp.evaluations = checks[k];
     dp.curve = {dp.cost.total};
     dp.seconds = seconds[k];
+    dp.note = notes[k];
     before.push_back(paths[k]);
   }
   if (progress)
     for (int k = 0; k < n; ++k) progress(k, plans[k]);
-  (void)rng;
   return plans;
 }
 

@@ -22,19 +22,27 @@
 // moved ahead of j and the swarm is re-planned from there (prioritised planning with priority
 // revision, bounded by 2 n revisions). A drone that still has no free path gets its path
 // against the obstacles alone, which the certificate then reports with the neighbour it comes
-// too close to. Deterministic: it draws no random number (the seed is printed, and unused).
+// too close to. The rescue: before that, a drone the graph finds no free path for is given to
+// RRT* (when built with one: the registry's "tangent" gets OMPL's, with planner.tangent_rescue
+// iterations) against the same earlier paths, and RRT*'s path, if every segment of it is free
+// here, is pulled taut and kept. Deterministic: random numbers are drawn (from the seed) only for
+// the drones rescued, and RRT* stops after a number of iterations.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "plan/free_space.h"
 #include "plan/swarm_planner.h"
 
 namespace swarmsim {
 
 class TangentGraph final : public FormationPlanner {
  public:
-  explicit TangentGraph(const PlannerSettings& settings) : s_(settings) {}
+  // rescue: the planner for a drone the graph finds no free path for (none: no rescue).
+  explicit TangentGraph(const PlannerSettings& settings, std::unique_ptr<Algorithm> rescue = nullptr)
+      : s_(settings), rescue_(std::move(rescue)) {}
   std::string name() const override { return "tangent"; }
   OptimizeResult optimize(const Problem& problem, Rng& rng) const override;
   // One drone against the paths before it: the free path found, or, when none is, the path
@@ -45,7 +53,13 @@ class TangentGraph final : public FormationPlanner {
                                         const PlanProgress& progress) const override;
 
  private:
+  // The rescue's path for drone k against `prior` (as RRT* plans it) when every segment of it
+  // is free in `free`, pulled taut there; empty otherwise or without a rescue.
+  Path rescued(const Scene& scene, int k, const std::vector<Path>& prior, const FreeSpace& free,
+               Rng& rng) const;
+
   PlannerSettings s_;
+  std::unique_ptr<Algorithm> rescue_;
 };
 
 // One drone's free path against `prior` (plan/free_space.h), or an empty path when the search

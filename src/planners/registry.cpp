@@ -42,6 +42,20 @@ Built build_recommended(const PlannerSettings& s) {
       s, make_algorithm(recommended_optimiser(), Recommended::optimiser_settings(s)));
 }
 
+// The tangent planner, with OMPL's RRT* (planner.tangent_rescue iterations) as its rescue where
+// OMPL is built in and the rescue asked for.
+Built build_tangent(const PlannerSettings& s) {
+  std::unique_ptr<Algorithm> rescue;
+#ifdef SWARMSIM_HAVE_OMPL
+  if (s.tangent_rescue > 0) {
+    PlannerSettings r = s;
+    r.ompl_iterations = s.tangent_rescue;
+    rescue = std::make_unique<OmplRrtStar>(r);
+  }
+#endif
+  return std::make_unique<TangentGraph>(s, std::move(rescue));
+}
+
 // Every planner, one row each: a new planner is one more row. Within a group, the order of the
 // rows is the order of the name lists (and of the bench's tables).
 const std::vector<Entry>& table() {
@@ -58,7 +72,7 @@ const std::vector<Entry>& table() {
       {"random", Group::kExtra, build<RandomSearch>},
       {"isca-origin-free", Group::kExtra, build<SineCosine, SC::kISCAOriginFree>},
       {"recommended", Group::kExtra, build_recommended},
-      {"tangent", Group::kExtra, build<TangentGraph>},
+      {"tangent", Group::kExtra, build_tangent},
 #ifdef SWARMSIM_HAVE_PAGMO
       {"pagmo-pso", Group::kPeer, build<PagmoAlgorithm, PagmoAlgorithm::Kind::kPSO>},
       {"pagmo-abc", Group::kPeer, build<PagmoAlgorithm, PagmoAlgorithm::Kind::kABC>},

@@ -62,6 +62,9 @@ struct PlannerSettings {
   // When > 0, RRT* stops after this many iterations instead of the time budget: the same path on
   // any machine and under any load (campaigns require it).
   int ompl_iterations = 0;
+  // The tangent planner's rescue (docs/planners.md): RRT* iterations for a drone its graph
+  // finds no free path for; 0 = none.
+  int tangent_rescue = 2000;
   // The recommended planner (docs/peers.md): its optimiser's population and iterations.
   int recommended_population = 20;
   int recommended_iterations = 150;
