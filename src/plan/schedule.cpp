@@ -293,6 +293,8 @@ ScheduleReport report_of(const std::vector<ScheduledTrack>& tracks,
     d.min_separation = range;
     index.scan(static_cast<int>(i), tracks[i], rules.slack, rules.knot,
                [&](int other, double dist, double time) {
+                 // A lower bound of a distance: below 0 (slack taken off touching tracks) is 0.
+                 dist = std::max(0.0, dist);
                  if (dist < d.min_separation) d.min_separation = dist, d.neighbour = other, d.time = time;
                });
     d.certified = d.min_separation >= rules.separation;
