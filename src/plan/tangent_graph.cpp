@@ -299,9 +299,11 @@ std::string no_free_path_note(bool rescue) {
 }
 
 Path TangentGraph::rescued(const Scene& scene, int k, const std::vector<Path>& prior,
-                           const FreeSpace& free, Rng& rng) const {
+                           const FreeSpace& free, Rng& rng, long long& checks) const {
   if (!rescue_) return {};
-  Path p = rescue_->plan_drone(scene, k, prior, rng).path;
+  const DronePlan r = rescue_->plan_drone(scene, k, prior, rng);
+  checks += r.evaluations;
+  Path p = r.path;
   if (p.size() < 2) return {};
   for (std::size_t j = 0; j + 1 < p.size(); ++j)
     if (!free.segment_free(p[j], p[j + 1])) return {};
@@ -319,7 +321,7 @@ DronePlan TangentGraph::plan_drone(const Scene& scene, int drone, const std::vec
   long long checks = 0;
   DronePlan dp;
   dp.path = tangent_path(scene, drone, prior, &checks);
-  if (dp.path.empty()) dp.path = rescued(scene, drone, prior, FreeSpace(scene, prior), rng);
+  if (dp.path.empty()) dp.path = rescued(scene, drone, prior, FreeSpace(scene, prior), rng, checks);
   if (dp.path.empty()) {
     const FreeSpace obstacles_only(scene, {});
     dp.path = path_ignoring_others(obstacles_only, scene.drones[drone].start, scene.drones[drone].goal);
@@ -384,9 +386,9 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
       // The rescue, against the drones before it in the order; else uncertified (the
       // certificate names the neighbour or obstacle).
       const auto t1 = Clock::now();
-      std::vector<Path> before;
-      for (int q = 0; q < pos; ++q) before.push_back(paths[order[q]]);
-      p = rescued(scene, k, before, free, rng);
+      std::vector<Path> earlier;
+      for (int q = 0; q < pos; ++q) earlier.push_back(paths[order[q]]);
+      p = rescued(scene, k, earlier, free, rng, checks[k]);
       seconds[k] += std::chrono::duration<double>(Clock::now() - t1).count();
       if (p.empty()) {
         p = alone;

@@ -54,9 +54,10 @@ class TangentGraph final : public FormationPlanner {
 
  private:
   // The rescue's path for drone k against `prior` (as RRT* plans it) when every segment of it
-  // is free in `free`, pulled taut there; empty otherwise or without a rescue.
+  // is free in `free`, pulled taut there; empty otherwise or without a rescue. Its evaluations
+  // are added to `checks`.
   Path rescued(const Scene& scene, int k, const std::vector<Path>& prior, const FreeSpace& free,
-               Rng& rng) const;
+               Rng& rng, long long& checks) const;
 
   PlannerSettings s_;
   std::unique_ptr<Algorithm> rescue_;
