@@ -85,5 +85,20 @@ TEST(RegistryTest, TheRecommendedPlannersOptimiserAndItsBudget) {
   EXPECT_EQ(population_and_iterations("isca", s), std::make_pair(300, 150));
 }
 
+// What plan, fly and compare print of a planner's budget: N, T and D where they are used.
+TEST(Registry, EachPlannerIsPrintedWithTheBudgetItUses) {
+  PlannerSettings s;
+  s.waypoints = 7;
+  EXPECT_EQ(budget_text("isca", s), "N = 300, T = 150, D = 7");
+  s.ompl_iterations = 500;
+  EXPECT_EQ(budget_text("ompl-rrtstar", s), "500 iterations a drone");
+  s.tangent_rescue = 0;
+  EXPECT_EQ(budget_text("tangent", s), "no iteration budget, no rescue");
+#ifdef SWARMSIM_HAVE_OMPL
+  s.tangent_rescue = 900;
+  EXPECT_EQ(budget_text("tangent", s), "no iteration budget, RRT* rescue of 900 iterations");
+#endif
+}
+
 }  // namespace
 }  // namespace swarmsim

@@ -244,9 +244,9 @@ int run_compare(int argc, char** argv) {
   // 2 - Plan and fly each, on its own thread; the recording tapes the states.
   const std::uint64_t seed = seed_of(args, scene);
   for (const Run& r : runs) {
-    const auto [population, iterations] = population_and_iterations(r.algo, scene.planner);
-    std::printf("swarmsim compare: scene %s, %s, seed %s, N = %d, T = %d -> %s\n", scene.name.c_str(),
-                r.algo.c_str(), seed_text(seed).c_str(), population, iterations, r.out.c_str());
+    std::printf("swarmsim compare: scene %s, %s, seed %s, %s -> %s\n", scene.name.c_str(),
+                r.algo.c_str(), seed_text(seed).c_str(), budget_text(r.algo, scene.planner).c_str(),
+                r.out.c_str());
   }
   std::fflush(stdout);
   options.frame_interval =

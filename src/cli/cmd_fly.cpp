@@ -79,10 +79,8 @@ std::vector<Path> plan_to_fly(const Args& args, const Scene& scene, const std::s
                               const Algorithm& algorithm, const std::string& out,
                               PlanSource& source, std::vector<double>& departures) {
   const std::uint64_t seed = seed_of(args, scene);
-  const auto [population, iterations] = population_and_iterations(algo_name, scene.planner);
-  std::printf("swarmsim fly: planning scene %s with %s, seed %s, N = %d, T = %d\n",
-              scene.name.c_str(), algo_name.c_str(), seed_text(seed).c_str(), population,
-              iterations);
+  std::printf("swarmsim fly: planning scene %s with %s, seed %s, %s\n", scene.name.c_str(),
+              algo_name.c_str(), seed_text(seed).c_str(), budget_text(algo_name, scene.planner).c_str());
   const SwarmPlan plan = plan_swarm(scene, algorithm, seed);
   source.paths_file = (fs::path(out) / "paths.json").string();
   source.algorithm = algo_name, source.has_seed = true, source.seed = seed;

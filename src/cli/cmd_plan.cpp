@@ -38,11 +38,9 @@ int run_plan(int argc, char** argv) {
 
   // 2 - Plan, one drone after another.
   const PlannerSettings& p = scene.planner;
-  const auto [population, iterations] = population_and_iterations(algo_name, p);
-  std::printf("swarmsim plan: scene %s, algorithm %s, seed %s, N = %d, T = %d, D = %d, "
-              "cost %s\n",
-              scene.name.c_str(), algo_name.c_str(), seed_text(seed).c_str(), population,
-              iterations, p.waypoints, to_string(p.cost));
+  std::printf("swarmsim plan: scene %s, algorithm %s, seed %s, %s, cost %s\n", scene.name.c_str(),
+              algo_name.c_str(), seed_text(seed).c_str(), budget_text(algo_name, p).c_str(),
+              to_string(p.cost));
   if (args.has("--shift"))
     std::printf("  scene translated by (%s) m\n", args.get("--shift", "").c_str());
   // FV < failure_threshold is the paper's criterion (1.13 on its scene), labelled as such; the

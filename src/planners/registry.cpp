@@ -1,5 +1,6 @@
 #include "planners/registry.h"
 
+#include <cstdio>
 #include <initializer_list>
 
 #include "common/error.h"
@@ -127,6 +128,27 @@ std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const Planner
 std::pair<int, int> population_and_iterations(const std::string& name, const PlannerSettings& s) {
   if (name == "recommended") return {s.recommended_population, s.recommended_iterations};
   return {s.population, s.iterations};
+}
+
+std::string budget_text(const std::string& name, const PlannerSettings& s) {
+  char buf[160];
+  if (name == "tangent") {
+#ifdef SWARMSIM_HAVE_OMPL
+    if (s.tangent_rescue > 0) {
+      std::snprintf(buf, sizeof buf, "no iteration budget, RRT* rescue of %d iterations", s.tangent_rescue);
+      return buf;
+    }
+#endif
+    return "no iteration budget, no rescue";
+  }
+  if (name == "ompl-rrtstar") {
+    if (s.ompl_iterations > 0) std::snprintf(buf, sizeof buf, "%d iterations a drone", s.ompl_iterations);
+    else std::snprintf(buf, sizeof buf, "%g s a drone", s.ompl_seconds);
+    return buf;
+  }
+  const auto [population, iterations] = population_and_iterations(name, s);
+  std::snprintf(buf, sizeof buf, "N = %d, T = %d, D = %d", population, iterations, s.waypoints);
+  return buf;
 }
 
 const char* recommended_optimiser() {

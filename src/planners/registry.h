@@ -26,6 +26,10 @@ const std::vector<std::string>& extra_algorithm_names();
 // own, planner.recommended_*), for what the commands print.
 std::pair<int, int> population_and_iterations(const std::string& name, const PlannerSettings& s);
 
+// The budget the named algorithm runs with, as the commands print it: "N = 300, T = 150, D = 10"
+// for the population-based ones; RRT*'s iterations or time a drone; the tangent planner's rescue.
+std::string budget_text(const std::string& name, const PlannerSettings& s);
+
 // Builds the named algorithm with the scene's planner settings. Throws InputError (field
 // "--algo") for an unknown name.
 // An unknown name is an InputError naming the command-line `field` it came from.
