@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/rng.h"
+#include "common/number_format.h"
 #include "plan/cost.h"
 #include "plan/feasibility.h"
 #include "test_util.h"
@@ -112,6 +114,27 @@ TEST(FeasibilityTest, CrossingAndSeparation) {
   EXPECT_EQ(f[0].separation_drone, 1);
   EXPECT_FALSE(f[0].certified);
   EXPECT_FALSE(f[1].certified);
+}
+
+// A rule broken by less than its two decimals show: the figure and the limit are printed with
+// the digits it takes for them to read apart (both "5.41" before), lowest below within.
+TEST(FeasibilityTest, AFigureJustUnderItsLimitReadsUnderIt) {
+  Scene s = crossing_scene(CostModel::kPaper);
+  s.obstacles.clear();
+  s.lower.z = 0;
+  const double margin = certificate_rules(s).ground_margin;  // corridor + hull radius
+  const double z = margin - 1e-7;
+  const auto f = check_feasibility(s, {{{0, 0, z}, {150, 0, z + 10}, {300, 0, z + 20}}});
+  ASSERT_EQ(f[0].ground_crossings, 1) << f[0].why;
+  int count = 0;
+  double within = 0, lowest = 0;
+  ASSERT_EQ(std::sscanf(f[0].why.c_str(), "%d segment(s) within %lf m of the ground (lowest %lf m)",
+                        &count, &within, &lowest), 3) << f[0].why;
+  EXPECT_LT(lowest, within) << f[0].why;
+  EXPECT_NEAR(lowest, z, 1e-6);  // printed to the digit where the two differ
+  // Apart by more than a hundredth: two decimals, as before.
+  EXPECT_EQ(apart(5.3, 5.5), std::make_pair(std::string("5.30"), std::string("5.50")));
+  EXPECT_EQ(apart(-45.0, 5.5), std::make_pair(std::string("-45.00"), std::string("5.50")));
 }
 
 TEST(SegmentCostTest, SkippingMatchesFullSumOnThePaperScene) {

@@ -8,6 +8,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace swarmsim {
 
@@ -78,5 +79,15 @@ inline std::string number_text(const char* format, double v) {
 }
 inline std::string g6(double v) { return number_text("%.6g", v); }  // 6 significant digits.
 inline std::string f3(double v) { return number_text("%.3f", v); }  // 3 decimals.
+
+// A figure that breaks a rule and the rule's limit (v < limit), both with two decimals, or with
+// as many more (up to nine) as it takes for them to read apart: "lowest 5.4999999 m" against
+// "within 5.5000000 m", never "5.50" against "5.50". The certificate's reasons.
+inline std::pair<std::string, std::string> apart(double v, double limit) {
+  for (int d = 2;; ++d) {
+    std::string a = format_text("%.*f", d, v), b = format_text("%.*f", d, limit);
+    if (a != b || d == 9) return {a, b};
+  }
+}
 
 }  // namespace swarmsim

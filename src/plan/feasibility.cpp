@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "plan/segment_index.h"
 
@@ -206,20 +207,22 @@ std::vector<DroneFeasibility> check_feasibility(const Scene& scene,
       f.ground_crossings += std::min(p[j].z, p[j + 1].z) - ground < rules.ground_margin;
     }
     std::tie(f.min_separation, f.separation_drone) = separations.of(i);
-    char buf[200] = "";
-    if (f.obstacle_crossings > 0)
-      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of an obstacle (closest %.2f m, obstacle %d)",
-                    f.obstacle_crossings, rules.obstacle_margin, f.min_clearance,
-                    number_of(f.clearance_obstacle));
-    else if (f.ground_crossings > 0)
-      std::snprintf(buf, sizeof buf, "%d segment(s) within %.2f m of the ground (lowest %.2f m)",
-                    f.ground_crossings, rules.ground_margin, f.min_ground_clearance);
-    else if (f.outside_space > 0)
-      std::snprintf(buf, sizeof buf, "%d waypoint(s) outside the flying space", f.outside_space);
-    else if (f.min_separation < rules.separation)
-      std::snprintf(buf, sizeof buf, "path within %.2f m of drone %d's (< %.2f m)",
-                    f.min_separation, number_of(f.separation_drone), rules.separation);
-    f.why = buf;
+    if (f.obstacle_crossings > 0) {
+      const auto [closest, margin] = apart(f.min_clearance, rules.obstacle_margin);
+      f.why = format_text("%d segment(s) within %s m of an obstacle (closest %s m, obstacle %d)",
+                          f.obstacle_crossings, margin.c_str(), closest.c_str(),
+                          number_of(f.clearance_obstacle));
+    } else if (f.ground_crossings > 0) {
+      const auto [lowest, margin] = apart(f.min_ground_clearance, rules.ground_margin);
+      f.why = format_text("%d segment(s) within %s m of the ground (lowest %s m)", f.ground_crossings,
+                          margin.c_str(), lowest.c_str());
+    } else if (f.outside_space > 0) {
+      f.why = format_text("%d waypoint(s) outside the flying space", f.outside_space);
+    } else if (f.min_separation < rules.separation) {
+      const auto [within, separation] = apart(f.min_separation, rules.separation);
+      f.why = format_text("path within %s m of drone %d's (< %s m)", within.c_str(),
+                          number_of(f.separation_drone), separation.c_str());
+    }
     f.certified = f.why.empty();
   }
   return out;
