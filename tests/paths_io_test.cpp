@@ -133,11 +133,7 @@ TEST(PathsIoTest, ScheduleRejections) {
 // A head-on pair planned under "time" (the tangent planner's straight lines, then deconflict):
 // paths.json carries the second drone's path moved up, says so, and reads back to the path flown.
 TEST(PathsIoTest, APathMovedAsideIsWrittenAndReadBack) {
-  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
-                               {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}},
-                               {}, 20.0, "head-on");
-  s.planner.deconfliction = Deconfliction::kTime;
-  s.planner.max_delay = 120;
+  const Scene s = testing::head_on_scene({0, 0, 0}, {1000, 1000, 300}, Deconfliction::kTime);
   const SwarmPlan plan = plan_swarm(s, *make_algorithm("tangent", s.planner), 1);
   const nlohmann::json j = nlohmann::json::parse(paths_json(plan, s));
   EXPECT_EQ(j["schedule"]["moved_aside_drones"], 1);

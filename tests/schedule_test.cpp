@@ -164,10 +164,7 @@ TEST(ScheduleTest, HeadOnOnOneLineIsUnresolvedAndSaysWhy) {
   // on the line (or A passes B waiting). No delay separates them, and in a tube 40 m across no
   // offset fits (up, down, left and right all leave the space): B keeps its departure and path,
   // and the report names A.
-  Scene s = testing::box_scene({0, 480, 80}, {1000, 520, 120},
-                               {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}},
-                               {}, 20.0, "head-on");
-  s.planner.max_delay = 120;
+  const Scene s = testing::head_on_scene({0, 480, 80}, {1000, 520, 120}, Deconfliction::kSpace);
   const ScheduleReport r = deconflict(s, straight(s), {});
   EXPECT_EQ(r.unresolved, 1);
   EXPECT_EQ(r.offset, 0);
@@ -182,11 +179,7 @@ TEST(ScheduleTest, HeadOnWithRoomIsMovedAsideAndFliesSafe) {
   // start + 25 m up, goal + 25 m up, goal), which keeps S from A's line whenever they pass, and
   // B's climb at x = 800 is done long before A gets there (800 m at 15 m/s). Both certified; flown
   // in physics both pass, at least S - 2 A apart.
-  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
-                               {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}},
-                               {}, 20.0, "head-on");
-  s.planner.deconfliction = Deconfliction::kTime;
-  s.planner.max_delay = 120;
+  const Scene s = testing::head_on_scene({0, 0, 0}, {1000, 1000, 300}, Deconfliction::kTime);
   const ScheduleReport r = deconflict(s, straight(s), {});
   EXPECT_EQ(r.unresolved, 0);
   EXPECT_EQ(r.offset, 1);

@@ -174,4 +174,16 @@ inline Scene box_scene(Vec3 lower, Vec3 upper, const std::vector<Path>& paths,
   return s;
 }
 
+// Two drones head-on on one line in the box [lower, upper]: A from (0, 500, 100) to
+// (1000, 500, 100), B from (800, 500, 100) back to (100, 500, 100), ahead of A on its line; sd
+// 20 m, max_delay 120 s, deconfliction as given.
+inline Scene head_on_scene(Vec3 lower, Vec3 upper, Deconfliction deconfliction) {
+  Scene s = box_scene(lower, upper,
+                      {{{0, 500, 100}, {1000, 500, 100}}, {{800, 500, 100}, {100, 500, 100}}}, {},
+                      20.0, "head-on");
+  s.planner.deconfliction = deconfliction;
+  s.planner.max_delay = 120;
+  return s;
+}
+
 }  // namespace swarmsim::testing

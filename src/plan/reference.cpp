@@ -242,7 +242,6 @@ double Reference::next_speed(double dt) const {
 [[gnu::always_inline]] inline void Reference::push(const Sample& in) {
   // The newest sample replaces the oldest in the ring and in the sums. Positions are kept from
   // the first waypoint, so the sums stay small beside the coordinates.
-  cruise_fill_ = 0;
   Sample& out = ring_[head_];
   sum_.position = sum_.position + (in.position - out.position);
   sum_.velocity = sum_.velocity + (in.velocity - out.velocity);
@@ -295,33 +294,27 @@ int Reference::cruise(double dt, int count) {
     if (sigma >= q.length || (may_stop && q.length - sigma < kAtVertex)) break;
     sigma_ = sigma;
     position = q.a + sigma * q.u;
-    if (!run) {
-      if (window_ > 1) push({position - origin_, velocity, acceleration});
+    const Vec3 in = position - origin_;
+    if (!run || fill < window_) {
+      if (window_ > 1) push({in, velocity, acceleration});
+      fill += run;
       continue;
     }
-    Sample& out = ring_[head_];
-    const Vec3 in = position - origin_;
-    if (fill < window_) {
-      sum_.position = sum_.position + (in - out.position);
-      sum_.velocity = sum_.velocity + (velocity - out.velocity);
-      sum_.acceleration = sum_.acceleration + (acceleration - out.acceleration);
-      out = {in, velocity, acceleration};
-      ++fill;
-    } else {
-      if (!zeroed) {
-        // What each of these pushes adds to those sums is +0: only the first changes them (a
-        // -0 into +0).
-        sum_.velocity = sum_.velocity + Vec3{};
-        sum_.acceleration = sum_.acceleration + Vec3{};
-        zeroed = true;
-      }
-      sum_.position = sum_.position + (in - out.position);
-      out.position = in;
+    // The window holds this cruise's velocity and acceleration only: what each push would add
+    // to their sums is +0, and only the first changes them (a -0 into +0).
+    if (!zeroed) {
+      sum_.velocity = sum_.velocity + Vec3{};
+      sum_.acceleration = sum_.acceleration + Vec3{};
+      zeroed = true;
     }
+    Sample& out = ring_[head_];
+    sum_.position = sum_.position + (in - out.position);
+    out.position = in;
     if (++head_ == ring_.size()) head_ = 0;
   }
   if (k == 0) return 0;
-  if (run) cruise_fill_ = fill, cruise_v_ = velocity, cruise_a_ = acceleration;
+  // A single step's sample is not counted: the next run starts its count afresh.
+  cruise_fill_ = fill, cruise_v_ = velocity, cruise_a_ = acceleration;
   speed_ = v;
   base_.position = position, base_.velocity = velocity, base_.acceleration = acceleration;
   if (window_ > 1) average();
@@ -337,6 +330,7 @@ const ReferenceState& Reference::advance(double dt) {
   if (!(dt > 0)) return state_;  // Held (the flight's governor): nothing moves.
   if (!base_.done && cruise(dt, 1) == 1) return state_;
   if (!base_.done) advance_law(dt);
+  cruise_fill_ = 0;  // A sample of the general law in the window.
   if (window_ > 1) {
     push({base_.position - origin_, base_.velocity, base_.acceleration});
     average();

@@ -284,12 +284,7 @@ Path path_ignoring_others(const FreeSpace& obstacles_only, Vec3 start, Vec3 goal
 
 }  // namespace
 
-Path tangent_path(const Scene& scene, int drone, const std::vector<Path>& prior, long long* checks) {
-  const FreeSpace free(scene, prior);
-  const Path p = free_path(free, scene.drones[drone].start, scene.drones[drone].goal);
-  if (checks) *checks = free.checks();
-  return p;
-}
+namespace {
 
 // The note of a drone left with its path against the obstacles alone (or its straight line).
 std::string no_free_path_note(bool rescue) {
@@ -297,6 +292,8 @@ std::string no_free_path_note(bool rescue) {
          std::to_string(kMaxGraphRounds) + " rounds and " + std::to_string(kMaxObstaclesInGraph) +
          " obstacles" + (rescue ? ", and so did the RRT* rescue" : "") + ")";
 }
+
+}  // namespace
 
 Path TangentGraph::rescued(const Scene& scene, int k, const std::vector<Path>& prior,
                            const FreeSpace& free, Rng& rng, long long& checks) const {
@@ -320,8 +317,10 @@ DronePlan TangentGraph::plan_drone(const Scene& scene, int drone, const std::vec
                                    Rng& rng) const {
   long long checks = 0;
   DronePlan dp;
-  dp.path = tangent_path(scene, drone, prior, &checks);
-  if (dp.path.empty()) dp.path = rescued(scene, drone, prior, FreeSpace(scene, prior), rng, checks);
+  const FreeSpace free(scene, prior);
+  dp.path = free_path(free, scene.drones[drone].start, scene.drones[drone].goal);
+  if (dp.path.empty()) dp.path = rescued(scene, drone, prior, free, rng, checks);
+  checks += free.checks();
   if (dp.path.empty()) {
     const FreeSpace obstacles_only(scene, {});
     dp.path = path_ignoring_others(obstacles_only, scene.drones[drone].start, scene.drones[drone].goal);

@@ -63,10 +63,6 @@ class TangentGraph final : public FormationPlanner {
   std::unique_ptr<Algorithm> rescue_;
 };
 
-// One drone's free path against `prior` (plan/free_space.h), or an empty path when the search
-// finds none. `checks` counts the segment checks made.
-Path tangent_path(const Scene& scene, int drone, const std::vector<Path>& prior, long long* checks);
-
 // Length of a polyline (m).
 double path_length(const Path& path);
 
