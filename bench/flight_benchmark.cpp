@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "fly/flight.h"
+#include "fly/flight_parts.h"
 #include "fly/tracker.h"
 #include "model/mjcf.h"
 #include "scene/scene.h"
@@ -175,7 +176,7 @@ void print_reasons_once(const char* what, int n, const FlightSummary& sum) {
 }
 
 void swarm_scaling(benchmark::State& state, bool actuated, int threads = 1,
-                   double log_interval = 0.1) {
+                   double log_interval = 0.1, int drones_per_part = 0) {
   const int n = static_cast<int>(state.range(0));
   Scene s = swarm_scene(n);
   s.flight.added_mass_moment = true;  // The per-rotor model is MuJoCo's drag, which has it.
@@ -184,6 +185,7 @@ void swarm_scaling(benchmark::State& state, bool actuated, int threads = 1,
   options.actuated = actuated;
   options.threads = threads;
   options.log_interval = log_interval;
+  options.drones_per_part = drones_per_part;
   double sim = 0, wall = 0;
   long long steps = 0;
   bool pass = true;
@@ -201,6 +203,7 @@ void swarm_scaling(benchmark::State& state, bool actuated, int threads = 1,
   state.counters["us_per_drone_step"] = 1e6 * wall / (static_cast<double>(steps) * n);
   state.counters["real_time_x"] = sim / wall;
   state.counters["pass"] = pass;
+  state.counters["parts"] = flight_part_count(n, options);
 }
 
 void BM_SwarmScaling(benchmark::State& state) { swarm_scaling(state, false); }
@@ -212,13 +215,16 @@ BENCHMARK(BM_SwarmScaling)
 
 // The wrench model at swarm sizes up to 1000, on one thread and on the step pool's two (fly
 // --threads): the per-drone-step cost against the swarm's size, and what the second thread buys.
+// Third argument 1: the whole swarm in one MuJoCo model, not in parts (fly/flight_parts.h).
 void BM_SwarmScalingThreads(benchmark::State& state) {
-  swarm_scaling(state, false, static_cast<int>(state.range(1)), 1.0);  // Rows every second.
+  const int one_model = state.range(2) ? 1 << 30 : 0;
+  swarm_scaling(state, false, static_cast<int>(state.range(1)), 1.0, one_model);  // Rows every second.
   state.counters["threads"] = static_cast<double>(state.range(1));
 }
 BENCHMARK(BM_SwarmScalingThreads)
-    ->ArgNames({"drones", "threads"})
-    ->Args({100, 1})->Args({100, 2})->Args({300, 1})->Args({300, 2})->Args({1000, 1})->Args({1000, 2})
+    ->ArgNames({"drones", "threads", "one_model"})
+    ->Args({100, 1, 0})->Args({100, 2, 0})->Args({300, 1, 0})->Args({300, 2, 0})
+    ->Args({1000, 1, 0})->Args({1000, 2, 0})->Args({1000, 1, 1})->Args({1000, 2, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

@@ -178,6 +178,7 @@ add_library(swarmsim_fly
   fly/flight_control.cpp
   fly/flight_log.cpp
   fly/flight_loop.cpp
+  fly/flight_parts.cpp
   fly/flight_monitor.cpp
   fly/flight_setup.cpp
   fly/flight_verdict.cpp

@@ -206,12 +206,10 @@ TEST(FlightTest, TwoDronesSameInputSameLog) {
   EXPECT_EQ(a.summary.drones[0].min_separation_drone, 1);
 }
 
-// The step pool shares each step's drones among threads; a drone's work touches only its own
-// state, so 1, 2 and 3 threads fly the same numbers, byte for byte: 40 drones (three chunks of
-// the pool or more) in light Dryden turbulence with sensor noise, motor lag and scattered thrust
-// and mass, one of them flown into an obstacle (a crash and a frozen hull) and two into each
-// other.
-TEST(FlightTest, ThreadCountChangesNoNumber) {
+// 40 drones (three chunks of the step pool or more) in light Dryden turbulence with sensor
+// noise, motor lag and scattered thrust and mass, one of them flown into an obstacle (a crash and
+// a frozen hull) and two into each other.
+std::pair<Scene, std::vector<Path>> pool_scene() {
   std::string toml = "name = \"pool\"\n[space]\nlower = [0, 0, 0]\nupper = [800, 800, 300]\n"
                      "[[obstacle]]\ncenter = [400, 100, 100]\nradius = 10\n";
   for (int i = 0; i < 40; ++i) {
@@ -229,6 +227,13 @@ TEST(FlightTest, ThreadCountChangesNoNumber) {
   // Drone 1 flies through the obstacle; drones 21 and 22 both turn through one point and meet.
   paths[20] = {s.drones[20].start, {400, 407.5, 100}, s.drones[20].goal};
   paths[21] = {s.drones[21].start, {400, 407.5, 100}, s.drones[21].goal};
+  return {s, paths};
+}
+
+// The step pool shares each step's drones among threads; a drone's work touches only its own
+// state, so 1, 2 and 3 threads fly the same numbers, byte for byte, on pool_scene().
+TEST(FlightTest, ThreadCountChangesNoNumber) {
+  const auto [s, paths] = pool_scene();
   FlightOptions options;
   options.max_time = 80;
   const FlightResult one = fly(s, paths, options);
@@ -245,6 +250,43 @@ TEST(FlightTest, ThreadCountChangesNoNumber) {
   }
   options.threads = 0;
   EXPECT_THROW(fly(s, paths, options), InputError);
+}
+
+// A large swarm flies in parts, each drone in the model of its part; drones of two parts that
+// may touch each other merge the parts into the whole swarm's model. The parts change no number:
+// the pool's 40 drones in 40 parts (drone 1's crash in its own, drones 21 and 22 meeting from
+// two) fly byte for byte what one model flies, on 1 and 2 threads.
+TEST(FlightTest, PartsChangeNoNumber) {
+  const auto [s, paths] = pool_scene();
+  FlightOptions options;
+  options.max_time = 80;
+  const FlightResult one = fly(s, paths, options);
+  ASSERT_TRUE(one.error.empty()) << one.error;
+  EXPECT_EQ(one.parts, 1);
+  EXPECT_EQ(one.merged_time, -1);
+  options.drones_per_part = 1;
+  for (int threads : {1, 2}) {
+    options.threads = threads;
+    FlightResult parts = fly(s, paths, options);
+    ASSERT_TRUE(parts.error.empty()) << parts.error;
+    EXPECT_EQ(parts.parts, 40);
+    // Drones 21 and 22 meet at x = 400 m, 300 m from their starts (20 s at 15 m/s): the parts
+    // merge shortly before they touch (within 2 guards, under 2 m, closing at under 1 m/s).
+    const double contact = one.summary.drones[20].first_drone_contact;
+    EXPECT_GT(contact, 15);
+    EXPECT_LT(parts.merged_time, contact);
+    EXPECT_GT(parts.merged_time, contact - 3);
+    parts.summary.wall_seconds = one.summary.wall_seconds;
+    EXPECT_EQ(flight_csv(parts.log), flight_csv(one.log)) << threads << " threads";
+    EXPECT_EQ(summary_json(parts.summary), summary_json(one.summary)) << threads << " threads";
+  }
+  // 4 parts of 10: drones 21 and 22 share one, and no drones of two parts come near.
+  options.drones_per_part = 10;
+  FlightResult four = fly(s, paths, options);
+  EXPECT_EQ(four.parts, 4);
+  EXPECT_EQ(four.merged_time, -1);
+  four.summary.wall_seconds = one.summary.wall_seconds;
+  EXPECT_EQ(flight_csv(four.log), flight_csv(one.log));
 }
 
 TEST(FlightTest, FramesEveryIntervalOfSimulatedTime) {

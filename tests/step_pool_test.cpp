@@ -2,6 +2,7 @@
 // many runs in a row, with more threads than cores, and a chunk's exception reaching the caller.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -25,6 +26,27 @@ TEST(StepPoolTest, EveryIndexOnceInEveryRun) {
         });
       for (int i = 0; i < n; ++i) ASSERT_EQ(visits[i], 200) << "n = " << n << ", index " << i;
     }
+  }
+}
+
+// A flight alternates runs of different chunk counts (its drones in chunks of 16 or more, then
+// its physics parts one by one): a worker late from one run must never take a chunk of the next.
+// (A pool that read the chunk count apart from the claim word took part 3 twice within 50,000
+// runs, three times out of three.)
+TEST(StepPoolTest, RunsOfDifferentChunkCountsInTurn) {
+  StepPool pool(3);
+  std::vector<int> drones(40), parts(8);
+  for (int run = 0; run < 300000; ++run) {
+    std::fill(drones.begin(), drones.end(), 0);
+    std::fill(parts.begin(), parts.end(), 0);
+    pool.run(40, [&](int begin, int end) {  // 3 chunks
+      for (int i = begin; i < end; ++i) ++drones[i];
+    });
+    pool.run(8, [&](int begin, int end) {  // 8 chunks
+      for (int i = begin; i < end; ++i) ++parts[i];
+    }, 1);
+    for (int i = 0; i < 40; ++i) ASSERT_EQ(drones[i], 1) << "run " << run << ", drone " << i;
+    for (int i = 0; i < 8; ++i) ASSERT_EQ(parts[i], 1) << "run " << run << ", part " << i;
   }
 }
 

@@ -18,6 +18,7 @@
 #include "common/error.h"
 #include "common/numbering.h"
 #include "fly/flight.h"
+#include "fly/flight_parts.h"
 #include "fly/step_pool.h"
 #include "plan/paths_io.h"
 #include "plan/swarm_planner.h"
@@ -35,7 +36,7 @@ namespace fs = std::filesystem;
 std::vector<OptionSpec> fly_specs() {
   std::vector<OptionSpec> specs = {
       {"--paths", true, "paths.json to fly (default: plan first with --algo and write it to --out)"},
-      {"--algo", true, "planner when no --paths is given (default isca; recommended: docs/peers.md)"},
+      {"--algo", true, "planner when no --paths is given (default isca; recommended = tangent: docs/planners.md)"},
       {"--out", true, "output directory (default renders/fly-SCENE)"},
       {"--strict", false, "exit 3 when the verdict is fail"},
       {"--video", true, "record the flight as an H.264 MP4 (docs/video.md)"},
@@ -92,12 +93,14 @@ std::vector<Path> plan_to_fly(const Args& args, const Scene& scene, const std::s
 // The flight's opening lines: scene, settings and disturbance.
 void print_flight_header(const Scene& scene, const FlightOptions& options) {
   const FlightSettings& f = scene.flight;
+  const int parts = flight_part_count(static_cast<int>(scene.drones.size()), options);
+  const std::string threads = options.threads > 1 ? ", " + std::to_string(options.threads) + " threads" : "";
+  const std::string models = parts > 1 ? ", flown in " + std::to_string(parts) + " MuJoCo models (parts of the swarm)" : "";
   std::printf("swarmsim fly: scene %s, %zu drones, cruise %.1f m/s, a_max %.1f m/s^2, "
-              "step %.1f ms (control every step), drag %s%s\n"
+              "step %.1f ms (control every step), drag %s%s%s\n"
               "  disturbance: %s (seed %s)\n",
               scene.name.c_str(), scene.drones.size(), f.cruise_speed, f.max_accel,
-              f.timestep * 1e3, f.drag ? "on" : "off",
-              options.threads > 1 ? (", " + std::to_string(options.threads) + " threads").c_str() : "",
+              f.timestep * 1e3, f.drag ? "on" : "off", threads.c_str(), models.c_str(),
               describe(scene.disturbance).c_str(), seed_text(*options.disturbance_seed).c_str());
   std::fflush(stdout);
 }
@@ -140,6 +143,9 @@ fs::path write_fly_outputs(const FlightResult& r, const std::string& out, bool p
   write_file_atomic((fs::path(out) / "summary.json").string(), summary_json(r.summary));
   std::printf("  simulated %.1f s in %lld steps, wall %.3f s (%.0fx real time)\n", r.sim_time,
               r.steps, r.wall_seconds, r.wall_seconds > 0 ? r.sim_time / r.wall_seconds : 0.0);
+  if (r.merged_time >= 0)
+    std::printf("  the %d parts were merged into one model at t = %.3f s (drones of two parts "
+                "near enough to touch)\n", r.parts, r.merged_time);
   std::fputs(summary_text(r.summary).c_str(), stdout);
   std::printf("  wrote %s/{%sscene.xml, %s, summary.json}\n", out.c_str(),
               planned_here ? "paths.json, " : "", log_path.filename().c_str());

@@ -81,6 +81,9 @@ struct FlightOptions {
   // the swarm's size (default_flight_threads, fly/step_pool.h); validate and campaign run one
   // flight a thread instead.
   int threads = 1;
+  // Drones in each part of a swarm flown in parts (fly/flight_parts.h): 0 = kDronesPerPart
+  // (125, so from 250 drones on); 1 flies every drone in a model of its own (for tests).
+  int drones_per_part = 0;
   // When set and true, the flight stops at the next step with FlightResult::error "cancelled".
   const std::atomic<bool>* cancel = nullptr;
   // Bring your own controller (fly/external_control.h): when set, called at every control step
@@ -97,6 +100,9 @@ struct FlightResult {
   double sim_time = 0;        // Simulated time flown (s).
   long long steps = 0;        // Physics steps taken.
   double wall_seconds = 0;    // Wall time of the stepping loop (s).
+  int parts = 1;              // MuJoCo models the swarm was flown in (fly/flight_parts.h) ...
+  double merged_time = -1;    // ... and when they merged into one, two drones of two parts near
+                              // enough to touch (s); -1: never.
   // Empty when the flight ran to its end; else why it stopped (MuJoCo warning such as bad qacc,
   // or a non-finite drone state), naming the simulated time and the drone. The log and summary
   // then hold the flight up to that instant and the verdict is fail.

@@ -42,10 +42,11 @@ void count_contact(FlightSummary& sum, GeomRole a, GeomRole b, double t) {
 }
 
 // Whether drone i's hull touches the ground or an obstacle in this step.
-bool touches_ground_or_obstacle(const ContactState& c, int i) {
+bool touches_ground_or_obstacle(const FlightState& s, int i) {
   bool touching = false;
-  for (const auto& pair : c.touching) {
-    GeomRole a = c.roles[pair.first], b = c.roles[pair.second];
+  for (const auto& [p, g1, g2] : s.contacts.touching) {
+    const std::vector<GeomRole>& roles = s.physics.parts[p].roles;
+    GeomRole a = roles[g1], b = roles[g2];
     if (a.kind != GeomRole::kDrone || a.index != i) std::swap(a, b);
     touching |= a.kind == GeomRole::kDrone && a.index == i &&
                 (b.kind == GeomRole::kGround || b.kind == GeomRole::kObstacle);
@@ -56,55 +57,57 @@ bool touches_ground_or_obstacle(const ContactState& c, int i) {
 // Freezes drone i where it is: its crash time, its hull out of the collisions, its state held.
 void freeze(FlightState& s, int i) {
   ContactState& c = s.contacts;
-  mjData* d = s.physics.d;
+  mjData* d = s.physics.data_of(i);
   c.frozen[i] = true;
   s.result.summary.drones[i].crash_time = d->time;
   const Airframe& a = s.drones.airframes[i];
   std::copy(d->qpos + a.qpos, d->qpos + a.qpos + 7, c.frozen_qpos[i].begin());
-  s.physics.model->geom_contype[c.hull_geom[i]] = 0;
-  s.physics.model->geom_conaffinity[c.hull_geom[i]] = 0;
+  s.physics.model_of(i)->geom_contype[c.hull_geom[i]] = 0;
+  s.physics.model_of(i)->geom_conaffinity[c.hull_geom[i]] = 0;
   hold_frozen(s, i);
 }
 
 }  // namespace
 
-// Reads physics.d, contacts.roles; writes contacts.touching, result.summary's contacts.
+// Reads physics (contacts, roles); writes contacts.touching, result.summary's contacts.
 void record_contacts(FlightState& s) {
-  const mjData* d = s.physics.d;
   ContactState& c = s.contacts;
   // The geom pairs in contact now, each once.
   c.touching_now.clear();
-  for (int k = 0; k < d->ncon; ++k) {
-    int g1 = d->contact[k].geom1, g2 = d->contact[k].geom2;
-    if (g1 > g2) std::swap(g1, g2);
-    c.touching_now.insert({g1, g2});
+  for (std::size_t p = 0; p < s.physics.parts.size(); ++p) {
+    const mjData* d = s.physics.parts[p].data.get();
+    for (int k = 0; k < d->ncon; ++k) {
+      const int g1 = d->contact[k].geom1, g2 = d->contact[k].geom2;
+      c.touching_now.insert({static_cast<int>(p), std::min(g1, g2), std::max(g1, g2)});
+    }
   }
   // A pair that was not touching in the step before starts an episode.
-  for (const auto& pair : c.touching_now) {
-    if (c.touching.count(pair)) continue;
-    GeomRole a = c.roles[pair.first], b = c.roles[pair.second];
+  for (const auto& triple : c.touching_now) {
+    if (c.touching.count(triple)) continue;
+    const std::vector<GeomRole>& roles = s.physics.parts[triple[0]].roles;
+    GeomRole a = roles[triple[1]], b = roles[triple[2]];
     if (a.kind != GeomRole::kDrone) std::swap(a, b);
     if (a.kind != GeomRole::kDrone) continue;
-    count_contact(s.result.summary, a, b, d->time);
+    count_contact(s.result.summary, a, b, s.physics.time());
   }
   std::swap(c.touching, c.touching_now);
 }
 
-// Reads physics.d, contacts.touching, result.summary; writes contacts, crash times, physics.
+// Reads physics, contacts.touching, result.summary; writes contacts, crash times, physics.
 void update_crashes(const FlightInput& in, FlightState& s) {
   ContactState& c = s.contacts;
-  const double t = s.physics.d->time;
+  const double t = s.physics.time();
   for (int i = 0; i < in.drones; ++i) {
     if (c.frozen[i]) continue;
     // Upside down after a contact: crashed.
     const DroneSummary& ds = s.result.summary.drones[i];
     if ((ds.first_obstacle_contact >= 0 || ds.first_ground_contact >= 0) &&
-        cos_tilt(s.physics.d, s.drones.airframes[i]) < 0) {
+        cos_tilt(s.physics.data_of(i), s.drones.airframes[i]) < 0) {
       freeze(s, i);
       continue;
     }
     // Out of contact: the episode is over.
-    if (!touches_ground_or_obstacle(c, i)) {
+    if (!touches_ground_or_obstacle(s, i)) {
       c.contact_since[i] = -1, c.contact_steps[i] = 0;
       continue;
     }
@@ -117,7 +120,7 @@ void update_crashes(const FlightInput& in, FlightState& s) {
 }
 
 void hold_frozen(FlightState& s, int i) {
-  mjData* d = s.physics.d;
+  mjData* d = s.physics.data_of(i);
   const Airframe& a = s.drones.airframes[i];
   std::copy(s.contacts.frozen_qpos[i].begin(), s.contacts.frozen_qpos[i].end(), d->qpos + a.qpos);
   std::fill(d->qvel + a.qvel, d->qvel + a.qvel + 6, 0.0);

@@ -21,7 +21,7 @@ namespace swarmsim {
 constexpr double kCrashSeconds = 1;  // Unbroken contact that makes a crash (s).
 constexpr int kCrashSteps = 20;      // ... lasting at least this many steps.
 
-// Reads physics.d's contacts, contacts.roles; writes contacts.touching and result.summary's
+// Reads the physics parts' contacts and roles; writes contacts.touching and result.summary's
 // contact counts, first contacts and events.
 void record_contacts(FlightState& s);
 

@@ -65,7 +65,7 @@ const EllipsoidFluid* drag_of(const FlightInput& in, FlightDisturbance& fd, int 
 // (lag, scatter, air density) and the wrench with the drag at the wind (m/s) at it.
 void apply_rotors(const FlightInput& in, FlightState& s, int i, const BodyState& truth, Vec3 wind,
                   const Eigen::Vector4d& u) {
-  mjData* d = s.physics.d;
+  mjData* d = s.physics.data_of(i);
   const Airframe& a = s.drones.airframes[i];
   FlightDisturbance& fd = s.disturbance;
   Disturbances& dist = *fd.model;
@@ -118,7 +118,7 @@ TrackerStep tracker_step(const FlightInput& in, FlightState& s, int i) {
   Disturbances& dist = *s.disturbance.model;
   const Airframe& a = dr.airframes[i];
   TrackerStep t;
-  t.truth = body_state(s.physics.d, a);
+  t.truth = body_state(s.physics.data_of(i), a);
   t.wind = dist.advance_wind(i, t.truth.position, t.truth.velocity, dt);
   t.sensed = dist.sensed(i, t.truth, s.disturbance.specific_force[i], gravity);
   const double catch_up = dr.schedules.empty() ? 1.0
@@ -132,7 +132,7 @@ TrackerStep tracker_step(const FlightInput& in, FlightState& s, int i) {
 
 }  // namespace
 
-// Reads physics.d, contacts.frozen, drones.references; writes drones (pace, tracker states),
+// Reads physics, contacts.frozen, drones.references; writes drones (pace, tracker states),
 // disturbance, d->qfrc_applied (or d->ctrl).
 void control_drones(const FlightInput& in, FlightState& s) {
   for_drone_parts(s, in.drones, [&](int begin, int end) {
@@ -152,7 +152,7 @@ void control_drones_external(const FlightInput& in, FlightState& s) {
   const int n = in.drones;
   ExternalControlStep& x = s.external.step;
   std::vector<Vec3>& winds = s.external.winds;
-  x.time = s.physics.d->time;
+  x.time = s.physics.time();
   x.truth.resize(n), x.sensed.resize(n), x.reference.resize(n), x.rotors.resize(n), winds.resize(n);
   x.frozen.assign(n, 0);
   // 1 - What each drone knows and what the tracker would do.

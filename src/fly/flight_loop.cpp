@@ -11,6 +11,7 @@
 #include "fly/flight_contacts.h"
 #include "fly/flight_control.h"
 #include "fly/flight_monitor.h"
+#include "fly/flight_parts.h"
 
 namespace swarmsim {
 namespace {
@@ -27,10 +28,11 @@ void capture_warnings() {
   g_warning_text.clear();
 }
 
-// The drone index a MuJoCo warning's info (a dof, qpos or actuator index) falls in, or -1.
-int drone_of_warning(const FlightInput& in, const FlightState& s, int warning, int info) {
+// The drone of a part whose MuJoCo warning's info (a dof, qpos or actuator index) falls in it,
+// or -1.
+int drone_of_warning(const PhysicsPart& part, const FlightState& s, int warning, int info) {
   int drone = -1;
-  for (int i = 0; i < in.drones; ++i) {
+  for (int i : part.drones) {
     const Airframe& a = s.drones.airframes[i];
     const int lo = warning == mjWARN_BADQPOS   ? a.qpos
                    : warning == mjWARN_BADCTRL ? a.actuator[0]
@@ -41,25 +43,27 @@ int drone_of_warning(const FlightInput& in, const FlightState& s, int warning, i
   return drone;
 }
 
-// Reads physics.d; writes result.error. A MuJoCo warning or a non-finite drone state: the flight
+// Reads physics; writes result.error. A MuJoCo warning or a non-finite drone state: the flight
 // stops here (false). t is the simulated time of the step (s): on a bad-qacc warning MuJoCo
-// resets mjData, so d->time no longer says it.
+// resets mjData, so d->time no longer says it. (A warning of a part stepped on another thread
+// leaves its text there: the error names the warning and the drone without it.)
 bool check_state(const FlightInput& in, FlightState& s, double t) {
   static const std::pair<int, const char*> kChecked[] = {
       {mjWARN_BADQACC, "bad qacc"}, {mjWARN_BADQPOS, "bad qpos"}, {mjWARN_BADQVEL, "bad qvel"},
       {mjWARN_BADCTRL, "bad ctrl"}};
-  const mjData* d = s.physics.d;
-  for (const auto& [w, what] : kChecked) {
-    if (d->warning[w].number == 0) continue;
-    const int drone = drone_of_warning(in, s, w, d->warning[w].lastinfo);
-    s.result.error = format_doubles("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
-                     "' on drone " + (drone >= 0 ? std::to_string(number_of(drone)) : "?") +
-                     (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
-    return false;
-  }
+  for (const PhysicsPart& part : s.physics.parts)
+    for (const auto& [w, what] : kChecked) {
+      const mjData* d = part.data.get();
+      if (d->warning[w].number == 0) continue;
+      const int drone = drone_of_warning(part, s, w, d->warning[w].lastinfo);
+      s.result.error = format_doubles("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
+                       "' on drone " + (drone >= 0 ? std::to_string(number_of(drone)) : "?") +
+                       (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
+      return false;
+    }
   for (int i = 0; i < in.drones; ++i)
     for (int k = 0; k < 7; ++k)
-      if (!std::isfinite(d->qpos[s.drones.airframes[i].qpos + k])) {
+      if (!std::isfinite(s.physics.data_of(i)->qpos[s.drones.airframes[i].qpos + k])) {
         s.result.error = format_doubles("flight stopped at t = %.3f s: non-finite state of drone ", t) +
                          std::to_string(number_of(i));
         return false;
@@ -67,7 +71,7 @@ bool check_state(const FlightInput& in, FlightState& s, double t) {
   return true;
 }
 
-// Reads physics.d, drones, monitor.positions, contacts.frozen; writes result.summary.ended.
+// Reads physics, drones, monitor.positions, contacts.frozen; writes result.summary.ended.
 // Done when every drone's reference has stopped and the drone rests within tolerance, or has
 // crashed (then nothing can change any more).
 bool settled(const FlightInput& in, FlightState& s) {
@@ -76,7 +80,7 @@ bool settled(const FlightInput& in, FlightState& s) {
     const bool home = s.drones.references[i].state().done &&
                       distance(s.monitor.positions[i], in.scene.drones[i].goal) <=
                           in.settings.goal_tolerance &&
-                      norm(drone_velocity(s.physics.d, s.drones.airframes[i])) < 0.5;
+                      norm(drone_velocity(s.physics.data_of(i), s.drones.airframes[i])) < 0.5;
     all_home &= home;
     if (!home && !s.contacts.frozen[i]) return false;
   }
@@ -92,47 +96,56 @@ struct Stepping {
   bool logged_last = true;
 };
 
-// Reads monitor.contact_possible, options.gate_collisions; writes physics.model's contact flag.
-// Collision detection only where a contact can happen: with every hull's bounding sphere clear
-// by more than a step's travel, MuJoCo's collision stage would find nothing, and skipping it (a
-// third of a step) changes no number.
+// Reads monitor.contact_possible, options.gate_collisions; writes the physics models' contact
+// flag. Collision detection only where a contact can happen: with every hull's bounding sphere
+// clear by more than a step's travel, MuJoCo's collision stage would find nothing, and skipping
+// it (a third of a step) changes no number.
 void gate_collisions(const FlightInput& in, FlightState& s) {
-  if (s.monitor.contact_possible || !in.options.gate_collisions)
-    s.physics.model->opt.disableflags &= ~mjDSBL_CONTACT;
-  else s.physics.model->opt.disableflags |= mjDSBL_CONTACT;
+  const bool detect = s.monitor.contact_possible || !in.options.gate_collisions;
+  for (PhysicsPart& part : s.physics.parts) {
+    int& flags = part.model->opt.disableflags;
+    flags = detect ? flags & ~mjDSBL_CONTACT : flags | mjDSBL_CONTACT;
+  }
 }
 
-// Reads physics.d; writes disturbance.specific_force. What each drone's accelerometer felt over
+// Reads physics; writes disturbance.specific_force. What each drone's accelerometer felt over
 // the step: its acceleration less gravity (the free joint's linear dofs are the centre of
 // mass's, in the world frame), contacts included.
 void sense_specific_forces(const FlightInput& in, FlightState& s) {
   if (s.disturbance.model->sensors_ideal()) return;
   for (int i = 0; i < in.drones; ++i) {
-    const double* acc = s.physics.d->qacc + s.drones.airframes[i].qvel;
+    const double* acc = s.physics.data_of(i)->qacc + s.drones.airframes[i].qvel;
     s.disturbance.specific_force[i] = Eigen::Vector3d(acc[0], acc[1], acc[2] + s.physics.gravity);
   }
 }
 
+// A frame of the whole swarm now.
+void frame(const FlightInput& in, FlightState& s) {
+  const auto [m, d] = whole_state(in, s);
+  in.options.on_frame(m, d, s.physics.time());
+}
+
 // One step of the loop: control, step, check, advance the references, contacts, crashes,
-// measure, a frame. False when the flight ends here (an error, or every drone settled).
+// measure (and merge the parts when drones of two may touch), a frame. False when the flight
+// ends here (an error, or every drone settled).
 bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   const FlightOptions& o = in.options;
-  mjData* d = s.physics.d;
   if (in.options.external_control) control_drones_external(in, s);
   else control_drones(in, s);
   gate_collisions(in, s);
-  mj_step(s.physics.m, d);
+  step_parts(s);
   ++st.step;
+  const double time = s.physics.time();
   for (int i = 0; i < in.drones; ++i)
     if (s.contacts.frozen[i]) hold_frozen(s, i);
   sense_specific_forces(in, s);
-  if (o.on_progress && st.step % 2000 == 0) o.on_progress(d->time, s.clock.max_time);
+  if (o.on_progress && st.step % 2000 == 0) o.on_progress(time, s.clock.max_time);
   if (!check_state(in, s, st.step * s.physics.dt)) return false;
   // The references run on the schedule's clock: from each drone's departure, the part of the
   // step after it.
   for_drone_parts(s, in.drones, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      const double moving = std::min(s.physics.dt, d->time - o.departure(i));
+      const double moving = std::min(s.physics.dt, time - o.departure(i));
       if (moving > 0) s.drones.references[i].advance(s.drones.pace[i] * moving);
       if (moving > 0 && !s.drones.schedules.empty()) s.drones.schedules[i].advance(moving);
     }
@@ -141,8 +154,9 @@ bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   update_crashes(in, s);
   st.logged_last = st.step % s.clock.log_every == 0;
   measure(in, s, true, st.logged_last);
-  if (st.frames && d->time >= st.next_frame - 1e-9) {
-    o.on_frame(s.physics.m, d, d->time);
+  merge_parts_if_near(in, s);
+  if (st.frames && time >= st.next_frame - 1e-9) {
+    frame(in, s);
     st.next_frame += o.frame_interval;
   }
   return !settled(in, s);
@@ -150,24 +164,24 @@ bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
 
 }  // namespace
 
-// Reads everything the set-up wrote; writes physics.d, drones, disturbance, monitor, contacts,
+// Reads everything the set-up wrote; writes physics, drones, disturbance, monitor, contacts,
 // clock, result.
 void run_flight_loop(const FlightInput& in, FlightState& s) {
   const FlightOptions& o = in.options;
-  mjData* d = s.physics.d;
   // The state at t = 0: its measurement, its row and its frame.
   Stepping st;
   st.frames = o.frame_interval > 0 && static_cast<bool>(o.on_frame);
   capture_warnings();
-  mj_forward(s.physics.m, d);
+  for (PhysicsPart& part : s.physics.parts) mj_forward(part.model.get(), part.data.get());
   measure(in, s, true, true);
-  if (st.frames) o.on_frame(s.physics.m, d, d->time);
+  merge_parts_if_near(in, s);
+  if (st.frames) frame(in, s);
   st.next_frame = o.frame_interval;
   // The steps, to the time limit unless the flight ends or is cancelled first.
   const auto wall_start = std::chrono::steady_clock::now();
   while (st.step < s.clock.max_steps) {
     if (o.cancel && o.cancel->load(std::memory_order_relaxed)) {
-      s.result.error = format_doubles("flight cancelled at t = %.3f s", d->time);
+      s.result.error = format_doubles("flight cancelled at t = %.3f s", s.physics.time());
       break;
     }
     if (!step_once(in, s, st)) break;
@@ -178,7 +192,7 @@ void run_flight_loop(const FlightInput& in, FlightState& s) {
   s.clock.stopped = !s.result.error.empty();
   if (s.clock.stopped) s.result.summary.ended = "stopped (error)";
   else if (s.result.summary.ended.empty()) s.result.summary.ended = "time limit";
-  if (st.frames && !s.clock.stopped) o.on_frame(s.physics.m, d, d->time);
+  if (st.frames && !s.clock.stopped) frame(in, s);
   s.clock.steps = st.step;
   s.clock.wall_seconds = std::chrono::duration<double>(wall_end - wall_start).count();
 }

@@ -27,7 +27,7 @@ double degrees(double cos_angle) { return std::acos(std::clamp(cos_angle, -1.0, 
 double contact_guard(const FlightInput& in, const FlightState& s) {
   double fastest = 0;  // (m/s)
   for (int i = 0; i < in.drones; ++i)
-    fastest = std::max(fastest, norm(drone_velocity(s.physics.d, s.drones.airframes[i])));
+    fastest = std::max(fastest, norm(drone_velocity(s.physics.data_of(i), s.drones.airframes[i])));
   return 0.5 + 3 * fastest * s.physics.dt;
 }
 
@@ -41,7 +41,7 @@ Measurement measure_drone(const FlightInput& in, const FlightState& s, int i) {
                                         : polyline_distance(x.position, in.paths[i]);
   x.clearance = obstacle_clearance(x.position, radius, in.scene.obstacles, &x.obstacle);
   x.ground = x.position.z - in.scene.lower.z - radius;
-  x.cos_tilt = cos_tilt(s.physics.d, s.drones.airframes[i]);
+  x.cos_tilt = cos_tilt(s.physics.data_of(i), s.drones.airframes[i]);
   x.separation = mon.nearest.distance()[i];
   x.other = mon.nearest.drone()[i];
   if (!s.drones.schedules.empty()) x.slip = distance(x.position, s.drones.schedules[i].state().position);
@@ -112,7 +112,7 @@ LogRow log_row(const FlightInput& in, const FlightState& s, const ReferenceState
   row.time = t;
   row.drone = i;
   row.position = x.position;
-  row.velocity = drone_velocity(s.physics.d, s.drones.airframes[i]);
+  row.velocity = drone_velocity(s.physics.data_of(i), s.drones.airframes[i]);
   row.reference = ref.position;
   row.tracking_error = x.tracking;
   row.cross_track = x.cross;
@@ -130,26 +130,28 @@ LogRow log_row(const FlightInput& in, const FlightState& s, const ReferenceState
 
 }  // namespace
 
-// Reads physics.d, drones, disturbance.model; writes monitor, result.summary.drones, result.log.
+// Reads physics, drones, disturbance.model; writes monitor, result.summary.drones, result.log.
 void measure(const FlightInput& in, FlightState& s, bool stats, bool log) {
-  const double t = s.physics.d->time;
+  const double t = s.physics.time();
   MonitorState& mon = s.monitor;
   FlightSummary& sum = s.result.summary;
   // Every drone's position and nearest other drone.
-  for (int i = 0; i < in.drones; ++i) mon.positions[i] = drone_position(s.physics.d, s.drones.airframes[i]);
+  for (int i = 0; i < in.drones; ++i) mon.positions[i] = drone_position(s.physics.data_of(i), s.drones.airframes[i]);
   mon.nearest.update(mon.positions);
   // Whether any hull could touch anything in the coming step: its bounding sphere within the
   // guard of an obstacle, the ground, or another drone's sphere.
   const double guard = contact_guard(in, s);
   const bool rows = log && in.options.keep_log;
+  mon.guard = guard;
   mon.touch.assign(in.drones, 0);
+  mon.near_drone.assign(in.drones, 0);
   if (rows) mon.rows.resize(in.drones);
   for_drone_parts(s, in.drones, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const Measurement x = measure_drone(in, s, i);
       const ReferenceState& ref = s.drones.references[i].state();
-      mon.touch[i] = x.clearance < guard || x.ground < guard ||
-                     x.separation - 2 * s.drones.radius < 2 * guard;
+      mon.near_drone[i] = x.separation - 2 * s.drones.radius < 2 * guard;
+      mon.touch[i] = x.clearance < guard || x.ground < guard || mon.near_drone[i];
       // The statistics of the summary.
       if (stats) {
         DroneSummary& ds = sum.drones[i];

@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/numbering.h"
 #include "fly/airframe_limits.h"
+#include "fly/flight_parts.h"
 #include "plan/feasibility.h"
 #include "plan/paths_io.h"
 #include "plan/schedule.h"
@@ -77,37 +78,37 @@ void check_flight_input(const FlightInput& in) {
 // scene.xml (result.mjcf) has every marker and the motors; the model flown leaves out the plan's
 // markers (same physics, faster) and, unless `actuated`, the motors and MuJoCo's drag: the rotor
 // and drag wrench are applied by the control stage, O(1) a drone. A shared model (validate) is
-// copied: the flight writes into its own.
+// copied: the flight writes into its own. A large swarm flies in parts (fly/flight_parts.h).
 void load_flight_model(const FlightInput& in, FlightState& s) {
-  const FlightOptions& o = in.options;
-  FlightPhysics& ph = s.physics;
-  if (o.keep_mjcf) s.result.mjcf = scene_mjcf(in.scene, in.paths);
-  if (!o.model) ph.model = compile_flight_model(in.scene, in.paths, o.actuated);
-  else ph.model.reset(mj_copyModel(nullptr, o.model));
-  ph.m = ph.model.get();
-  ph.data.reset(mj_makeData(ph.m));
-  ph.d = ph.data.get();
-  ph.dt = ph.m->opt.timestep;
-  ph.gravity = -ph.m->opt.gravity[2];
+  if (in.options.keep_mjcf) s.result.mjcf = scene_mjcf(in.scene, in.paths);
+  load_parts(in, s);
 }
 
-// Reads in, physics.m; writes drones, contacts.
+// Reads in, physics; writes drones, contacts, physics.parts' roles.
 void set_up_drones(const FlightInput& in, FlightState& s) {
-  const mjModel* m = s.physics.m;
   FlightDrones& dr = s.drones;
   ContactState& c = s.contacts;
   const int n = in.drones;
-  c.roles.resize(m->ngeom);
   const double tau = in.scene.disturbance.motor_time_constant;
+  // Every geom's role in its part: the obstacles' and the ground's.
+  for (PhysicsPart& part : s.physics.parts) {
+    const mjModel* m = part.model.get();
+    part.roles.resize(m->ngeom);
+    for (std::size_t k = 0; k < in.scene.obstacles.size(); ++k)
+      part.roles[mj_name2id(m, mjOBJ_GEOM, obstacle_name(k).c_str())] = {GeomRole::kObstacle,
+                                                                         static_cast<int>(k)};
+    part.roles[mj_name2id(m, mjOBJ_GEOM, "ground")] = {GeomRole::kGround, 0};
+  }
   // Airframe, gains and reference of each drone; its hull is a drone geom.
   for (int i = 0; i < n; ++i) {
+    const mjModel* m = s.physics.model_of(i);
     dr.airframes.push_back(read_airframe(m, i));
     if (in.options.actuated && dr.airframes.back().actuator[0] < 0)
       throw std::logic_error("the actuated model has no thrust actuators");
     dr.gains.push_back(tracker_gains(dr.airframes.back(), in.settings, tau));
     dr.references.emplace_back(in.paths[i], reference_limits(in.settings));
     const int hull = mj_name2id(m, mjOBJ_GEOM, (drone_name(i) + "_hull").c_str());
-    c.roles[hull] = {GeomRole::kDrone, i};
+    s.physics.parts[s.physics.part_of[i]].roles[hull] = {GeomRole::kDrone, i};
     c.hull_geom.push_back(hull);
   }
   dr.tracker_states.resize(n);
@@ -117,13 +118,8 @@ void set_up_drones(const FlightInput& in, FlightState& s) {
   c.contact_steps.assign(n, 0);
   c.frozen.assign(n, false);
   c.frozen_qpos.resize(n);
-  // The obstacles' and the ground's roles.
-  for (std::size_t k = 0; k < in.scene.obstacles.size(); ++k)
-    c.roles[mj_name2id(m, mjOBJ_GEOM, obstacle_name(k).c_str())] = {GeomRole::kObstacle,
-                                                                    static_cast<int>(k)};
-  c.roles[mj_name2id(m, mjOBJ_GEOM, "ground")] = {GeomRole::kGround, 0};
   // Bounding radius of the hull (m): clearance is measured from this sphere.
-  dr.radius = m->geom_rbound[c.hull_geom[0]];
+  dr.radius = s.physics.model_of(0)->geom_rbound[c.hull_geom[0]];
 }
 
 // Reads in, physics.dt, drones.references; writes schedule (under deconfliction "time": the 4-D
@@ -156,7 +152,7 @@ void set_time_limit(const FlightInput& in, FlightState& s) {
 }
 
 // Reads in, physics, drones.airframes, clock.max_time; writes disturbance, the drones' masses in
-// physics.model.
+// physics' models.
 void set_up_disturbances(const FlightInput& in, FlightState& s) {
   const DisturbanceSettings& ds = in.scene.disturbance;
   FlightPhysics& ph = s.physics;
@@ -166,13 +162,13 @@ void set_up_disturbances(const FlightInput& in, FlightState& s) {
   // The random parts, from the flight's seed and every drone's state at t = 0.
   fd.seed = in.options.disturbance_seed ? *in.options.disturbance_seed : ds.seed;
   std::vector<BodyState> initial;
-  for (int i = 0; i < n; ++i) initial.push_back(body_state(ph.d, airframes[i]));
+  for (int i = 0; i < n; ++i) initial.push_back(body_state(ph.data_of(i), airframes[i]));
   const Airframe& a = airframes[0];
   fd.model = std::make_unique<Disturbances>(in.scene, ph.dt, s.clock.max_time, fd.seed, initial,
                                             a.mass * ph.gravity / 4);
   if (ds.mass_scatter > 0)
     for (int i = 0; i < n; ++i)
-      ph.model->body_mass[airframes[i].body] = airframes[i].mass * fd.model->mass_factor(i);
+      ph.model_of(i)->body_mass[airframes[i].body] = airframes[i].mass * fd.model->mass_factor(i);
   // Drag: one shared model in steady, constant air, else one a drone.
   fd.shared_drag = template_drag(in.settings, ds.wind);
   fd.per_drone_drag = in.settings.drag && !in.options.actuated &&
@@ -228,7 +224,7 @@ void set_up_summary(const FlightInput& in, FlightState& s) {
     sum.all_certified &= d.certified;
     for (std::size_t j = 0; j + 1 < in.paths[i].size(); ++j)
       d.planned_length += distance(in.paths[i][j], in.paths[i][j + 1]);
-    s.monitor.tally[i].last = drone_position(s.physics.d, s.drones.airframes[i]);
+    s.monitor.tally[i].last = drone_position(s.physics.data_of(i), s.drones.airframes[i]);
     if (in.options.profile_bins > 0) d.cross_track_profile.assign(in.options.profile_bins, 0.0);
   }
   // Room for the rows (at most 2 million).

@@ -43,16 +43,39 @@ struct FlightInput {
   int drones = 0;                  // Number of drones, scene.drones.size().
 };
 
-// The MuJoCo model flown and its data (model/data split: the stages take m and d from here).
-struct FlightPhysics {
-  // The flight's own model: collision detection is switched on and off per step (the monitor's
-  // guard), scattered masses are written into it, and crashed hulls are taken out of it.
+// What a geom is: a drone's hull, an obstacle, the ground, or nothing that collides.
+struct GeomRole {
+  enum Kind { kOther, kDrone, kObstacle, kGround } kind = kOther;
+  int index = -1;  // Drone or obstacle index.
+};
+
+// One MuJoCo model flown and its data: the whole swarm's, or one part of it (fly/flight_parts.h).
+// The flight writes into its model: collision detection is switched on and off per step (the
+// monitor's guard), scattered masses are written into it, and crashed hulls are taken out of it.
+struct PhysicsPart {
   ModelPtr model;
   DataPtr data;
-  mjModel* m = nullptr;  // model.get()
-  mjData* d = nullptr;   // data.get()
+  std::vector<int> drones;      // Its drones (indices into the scene's), in its body order.
+  std::vector<GeomRole> roles;  // By its geom id.
+};
+
+// The MuJoCo models flown and their data (model/data split: the stages take them from here).
+// A large swarm is flown in parts, each with some of the drones and the whole scene's ground and
+// obstacles, stepped side by side; drones of two parts never come within touching distance of
+// each other while the parts last (fly/flight_parts.h).
+struct FlightPhysics {
+  std::vector<PhysicsPart> parts;  // One (the whole swarm), or the swarm's parts.
+  std::vector<int> part_of;        // Each drone's part.
+  // While the swarm flies in parts: the whole swarm's model and a state of it, for frames (every
+  // drone's state copied in) and for the merge; null until first needed.
+  ModelPtr whole_model;
+  DataPtr whole_data;
+  std::vector<std::array<int, 2>> whole_address;  // Each drone's free joint in it: qpos, qvel.
   double dt = 0;         // Physics step, also the control interval (s).
   double gravity = 0;    // Magnitude of gravity (m/s^2).
+  mjModel* model_of(int drone) const { return parts[part_of[drone]].model.get(); }
+  mjData* data_of(int drone) const { return parts[part_of[drone]].data.get(); }
+  double time() const { return parts[0].data->time; }  // Simulated time (s), every part's.
 };
 
 // Every drone's airframe, tracker and reference, by drone index.
@@ -105,21 +128,17 @@ struct MonitorState {
   std::vector<Vec3> positions;     // Every drone's position at the last measurement (m).
   NearestDrones nearest;
   bool contact_possible = true;    // Some hull may touch something in the coming step.
+  double guard = 0;                // The last measurement's contact guard (m).
   std::vector<char> touch;         // Per drone, in the last measurement: its hull may touch.
+  std::vector<char> near_drone;    // ... it may touch another drone's.
   std::vector<LogRow> rows;        // Per drone, the last measurement's flight.csv row.
-};
-
-// What a geom is: a drone's hull, an obstacle, the ground, or nothing that collides.
-struct GeomRole {
-  enum Kind { kOther, kDrone, kObstacle, kGround } kind = kOther;
-  int index = -1;  // Drone or obstacle index.
 };
 
 // The contact and crash tracker's state.
 struct ContactState {
-  std::vector<GeomRole> roles;   // By geom id.
-  std::vector<int> hull_geom;    // Each drone's hull geom id.
-  std::set<std::pair<int, int>> touching, touching_now;  // (geom, geom) pairs in contact.
+  std::vector<int> hull_geom;    // Each drone's hull geom id in its part's model.
+  // Pairs in contact: (part, geom, geom) with the smaller geom id first.
+  std::set<std::array<int, 3>> touching, touching_now;
   std::vector<double> contact_since;  // Start of a drone's unbroken ground or obstacle contact
                                       // (s), or -1.
   std::vector<int> contact_steps;     // Its length in steps.

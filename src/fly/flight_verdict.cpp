@@ -117,7 +117,7 @@ void conclude_flight(const FlightInput& in, FlightState& s) {
   FlightSummary& sum = r.summary;
   const FlightClock& clock = s.clock;
   // The time flown, the steps and the wall time.
-  r.sim_time = sum.sim_time = clock.stopped ? (clock.steps - 1) * s.physics.dt : s.physics.d->time;
+  r.sim_time = sum.sim_time = clock.stopped ? (clock.steps - 1) * s.physics.dt : s.physics.time();
   r.steps = clock.steps;
   r.wall_seconds = sum.wall_seconds = clock.wall_seconds;
   sum.error = r.error;

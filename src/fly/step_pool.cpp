@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 namespace swarmsim {
 namespace {
 
+// A claim word: generation << 32 | chunks << 16 | next chunk (chunks <= 4 threads <= 1024).
 constexpr std::uint64_t generation_of(std::uint64_t claim) { return claim >> 32; }
-constexpr int chunk_of(std::uint64_t claim) { return static_cast<int>(claim & 0xffffffffu); }
+constexpr int chunks_of(std::uint64_t claim) { return static_cast<int>((claim >> 16) & 0xffffu); }
+constexpr int chunk_of(std::uint64_t claim) { return static_cast<int>(claim & 0xffffu); }
 
 }  // namespace
 
@@ -27,7 +30,9 @@ StepPool::~StepPool() {
 void StepPool::take_chunks(std::uint64_t generation) {
   std::uint64_t claim = claim_.load(std::memory_order_acquire);
   for (;;) {
-    if (generation_of(claim) != generation || chunk_of(claim) >= chunks_.load()) return;
+    // The run's own chunk count, from the word claimed: a worker still holding the last run's
+    // spent word must not take a chunk of the next run while its parameters are being set.
+    if (generation_of(claim) != generation || chunk_of(claim) >= chunks_of(claim)) return;
     if (!claim_.compare_exchange_weak(claim, claim + 1, std::memory_order_acq_rel)) continue;
     const int c = chunk_of(claim), size = chunk_.load(), n = n_.load();
     try {
@@ -41,15 +46,16 @@ void StepPool::take_chunks(std::uint64_t generation) {
   }
 }
 
-void StepPool::run(int n, const Part& part) {
+void StepPool::run(int n, const Part& part, int min_chunk) {
   if (n <= 0) return;
-  // Chunks of at least 16 drones, about four a thread.
-  const int size = std::max(16, (n + 4 * threads_ - 1) / (4 * threads_));
+  const int size = std::max(min_chunk, (n + 4 * threads_ - 1) / (4 * threads_));
   const int chunks = (n + size - 1) / size;
+  if (chunks > 0xffff) throw std::logic_error("StepPool::run: more than 65535 chunks");
   error_ = nullptr;
-  part_.store(&part), n_.store(n), chunk_.store(size), chunks_.store(chunks), done_.store(0);
+  part_.store(&part), n_.store(n), chunk_.store(size), done_.store(0);
   const std::uint64_t generation = generation_of(claim_.load()) + 1;
-  claim_.store(generation << 32);  // Publishes the run (seq_cst: ordered before the sleepers are counted).
+  // Publishes the run (seq_cst: ordered before the sleepers are counted).
+  claim_.store(generation << 32 | static_cast<std::uint64_t>(chunks) << 16);
   if (sleeping_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     wake_.notify_all();

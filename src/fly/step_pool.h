@@ -31,8 +31,9 @@ class StepPool {
   StepPool& operator=(const StepPool&) = delete;
 
   int threads() const { return threads_; }
-  // part(begin, end) over contiguous chunks covering [0, n) once; rethrows what a chunk threw.
-  void run(int n, const Part& part);
+  // part(begin, end) over contiguous chunks of at least min_chunk (and about four a thread)
+  // covering [0, n) once; rethrows what a chunk threw.
+  void run(int n, const Part& part, int min_chunk = 16);
 
  private:
   void work();
@@ -43,11 +44,12 @@ class StepPool {
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  // The run and its next chunk, one word: generation << 32 | chunk, so a worker late for one
-  // run can never take a chunk of the next.
+  // The run, its chunk count and its next chunk, one word (generation << 32 | chunks << 16 |
+  // chunk), so a worker late for one run can never take a chunk of the next, whatever their
+  // chunk counts.
   std::atomic<std::uint64_t> claim_{0};
   std::atomic<const Part*> part_{nullptr};
-  std::atomic<int> n_{0}, chunk_{1}, chunks_{0};
+  std::atomic<int> n_{0}, chunk_{1};
   std::atomic<int> done_{0};
   std::atomic<int> sleeping_{0};
   std::atomic<bool> stop_{false};

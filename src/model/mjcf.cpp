@@ -193,17 +193,22 @@ void mjcf_plan_markers(std::ostream& x, const Scene& scene, const std::vector<Pa
   }
 }
 
-// 5 - The drones, each a copy of the template at its start, and their actuators.
-void mjcf_drones(std::ostream& x, const Scene& scene, bool actuators) {
-  for (std::size_t i = 0; i < scene.drones.size(); ++i)
-    x << quadrotor_body(static_cast<int>(i), scene.drones[i].start, actuators);
+// 5 - The drones listed (drone indices, each named as in the whole scene), each a copy of the
+// template at its start, and their actuators.
+void mjcf_drones(std::ostream& x, const Scene& scene, const std::vector<int>& drones, bool actuators) {
+  for (int i : drones) x << quadrotor_body(i, scene.drones[i].start, actuators);
   x << "  </worldbody>\n";
   if (actuators) {
     x << "  <actuator>";
-    for (std::size_t i = 0; i < scene.drones.size(); ++i)
-      x << quadrotor_actuators(static_cast<int>(i));
+    for (int i : drones) x << quadrotor_actuators(i);
     x << "  </actuator>\n";
   }
+}
+
+std::vector<int> every_drone(const Scene& scene) {
+  std::vector<int> all(scene.drones.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return all;
 }
 
 }  // namespace
@@ -216,7 +221,18 @@ std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths, MjcfK
   mjcf_ground_and_edges(x, l);
   mjcf_obstacles(x, scene);
   mjcf_plan_markers(x, scene, paths, l);
-  mjcf_drones(x, scene, l.actuators);
+  mjcf_drones(x, scene, every_drone(scene), l.actuators);
+  x << "</mujoco>\n";
+  return x.str();
+}
+
+std::string flight_part_mjcf(const Scene& scene, const std::vector<int>& drones) {
+  const MjcfLayout l = mjcf_layout(scene, MjcfKind::kFlown);
+  std::ostringstream x;
+  mjcf_header(x, scene, l);
+  mjcf_ground_and_edges(x, l);
+  mjcf_obstacles(x, scene);
+  mjcf_drones(x, scene, drones, false);
   x << "</mujoco>\n";
   return x.str();
 }

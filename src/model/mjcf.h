@@ -53,6 +53,11 @@ inline std::string goal_name(std::size_t drone) { return "goal" + std::to_string
 std::string scene_mjcf(const Scene& scene, const std::vector<Path>& paths,
                        MjcfKind kind = MjcfKind::kSceneFile);
 
+// The model flown (MjcfKind::kFlown) of a part of the swarm: the drones listed (indices into
+// scene.drones, each named as in the whole scene's model), the ground and every obstacle, and no
+// marker. A large swarm is flown as several such parts stepped side by side (src/fly/flight.h).
+std::string flight_part_mjcf(const Scene& scene, const std::vector<int>& drones);
+
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
