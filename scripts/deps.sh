@@ -24,7 +24,7 @@ libglvnd-dev               # OpenGL, EGL, GLX headers and libraries: MuJoCo's CM
 libglu1-mesa-dev           # GLU, which CMake's FindOpenGL (from MuJoCo's config) also finds
 
 # Optional features, each on when found (CMake says which are off, and the package to install)
-libpagmo-dev               # the pagmo peers (pagmo-pso, -abc, -sade, -de, -cmaes, recommended)
+libpagmo-dev               # the pagmo peers (pagmo-pso, -abc, -sade, -de, -cmaes, cmaes-shortcut)
 libompl-dev                # the OMPL peer (ompl-rrtstar)
 libopenmpi-dev             # campaigns on MPI ranks (SWARMSIM_WITH_MPI)
 openmpi-bin                # mpirun: campaigns on several ranks, and their test

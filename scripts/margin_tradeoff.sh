@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Clearance margin against flown safety and path length (docs/disturbance.md reports it): plans
-# the paper scene with the recommended planner (the scene's own planner seed) for
+# the paper scene with cmaes-shortcut, the recommended planner before tangent (the scene's own planner seed) for
 # planner.clearance_margin = 0, 25, 50 and 100 m, records the certified count and the mean path
 # length ratio (polyline length / straight start-goal distance, averaged over the drones), then
 # flies each plan TRIALS times (default 40, disturbance seed 1, 2 threads) under light, moderate
@@ -22,7 +22,7 @@ for m in "${margins[@]}"; do
   scene="$out/paper-m$m.toml"
   sed "/^\[planner\]/a clearance_margin = $m" scenes/paper.toml > "$scene"
   grep -q "^clearance_margin = $m\$" "$scene"
-  "$bin" plan "$scene" --algo recommended --out "$out/plan$m" > "$out/plan$m.log"
+  "$bin" plan "$scene" --algo cmaes-shortcut --out "$out/plan$m" > "$out/plan$m.log"
   certified="$(sed -n 's/.*certified (.*): \([0-9]* of [0-9]*\)$/\1/p' "$out/plan$m.log")"
   echo "margin $m m: certified $certified" >&2
   echo "$certified" > "$out/plan$m.certified"
@@ -102,7 +102,7 @@ fi
 gnuplot <<PLOT
 set terminal $term
 set output "docs/figures/margin-tradeoff.png"
-set multiplot title "Clearance margin against flown safety and path length: recommended planner, paper scene, $trials trials each (disturbance seed 1)" font ",13"
+set multiplot title "Clearance margin against flown safety and path length: cmaes-shortcut, paper scene, $trials trials each (disturbance seed 1)" font ",13"
 set lmargin at screen 0.08; set rmargin at screen 0.83
 set xrange [-6:106]
 set xtics (0, 25, 50, 100)

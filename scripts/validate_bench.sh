@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Throughput of `swarmsim validate` (docs/disturbance.md, "Measured"): the recommended planner's
+# Throughput of `swarmsim validate` (docs/disturbance.md, "Measured"): cmaes-shortcut's
 # plan of the paper scene (5 drones, about 1100 s a flight) flown TRIALS times (default 100) under
 # moderate Dryden turbulence on 2 threads, and 20 times on 1 thread for the thread scaling. Prints
 # wall time, flights per second and drone-seconds per second. Uses build/ (scripts/test.sh
@@ -11,7 +11,7 @@ bin="$build/src/swarmsim"
 trials="${1:-100}"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-"$bin" plan scenes/paper.toml --algo recommended --out "$out/plan" > /dev/null
+"$bin" plan scenes/paper.toml --algo cmaes-shortcut --out "$out/plan" > /dev/null
 report() {  # report DIR
   /usr/bin/python3 - "$1/validation.json" <<'PY'
 import json, sys

@@ -28,7 +28,7 @@ add_library(swarmsim_core
   plan/paths_io.cpp
   plan/random_search.cpp
   plan/reference.cpp
-  plan/recommended.cpp
+  plan/cmaes_shortcut.cpp
   plan/shortcut.cpp
   plan/schedule.cpp
   plan/segment_index.cpp

@@ -120,7 +120,7 @@ TEST(SummaryTest, AggregatesMatchHandValues) {
   std::vector<double> step(31, 1.2), flat(31, 1.0), slope(31), bump(31);
   for (int t = 0; t < 5; ++t) step[t] = 2.0;
   // isca: both runs fall 0.01 an iteration to 1.7 (0.2 per 20: never converged); run 2's
-  // answer is worse at t = 1 (a curve that rises, as the recommended planner's can), and AFV
+  // answer is worse at t = 1 (a curve that rises, as cmaes-shortcut's can), and AFV
   // averages the curves as recorded.
   for (int t = 0; t <= 30; ++t) slope[t] = bump[t] = 2.0 - 0.01 * t;
   bump[1] = 5.0;
@@ -384,8 +384,8 @@ TEST(BenchCliTest, FiguresAreWrittenAsPng) {
   }
 }
 
-// The curve and the table describe one cost: for every algorithm the bench knows (the recommended
-// planner, which optimises another cost and shortcuts its path after the optimiser ends, and the
+// The curve and the table describe one cost: for every algorithm the bench knows (cmaes-shortcut,
+// which optimises another cost and shortcuts its path after the optimiser ends, and the
 // peers included), the last point of each drone's AFV curve is the mean of its runs' final FV.
 TEST(BenchCliTest, LastAfvPointIsTheMeanFinalFvForEveryAlgorithm) {
   std::vector<std::string> algos = algorithm_names();
@@ -427,11 +427,11 @@ TEST(BenchCliTest, LastAfvPointIsTheMeanFinalFvForEveryAlgorithm) {
   }
 }
 
-// The recommended planner's curve is its answer's FV: it reaches the path's FV only at its end,
+// cmaes-shortcut's curve is its answer's FV: it reaches the path's FV only at its end,
 // and is in the scene's cost (paper) although the optimiser runs on the segment cost.
-TEST(BenchCliTest, RecommendedCurveEndsAtThePlannedFv) {
-  const std::string out = testing::temp_dir("bench_recommended_plan");
-  const auto r = run_swarmsim("plan " + kPaper + " --algo recommended --seed 2 --out " + out);
+TEST(BenchCliTest, ShortcutCurveEndsAtThePlannedFv) {
+  const std::string out = testing::temp_dir("bench_shortcut_plan");
+  const auto r = run_swarmsim("plan " + kPaper + " --algo cmaes-shortcut --seed 2 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(read_text(out + "/paths.json"));
   const auto rows = read_csv(out + "/convergence.csv");
@@ -444,7 +444,7 @@ TEST(BenchCliTest, RecommendedCurveEndsAtThePlannedFv) {
   }
 }
 
-// afv.png and fv_run1.png show every iteration of the longest curve: the recommended planner runs
+// afv.png and fv_run1.png show every iteration of the longest curve: cmaes-shortcut runs
 // planner.recommended_iterations (150) while the others run --iterations 20. The figures draw
 // drones in the video's palette, with a legend numbering them from 1, the obstacles numbered and
 // a side view (x, z) under each top view.
@@ -452,7 +452,7 @@ TEST(BenchCliTest, FiguresShowEveryIterationInThePalette) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   const std::string out = testing::temp_dir("bench_figures_range");
   const auto r = run_swarmsim("bench " + kPaper + " --population 10 --iterations 20 --runs 2 "
-                              "--algos pso,recommended --out " + out);
+                              "--algos pso,cmaes-shortcut --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string gp = read_text(out + "/figures/figures.gp");
   for (const std::string name : {"fv_run1", "afv"}) {
@@ -462,7 +462,7 @@ TEST(BenchCliTest, FiguresShowEveryIterationInThePalette) {
     ASSERT_NE(range, std::string::npos) << name;
     EXPECT_EQ(gp.substr(range, 19), "set xrange [0:150]\n") << name;
   }
-  // curves.dat: block 0 (pso) has t = 0..20, block 1 (recommended) t = 0..150.
+  // curves.dat: block 0 (pso) has t = 0..20, block 1 (cmaes-shortcut) t = 0..150.
   std::istringstream dat(read_text(out + "/figures/curves.dat"));
   std::vector<int> last_t(1, -1);
   std::string line;

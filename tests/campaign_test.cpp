@@ -34,7 +34,7 @@ obstacles = 2
 seeds = [3, 4]
 space = [500, 500, 150]
 [[planner]]
-name = "recommended"
+name = "cmaes-shortcut"
 recommended_iterations = 20
 [[planner]]
 name = "pso"
@@ -61,7 +61,7 @@ TEST(CampaignFile, JobsAreScenesTimesPlannersTimesSeeds) {
   std::set<std::string> keys;
   for (const auto& j : jobs) keys.insert(j.key);
   EXPECT_EQ(keys.size(), jobs.size());
-  EXPECT_EQ(jobs[0].key, "lanes-n1-m2-s3/recommended/0x1");
+  EXPECT_EQ(jobs[0].key, "lanes-n1-m2-s3/cmaes-shortcut/0x1");
   EXPECT_EQ(jobs[5].key, "lanes-n1-m2-s3/pso-small/0x3");
   // The planner's keys are applied over the scene's own settings.
   const Scene s = job_scene(spec, scenes, jobs[3]);
@@ -291,9 +291,10 @@ TEST(CampaignManifest, HashesAreStandardFnv1a64) {
 }
 
 // A directory written with the short basis (the smoke campaign's manifest as the build before
-// this fix wrote it, kept in tests/golden) is the same campaign; another job list is not.
+// this fix wrote it, kept in tests/golden with the smoke.toml of then) is the same campaign;
+// another job list is not.
 TEST(CampaignManifest, ManifestsOfTheShortBasisStillMatch) {
-  const std::string text = read_text(source_path("campaigns/smoke.toml"));
+  const std::string text = read_text(source_path("tests/golden/campaign-smoke/smoke-short-basis.toml"));
   const CampaignSpec spec = parse_campaign(text, "campaigns/smoke.toml");
   const auto scenes = materialize_scenes(spec);
   auto jobs = make_jobs(spec, scenes);
@@ -302,11 +303,14 @@ TEST(CampaignManifest, ManifestsOfTheShortBasisStillMatch) {
   EXPECT_EQ(manifest_matches(old, spec, scenes, jobs), ManifestMatch::kSame);
   EXPECT_EQ(manifest_matches(campaign_manifest(spec, scenes, jobs, "0.1.0"), spec, scenes, jobs),
             ManifestMatch::kSame);
-  EXPECT_EQ(campaign_manifest(spec, scenes, jobs, "0.1.0"),
-            read_text(source_path("tests/golden/campaign-smoke/manifest.json")));
   EXPECT_EQ(manifest_matches("not json", spec, scenes, jobs), ManifestMatch::kUnreadable);
   jobs.pop_back();
   EXPECT_EQ(manifest_matches(old, spec, scenes, jobs), ManifestMatch::kOther);
+  // Today's smoke campaign: the manifest the golden run keeps.
+  const CampaignSpec now = parse_campaign(read_text(source_path("campaigns/smoke.toml")), "campaigns/smoke.toml");
+  const auto now_scenes = materialize_scenes(now);
+  EXPECT_EQ(campaign_manifest(now, now_scenes, make_jobs(now, now_scenes), "0.1.0"),
+            read_text(source_path("tests/golden/campaign-smoke/manifest.json")));
 }
 
 TEST(CampaignFile, BadFilesNameTheFieldAndTheRule) {
@@ -329,7 +333,7 @@ TEST(CampaignFile, BadFilesNameTheFieldAndTheRule) {
   EXPECT_NE(error_of(with("seeds = [1, 3]", "seeds = [3, 1]")).find("empty seed range"), std::string::npos);
   EXPECT_NE(error_of(with("family = \"lanes\"", "family = \"highway\"")).find("unknown family"), std::string::npos);
   EXPECT_NE(error_of(with("population = 10", "populaton = 10")).find("population"), std::string::npos);
-  EXPECT_NE(error_of(with("label = \"pso-small\"", "label = \"recommended\"")).find("listed twice"), std::string::npos);
+  EXPECT_NE(error_of(with("label = \"pso-small\"", "label = \"cmaes-shortcut\"")).find("listed twice"), std::string::npos);
   EXPECT_NE(error_of(with("action = \"plan\"", "action = \"dance\"")).find("jobs.action"), std::string::npos);
   EXPECT_NE(error_of(with("name = \"pso\"", "name = \"ompl-rrtstar\"")).find("ompl_iterations"), std::string::npos);
   EXPECT_NE(error_of(with("drones = [1, 2]", "drones = [1, 200]")).find("scenes[1]"), std::string::npos);
@@ -505,7 +509,7 @@ TEST(CampaignSmoke, SameRowsOnThreadsRanksAndAfterAKill) {
     EXPECT_EQ(rows, 56);
     EXPECT_EQ(jobs.size(), 20u);
     const std::string summary = read_text(dir + "/ref/summary.md");
-    EXPECT_NE(summary.find("| recommended | lanes | 8 | 0 |"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("| cmaes-shortcut | lanes | 8 | 0 |"), std::string::npos) << summary;
     EXPECT_TRUE(fs::exists(dir + "/ref/success_vs_drones.png"));
     EXPECT_EQ(read_text(dir + "/ref/campaign.toml"), read_text(smoke));
   }

@@ -1,6 +1,6 @@
 // Peer baselines: each pagmo adapter on the paper scene at a reduced equal budget (beats random
 // search, counts every evaluation), OMPL RRT* on a one-obstacle scene (certified path start to
-// goal), and the recommended planner end to end.
+// goal), and cmaes-shortcut (the recommended planner before tangent) end to end.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,17 +107,17 @@ TEST(OmplPeerTest, SecondDroneKeepsSafetyDistanceFromTheFirst) {
 }
 #endif
 
-TEST(RecommendedTest, PlanEndToEndOnAReducedBudget) {
+TEST(CmaesShortcutTest, PlanEndToEndOnAReducedBudget) {
   // recommended_population 10, recommended_iterations 20: 210 evaluations per drone.
   std::string text = testing::read_text(testing::source_path("scenes/paper.toml"));
   text.replace(text.find("[flight]"), 0, "recommended_population = 10\nrecommended_iterations = 20\n\n");
-  const std::string dir = testing::temp_dir("recommended");
+  const std::string dir = testing::temp_dir("cmaes_shortcut");
   testing::write_text(dir + "/paper.toml", text);
-  const auto r = testing::run_swarmsim("plan " + dir + "/paper.toml --algo recommended --out " + dir);
+  const auto r = testing::run_swarmsim("plan " + dir + "/paper.toml --algo cmaes-shortcut --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("algorithm recommended"), std::string::npos);
+  EXPECT_NE(r.output.find("algorithm cmaes-shortcut"), std::string::npos);
   const auto j = nlohmann::json::parse(testing::read_text(dir + "/paths.json"));
-  EXPECT_EQ(j["algorithm"], "recommended");
+  EXPECT_EQ(j["algorithm"], "cmaes-shortcut");
   const Scene s = load_scene(dir + "/paper.toml");
   std::vector<Path> paths;
   for (std::size_t d = 0; d < j["drones"].size(); ++d) {
@@ -141,7 +141,7 @@ TEST(RecommendedTest, PlanEndToEndOnAReducedBudget) {
   EXPECT_EQ(j["certified_drones"], certified);
 }
 
-TEST(RecommendedTest, StaysTheGroundMarginAboveTheFloor) {
+TEST(CmaesShortcutTest, StaysTheGroundMarginAboveTheFloor) {
   // On this generated crossing (10 drones, seed 2) the optimiser's clamp used to put waypoints
   // of two drones on the floor z = 0, where no path can be certified and a flight touches down.
   // The certificate's ground margin is corridor 5 m + drone radius 0.5 m = 5.5 m.
@@ -149,7 +149,7 @@ TEST(RecommendedTest, StaysTheGroundMarginAboveTheFloor) {
   g.family = "crossing", g.drones = 10, g.obstacles = 10, g.seed = 2;
   const Scene s = parse_scene(generate_scene_toml(g), "crossing.toml");
   ASSERT_DOUBLE_EQ(certificate_rules(s).ground_margin, 5.5);
-  const SwarmPlan plan = plan_swarm(s, *make_algorithm("recommended", s.planner), 1);
+  const SwarmPlan plan = plan_swarm(s, *make_algorithm("cmaes-shortcut", s.planner), 1);
   double lowest = INFINITY;
   for (const Path& p : plan.paths())
     for (std::size_t j = 1; j + 1 < p.size(); ++j) lowest = std::min(lowest, p[j].z);
@@ -157,9 +157,9 @@ TEST(RecommendedTest, StaysTheGroundMarginAboveTheFloor) {
   for (const auto& f : check_feasibility(s, plan.paths())) EXPECT_EQ(f.ground_crossings, 0);
 }
 
-TEST(RecommendedTest, BenchAcceptsPeerNamesAndFlyRejectsUnknownAlgo) {
+TEST(CmaesShortcutTest, BenchAcceptsPeerNamesAndFlyRejectsUnknownAlgo) {
   const std::string dir = testing::temp_dir("bench_peers");
-  std::string algos = "recommended,random";
+  std::string algos = "cmaes-shortcut,random";
   for (const auto& n : peer_algorithm_names())
     if (n != "ompl-rrtstar") algos += "," + n;
   const auto r = testing::run_swarmsim("bench " + testing::source_path("scenes/paper.toml") +

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/error.h"
-#include "plan/recommended.h"
+#include "plan/cmaes_shortcut.h"
 #include "planners/registry.h"
 
 namespace swarmsim {
@@ -30,9 +30,11 @@ TEST(RegistryTest, ExtrasStartWithRandomAndEndWithThePeers) {
   const auto& peers = peer_algorithm_names();
   ASSERT_GE(extra.size(), peers.size() + 2);
   EXPECT_EQ(extra.front(), "random");
-  // The project's own planners, recommended among them, then the peers in their own order.
+  // The project's own planners, recommended, tangent and cmaes-shortcut among them, then the
+  // peers in their own order.
   const std::vector<std::string> own(extra.begin(), extra.end() - peers.size());
-  EXPECT_NE(std::find(own.begin(), own.end(), "recommended"), own.end());
+  for (const char* name : {"recommended", "tangent", "cmaes-shortcut"})
+    EXPECT_NE(std::find(own.begin(), own.end(), name), own.end()) << name;
   EXPECT_EQ(std::vector<std::string>(extra.end() - peers.size(), extra.end()), peers);
 #ifdef SWARMSIM_HAVE_PAGMO
   EXPECT_EQ(std::vector<std::string>(peers.begin(), peers.begin() + 5),
@@ -51,7 +53,8 @@ TEST(RegistryTest, EveryNameIsUniqueAndBuildsThePlannerOfThatName) {
   for (const std::string& name : all) {
     const auto algorithm = make_algorithm(name, s);
     ASSERT_NE(algorithm, nullptr) << name;
-    EXPECT_EQ(algorithm->name(), name);
+    // `recommended` is the name of the best planner, which keeps its own name in every output.
+    EXPECT_EQ(algorithm->name(), name == "recommended" ? "tangent" : name);
   }
 }
 
@@ -67,21 +70,21 @@ TEST(RegistryTest, AnUnknownNameIsAnInputErrorListingEveryName) {
   }
 }
 
-TEST(RegistryTest, TheRecommendedPlannersOptimiserAndItsBudget) {
+TEST(RegistryTest, TheShortcutPlannersOptimiserAndItsBudget) {
 #ifdef SWARMSIM_HAVE_PAGMO
-  EXPECT_STREQ(recommended_optimiser(), "pagmo-cmaes");
+  EXPECT_STREQ(shortcut_optimiser(), "pagmo-cmaes");
 #else
-  EXPECT_STREQ(recommended_optimiser(), "pso");
+  EXPECT_STREQ(shortcut_optimiser(), "pso");
 #endif
   PlannerSettings s;
   s.population = 300, s.iterations = 150;
   s.recommended_population = 20, s.recommended_iterations = 40;
   // Its own budget, on the segment-aware cost; the others run with N and T.
-  const PlannerSettings inner = Recommended::optimiser_settings(s);
+  const PlannerSettings inner = CmaesShortcut::optimiser_settings(s);
   EXPECT_EQ(inner.cost, CostModel::kSegment);
   EXPECT_EQ(inner.population, 20);
   EXPECT_EQ(inner.iterations, 40);
-  EXPECT_EQ(population_and_iterations("recommended", s), std::make_pair(20, 40));
+  EXPECT_EQ(population_and_iterations("cmaes-shortcut", s), std::make_pair(20, 40));
   EXPECT_EQ(population_and_iterations("isca", s), std::make_pair(300, 150));
 }
 

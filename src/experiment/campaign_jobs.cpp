@@ -120,7 +120,7 @@ double job_weight(const std::string& algorithm, const Scene& scene, const Campai
   const double n = static_cast<double>(scene.drones.size());
   double evals = static_cast<double>(pop) * iters;
   if (algorithm == "ompl-rrtstar") evals = 50.0 * scene.planner.ompl_iterations;
-  else if (algorithm == "recommended" || scene.planner.cost == CostModel::kSegment) evals *= 20;
+  else if (algorithm == "cmaes-shortcut" || scene.planner.cost == CostModel::kSegment) evals *= 20;
   const double flights = spec.action == CampaignAction::kValidate ? spec.trials
                          : spec.action == CampaignAction::kFly    ? 1 : 0;
   return n * evals * (1 + 0.05 * n) * (1 + 0.02 * scene.obstacles.size()) + flights * n * 2e5;

@@ -204,17 +204,17 @@ std::string script_header(const ScriptInput& in) {
 // 2b - Figs 5, 11 (which = 0: run 1) and 8, 12 (which = 1: AFV): one panel per algorithm, one
 // line per drone.
 std::string curve_figure(const ScriptInput& in, int which) {
-  bool recommended = false;
+  bool shortcut = false;
   int last_iteration = 0;  // The longest curve's last index: the x range shows every iteration.
   for (const auto& a : in.s) {
-    recommended |= a.name == "recommended";
+    shortcut |= a.name == "cmaes-shortcut";
     last_iteration = std::max(last_iteration, a.last_iteration);
   }
   const std::string cost_line =
       "FV: " + cost_words(in.scene) + " of the path each algorithm would return after iteration t" +
-      (recommended ? "; recommended optimises the segment-aware cost, so its curve (its "
-                     "shortcut path's FV) can rise"
-                   : "");
+      (shortcut ? "; cmaes-shortcut optimises the segment-aware cost, so its curve (its "
+                  "shortcut path's FV) can rise"
+                : "");
   const std::string file = which == 0 ? "fv_run1" : "afv";
   std::string o = "\n" + terminal(1600, 900) + kCommon;
   o += "set output '" + file + ".png.part'\n";

@@ -46,7 +46,7 @@ void add_run(AlgorithmSummary& s, const RunRecord& rec, int r, double threshold)
     }
     // 2 - Curves as recorded: entry t is the FV of the path the algorithm would return after
     // iteration t (the best so far for the optimisers that keep their best point; the
-    // recommended planner's can rise). A running minimum would credit a run with an FV its
+    // cmaes-shortcut's can rise). A running minimum would credit a run with an FV its
     // answer never had; as recorded, AFV(T) is the mean final FV.
     if (r == 1) s.run1_curve[d] = dp.curve;
     auto& acc = s.afv_curve[d];

@@ -144,8 +144,8 @@ std::string afv_table(const TableInput& in) {
   const bool paper = in.paper;
   std::string o;
   o += "## AFV per drone and of the formation (Tables 5, 9)\n\n";
-  o += format_text("FV: cost %s of the path each algorithm returns, for every algorithm (the recommended "
-           "planner optimises the segment-aware cost and is scored in this one too); AFV: its "
+  o += format_text("FV: cost %s of the path each algorithm returns, for every algorithm (cmaes-shortcut "
+           "optimises the segment-aware cost and is scored in this one too); AFV: its "
            "mean over the runs, the last point of the AFV curve (curves.csv). ",
            to_string(p.cost));
   o += "Change vs SCA = 100 (AFV - AFV_SCA) / AFV_SCA; iSCA vs it = 100 (AFV_iSCA - AFV) / AFV "
@@ -177,7 +177,7 @@ std::string ami_table(const TableInput& in) {
   o += "\n## Average minimum iterations (Tables 6, 11)\n\n";
   o += "AMI of a drone: the first t >= 20 with |AFV(t-20) - AFV(t)| < 0.001, where AFV(t) is the "
        "mean over the runs of the FV of the path the algorithm would return after iteration t "
-       "(its best FV so far; for the recommended planner, its shortcut path's, which can rise) "
+       "(its best FV so far; for cmaes-shortcut, its shortcut path's, which can rise) "
        "and AFV(0) is the initial population's; FAMI: the mean over the drones. \">T\" marks a drone whose AFV never met the "
        "criterion (counted as T in FAMI, which is then a lower bound, marked >=).\n\n";
   o += "| algorithm |" + drone_header(drones, "drone ") + " FAMI |" +

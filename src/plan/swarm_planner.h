@@ -35,7 +35,7 @@ struct DronePlan {
   CostParts cost;             // Its cost parts (every term summed).
   long long evaluations = 0;  // Cost evaluations the algorithm used.
   // FV of the path the algorithm would return after each iteration, [0] = initial population:
-  // the best FV so far, except for the recommended planner (src/plan/recommended.h).
+  // the best FV so far, except for cmaes-shortcut (src/plan/cmaes_shortcut.h).
   std::vector<double> curve;
   double seconds = 0;         // Wall time of this drone's optimisation (s).
   // What the planner could not do for this drone, said before the certificate's reason when the

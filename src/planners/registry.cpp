@@ -7,7 +7,7 @@
 #include "plan/bee_colony.h"
 #include "plan/particle_swarm.h"
 #include "plan/random_search.h"
-#include "plan/recommended.h"
+#include "plan/cmaes_shortcut.h"
 #include "plan/sine_cosine.h"
 #include "plan/tangent_graph.h"
 #ifdef SWARMSIM_HAVE_PAGMO
@@ -37,10 +37,10 @@ Built build(const PlannerSettings& s) {
   return std::make_unique<A>(variant..., s);
 }
 
-// The recommended planner: its optimiser, built through this registry, inside it.
-Built build_recommended(const PlannerSettings& s) {
-  return std::make_unique<Recommended>(
-      s, make_algorithm(recommended_optimiser(), Recommended::optimiser_settings(s)));
+// cmaes-shortcut: its optimiser, built through this registry, inside it.
+Built build_cmaes_shortcut(const PlannerSettings& s) {
+  return std::make_unique<CmaesShortcut>(
+      s, make_algorithm(shortcut_optimiser(), CmaesShortcut::optimiser_settings(s)));
 }
 
 // The tangent planner, with OMPL's RRT* (planner.tangent_rescue iterations) as its rescue where
@@ -72,8 +72,10 @@ const std::vector<Entry>& table() {
       {"abc", Group::kPaper, build<BeeColony>},
       {"random", Group::kExtra, build<RandomSearch>},
       {"isca-origin-free", Group::kExtra, build<SineCosine, SC::kISCAOriginFree>},
-      {"recommended", Group::kExtra, build_recommended},
+      // `recommended` names whatever planner is best (docs/planners.md): the tangent planner.
+      {"recommended", Group::kExtra, build_tangent},
       {"tangent", Group::kExtra, build_tangent},
+      {"cmaes-shortcut", Group::kExtra, build_cmaes_shortcut},
 #ifdef SWARMSIM_HAVE_PAGMO
       {"pagmo-pso", Group::kPeer, build<PagmoAlgorithm, PagmoAlgorithm::Kind::kPSO>},
       {"pagmo-abc", Group::kPeer, build<PagmoAlgorithm, PagmoAlgorithm::Kind::kABC>},
@@ -126,13 +128,13 @@ std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const Planner
 }
 
 std::pair<int, int> population_and_iterations(const std::string& name, const PlannerSettings& s) {
-  if (name == "recommended") return {s.recommended_population, s.recommended_iterations};
+  if (name == "cmaes-shortcut") return {s.recommended_population, s.recommended_iterations};
   return {s.population, s.iterations};
 }
 
 std::string budget_text(const std::string& name, const PlannerSettings& s) {
   char buf[160];
-  if (name == "tangent") {
+  if (name == "tangent" || name == "recommended") {
 #ifdef SWARMSIM_HAVE_OMPL
     if (s.tangent_rescue > 0) {
       std::snprintf(buf, sizeof buf, "no iteration budget, RRT* rescue of %d iterations", s.tangent_rescue);
@@ -151,7 +153,7 @@ std::string budget_text(const std::string& name, const PlannerSettings& s) {
   return buf;
 }
 
-const char* recommended_optimiser() {
+const char* shortcut_optimiser() {
 #ifdef SWARMSIM_HAVE_PAGMO
   return "pagmo-cmaes";
 #else

@@ -19,11 +19,12 @@ const std::vector<std::string>& algorithm_names();
 // The peer baselines built in (pagmo-*, ompl-rrtstar; docs/peers.md): empty without pagmo/OMPL.
 const std::vector<std::string>& peer_algorithm_names();
 
-// Every other name `make_algorithm` knows: random, isca-origin-free, recommended, then the peers.
+// Every other name `make_algorithm` knows: random, isca-origin-free, recommended (the tangent
+// planner under the name of the best), tangent, cmaes-shortcut, then the peers.
 const std::vector<std::string>& extra_algorithm_names();
 
-// The population and iterations the named algorithm runs with (the recommended planner has its
-// own, planner.recommended_*), for what the commands print.
+// The population and iterations the named algorithm runs with (cmaes-shortcut has its own,
+// planner.recommended_*), for what the commands print.
 std::pair<int, int> population_and_iterations(const std::string& name, const PlannerSettings& s);
 
 // The budget the named algorithm runs with, as the commands print it: "N = 300, T = 150, D = 10"
@@ -36,8 +37,8 @@ std::string budget_text(const std::string& name, const PlannerSettings& s);
 std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const PlannerSettings& settings,
                                           const std::string& field = "--algo");
 
-// The optimiser inside the recommended planner (docs/peers.md says why): pagmo-cmaes, or pso in a
-// build without pagmo.
-const char* recommended_optimiser();
+// The optimiser inside cmaes-shortcut (docs/peers.md says why): pagmo-cmaes, or pso in a build
+// without pagmo.
+const char* shortcut_optimiser();
 
 }  // namespace swarmsim

@@ -86,7 +86,7 @@ std::vector<PlannerSetting> make_table() {
               "RRT* iteration budget per drone instead of the time budget; 0 = none"),
       integer("tangent_rescue", &P::tangent_rescue, closed(0, 100000000), kAny, nullptr,
               "RRT* iterations for a drone the tangent planner's graph finds no free path for; 0 = none"),
-      // The recommended planner (docs/peers.md).
+      // cmaes-shortcut (docs/peers.md).
       integer("recommended_population", &P::recommended_population, closed(5, 1000000), kAny,
               nullptr, "its optimiser's population"),
       integer("recommended_iterations", &P::recommended_iterations, closed(2, 1000000), kAny,

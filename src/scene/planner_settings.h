@@ -65,7 +65,8 @@ struct PlannerSettings {
   // The tangent planner's rescue (docs/planners.md): RRT* iterations for a drone its graph
   // finds no free path for; 0 = none.
   int tangent_rescue = 2000;
-  // The recommended planner (docs/peers.md): its optimiser's population and iterations.
+  // cmaes-shortcut, the recommended planner before tangent (docs/peers.md): its optimiser's
+  // population and iterations.
   int recommended_population = 20;
   int recommended_iterations = 150;
   // Separation in space (the paper's) or in space and time (departure delays, docs/schedule.md),

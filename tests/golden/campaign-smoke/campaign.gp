@@ -11,13 +11,13 @@ set ylabel '%'
 set multiplot layout 2,3 title 'formation flown safe (certified when plan only), % with 95 % CI'
 set title 'lanes'
 set xlabel 'drones'
-plot 'campaign.dat' index 0 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 1 title 'recommended', 'campaign.dat' index 1 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 2 title 'pso'
+plot 'campaign.dat' index 0 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 1 title 'cmaes-shortcut', 'campaign.dat' index 1 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 2 title 'pso'
 set title 'crossing'
 set xlabel 'drones'
-plot 'campaign.dat' index 2 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 1 title 'recommended', 'campaign.dat' index 3 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 2 title 'pso'
+plot 'campaign.dat' index 2 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 1 title 'cmaes-shortcut', 'campaign.dat' index 3 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 2 title 'pso'
 set title 'all families'
 set xlabel 'drones'
-plot 'campaign.dat' index 4 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 1 title 'recommended', 'campaign.dat' index 5 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 2 title 'pso'
+plot 'campaign.dat' index 4 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 1 title 'cmaes-shortcut', 'campaign.dat' index 5 using 1:2:3:4 with yerrorlines lw 2 pt 7 lc 2 title 'pso'
 set key center center font ',11' spacing 1.4
 unset border
 unset tics
@@ -27,7 +27,7 @@ unset xlabel
 unset ylabel
 set yrange [0:1]
 unset logscale y
-plot NaN with linespoints lw 2 pt 7 lc 1 title 'recommended', NaN with linespoints lw 2 pt 7 lc 2 title 'pso'
+plot NaN with linespoints lw 2 pt 7 lc 1 title 'cmaes-shortcut', NaN with linespoints lw 2 pt 7 lc 2 title 'pso'
 unset multiplot
 set output
 unset key
@@ -43,13 +43,13 @@ set ylabel 's'
 set multiplot layout 2,3 title 'median planning time per job (s)'
 set title 'lanes'
 set xlabel 'drones'
-plot 'campaign.dat' index 0 using 1:5 with linespoints lw 2 pt 7 lc 1 title 'recommended', 'campaign.dat' index 1 using 1:5 with linespoints lw 2 pt 7 lc 2 title 'pso'
+plot 'campaign.dat' index 0 using 1:5 with linespoints lw 2 pt 7 lc 1 title 'cmaes-shortcut', 'campaign.dat' index 1 using 1:5 with linespoints lw 2 pt 7 lc 2 title 'pso'
 set title 'crossing'
 set xlabel 'drones'
-plot 'campaign.dat' index 2 using 1:5 with linespoints lw 2 pt 7 lc 1 title 'recommended', 'campaign.dat' index 3 using 1:5 with linespoints lw 2 pt 7 lc 2 title 'pso'
+plot 'campaign.dat' index 2 using 1:5 with linespoints lw 2 pt 7 lc 1 title 'cmaes-shortcut', 'campaign.dat' index 3 using 1:5 with linespoints lw 2 pt 7 lc 2 title 'pso'
 set title 'all families'
 set xlabel 'drones'
-plot 'campaign.dat' index 4 using 1:5 with linespoints lw 2 pt 7 lc 1 title 'recommended', 'campaign.dat' index 5 using 1:5 with linespoints lw 2 pt 7 lc 2 title 'pso'
+plot 'campaign.dat' index 4 using 1:5 with linespoints lw 2 pt 7 lc 1 title 'cmaes-shortcut', 'campaign.dat' index 5 using 1:5 with linespoints lw 2 pt 7 lc 2 title 'pso'
 set key center center font ',11' spacing 1.4
 unset border
 unset tics
@@ -59,7 +59,7 @@ unset xlabel
 unset ylabel
 set yrange [0:1]
 unset logscale y
-plot NaN with linespoints lw 2 pt 7 lc 1 title 'recommended', NaN with linespoints lw 2 pt 7 lc 2 title 'pso'
+plot NaN with linespoints lw 2 pt 7 lc 1 title 'cmaes-shortcut', NaN with linespoints lw 2 pt 7 lc 2 title 'pso'
 unset multiplot
 set output
 unset key

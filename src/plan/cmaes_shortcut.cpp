@@ -1,4 +1,4 @@
-#include "plan/recommended.h"
+#include "plan/cmaes_shortcut.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,7 +65,7 @@ class AnswerWatch final : public Problem {
 
 }  // namespace
 
-PlannerSettings Recommended::optimiser_settings(const PlannerSettings& settings) {
+PlannerSettings CmaesShortcut::optimiser_settings(const PlannerSettings& settings) {
   PlannerSettings s = settings;
   s.cost = CostModel::kSegment;
   s.population = settings.recommended_population;
@@ -73,16 +73,16 @@ PlannerSettings Recommended::optimiser_settings(const PlannerSettings& settings)
   return s;
 }
 
-Recommended::Recommended(const PlannerSettings& settings, std::unique_ptr<Algorithm> optimiser)
+CmaesShortcut::CmaesShortcut(const PlannerSettings& settings, std::unique_ptr<Algorithm> optimiser)
     : s_(optimiser_settings(settings)), inner_(std::move(optimiser)) {
-  if (!inner_) throw std::invalid_argument("Recommended: no optimiser given");
+  if (!inner_) throw std::invalid_argument("CmaesShortcut: no optimiser given");
 }
 
-OptimizeResult Recommended::optimize(const Problem& problem, Rng& rng) const {
+OptimizeResult CmaesShortcut::optimize(const Problem& problem, Rng& rng) const {
   return inner_->optimize(problem, rng);
 }
 
-DronePlan Recommended::plan_drone(const Scene& scene, int drone, const std::vector<Path>& prior,
+DronePlan CmaesShortcut::plan_drone(const Scene& scene, int drone, const std::vector<Path>& prior,
                                   Rng& rng) const {
   // 1 - The optimiser on the segment-aware cost, its improvements watched.
   Scene segment = scene;

@@ -1,8 +1,9 @@
-// The planner the project recommends to users who want paths that fly (docs/peers.md): the
-// optimiser chosen from the peer benchmark, run on the segment-aware cost, then the shortcut pass
-// (src/plan/shortcut.h). Name `recommended`. The optimiser is given by the caller (the registry,
-// src/planners/registry.h, picks pagmo-cmaes, or pso in a build without pagmo), so this layer
-// does not depend on the peers.
+// The planner `cmaes-shortcut`: an optimiser run on the segment-aware cost, then the shortcut
+// pass (src/plan/shortcut.h). It was the project's `recommended` planner until the tangent-graph
+// planner (src/plan/tangent_graph.h) beat it on every measure (docs/planners.md); its budget is
+// still set by planner.recommended_population and recommended_iterations. The optimiser is given
+// by the caller (the registry, src/planners/registry.h, picks pagmo-cmaes, or pso in a build
+// without pagmo), so this layer does not depend on the peers.
 #pragma once
 
 #include <memory>
@@ -13,15 +14,15 @@
 
 namespace swarmsim {
 
-class Recommended final : public Algorithm {
+class CmaesShortcut final : public Algorithm {
  public:
   // The settings the optimiser is to be built with: the segment-aware cost and the budget
   // planner.recommended_population x (recommended_iterations + 1) per drone.
   static PlannerSettings optimiser_settings(const PlannerSettings& settings);
 
   // `optimiser` built with optimiser_settings(settings); must not be null.
-  Recommended(const PlannerSettings& settings, std::unique_ptr<Algorithm> optimiser);
-  std::string name() const override { return "recommended"; }
+  CmaesShortcut(const PlannerSettings& settings, std::unique_ptr<Algorithm> optimiser);
+  std::string name() const override { return "cmaes-shortcut"; }
   // The inner optimiser on `problem` as given (the segment cost is chosen in plan_drone).
   OptimizeResult optimize(const Problem& problem, Rng& rng) const override;
   // 1 - the optimiser on the segment-aware cost of this drone; 2 - the shortcut pass against the
