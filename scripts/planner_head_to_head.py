@@ -6,7 +6,8 @@
 For every (scene, planning seed) that both planners A and B ran: is A at least as good as B on
 all three of formation flown safe, formation certified and mean length ratio (and the reverse)?
 Then, per planner, the per-drone length ratio p50 / p90 / max and the count above 1.5, and the
-median plan time per swarm size. Reads only the columns it names; failed jobs are left out.
+median plan time per swarm size; then a markdown table per family and size of both planners'
+formations certified and flown safe, length ratios and median plan times. Reads only the columns it names; failed jobs are left out.
 """
 import csv
 import statistics
@@ -34,7 +35,8 @@ def main():
                 if row["status"] != "ok" or row["drone"] == "":
                     continue
                 key = (row["planner"], row["scene"], row["seed"])
-                rec = formations.setdefault(key, [True, True, [], int(row["drones"]), float(row["plan_seconds"] or 0)])
+                rec = formations.setdefault(key, [True, True, [], int(row["drones"]), float(row["plan_seconds"] or 0),
+                                                  row["family"]])
                 rec[0] &= row["drone_pass"] == "1"
                 rec[1] &= row["certified"] == "1"
                 rec[2].append(float(row["length_ratio"]))
@@ -58,6 +60,27 @@ def main():
                 by_size[rec[3]].append(rec[4])
         print("  plan time per formation, median: " +
               "; ".join(f"n={n}: {statistics.median(t):.3f} s" for n, t in sorted(by_size.items())))
+
+
+    # Per family and size: formations certified and flown safe, per-drone length ratio p50 / p90,
+    # median plan time, for each of the two planners (a markdown table).
+    print()
+    print(f"| family | drones | {a}: certified / flown safe | {b}: certified / flown safe | "
+          f"{a}: length p50 / p90 | {b}: length p50 / p90 | {a}: plan s | {b}: plan s |")
+    print("|---|---:|---|---|---|---|---:|---:|")
+    cells = sorted({(rec[5], rec[3]) for rec in formations.values()})
+    for family, n in cells:
+        parts = []
+        stats = {}
+        for p in (a, b):
+            recs = [rec for (planner, _s, _seed), rec in formations.items()
+                    if planner == p and rec[5] == family and rec[3] == n]
+            lr = [x for rec in recs for x in rec[2]]
+            stats[p] = (f"{sum(r[1] for r in recs)} / {sum(r[0] for r in recs)} of {len(recs)}",
+                        f"{quantile(lr, 0.5):.4f} / {quantile(lr, 0.9):.4f}" if lr else "-",
+                        f"{statistics.median(r[4] for r in recs):.3f}" if recs else "-")
+        print(f"| {family} | {n} | {stats[a][0]} | {stats[b][0]} | {stats[a][1]} | {stats[b][1]} | "
+              f"{stats[a][2]} | {stats[b][2]} |")
 
 
 if __name__ == "__main__":
