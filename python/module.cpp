@@ -682,6 +682,8 @@ void bind_flight(py::module_& m) {
       .def_property_readonly("sim_time", [](const PyFlight& f) { return f.result.sim_time; })
       .def_property_readonly("steps", [](const PyFlight& f) { return f.result.steps; })
       .def_property_readonly("wall_seconds", [](const PyFlight& f) { return f.result.wall_seconds; })
+      .def_property_readonly("parts", [](const PyFlight& f) { return f.result.parts; })
+      .def_property_readonly("merged_time", [](const PyFlight& f) { return f.result.merged_time; })
       .def_property_readonly("error", [](const PyFlight& f) { return f.result.error; })
       .def_property_readonly("passed", [](const PyFlight& f) { return f.result.summary.pass; });
   m.attr("LOG_FIELDS") = py::cast(log_fields());

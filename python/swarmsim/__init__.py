@@ -388,6 +388,8 @@ class Flight:
         self.sim_time = result.sim_time
         self.steps = result.steps
         self.wall_seconds = result.wall_seconds
+        self.parts = result.parts              # MuJoCo models the swarm flew in (docs/flight.md)
+        self.merged_time = result.merged_time  # when they merged into one (s), -1 never
         self.error = result.error
         self._index = {f: k for k, f in enumerate(LOG_FIELDS)}
 

@@ -1,6 +1,7 @@
 """Bring your own controller: Sim against fly() and against physics, and a PD written in Python
 flying the paper scene to a passing verdict."""
 
+import json
 import os
 import signal
 import threading
@@ -181,3 +182,29 @@ def test_array_action_is_read_as_the_command_says(paper):
     assert rotors_named == rotors_array
     # The tracker's own rotor thrusts, given back as a command, are the tracker's flight.
     assert rotors_named == swarmsim.fly(scene, plan, max_time=3, disturbance_seed=1).csv()
+
+
+def test_a_large_swarm_flies_in_parts_that_merge_before_two_touch():
+    # 250 drones in lanes 15 m apart fly in 2 MuJoCo models of 125 (docs/flight.md); drones 125
+    # and 126, the last of the first part and the first of the second, are sent through one
+    # point 20 s out. The parts merge into one model before they touch, and MuJoCo's contact
+    # between the two is in the summary.
+    n = 250
+    starts = [(100.0, 100.0 + 15 * i, 100.0) for i in range(n)]
+    goals = [(700.0, 100.0 + 15 * i, 100.0) for i in range(n)]
+    scene = swarmsim.Scene(lower=(0, 0, 0), upper=(800, 3900, 300), starts=starts, goals=goals,
+                           obstacles=[((400.0, 3800.0, 100.0), 10.0)], planner={"safety_distance": 12})
+    waypoints = [np.array([s, g]) for s, g in zip(starts, goals)]
+    meet = (400.0, 100.0 + 15 * 124.5, 100.0)
+    for k in (124, 125):
+        waypoints[k] = np.array([starts[k], meet, goals[k]])
+    plan = swarmsim.Plan.from_json(json.dumps({"drones": [
+        {"waypoints": w.tolist()} for w in waypoints]}), scene)
+    flight = swarmsim.fly(scene, plan, max_time=25)
+    assert flight.parts == 2
+    events = [e for e in flight.summary["contact_events"] if e["with"].startswith("drone")]
+    assert {(e["drone"], e["with"]) for e in events} == {(125, "drone126")}
+    touched = min(e["time"] for e in events)
+    assert 15 < touched < 25
+    assert touched - 3 < flight.merged_time < touched
+    assert flight.summary["contacts"]["drone_drone"] >= 1
