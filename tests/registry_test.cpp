@@ -54,7 +54,7 @@ TEST(RegistryTest, EveryNameIsUniqueAndBuildsThePlannerOfThatName) {
     const auto algorithm = make_algorithm(name, s);
     ASSERT_NE(algorithm, nullptr) << name;
     // `recommended` is the name of the best planner, which keeps its own name in every output.
-    EXPECT_EQ(algorithm->name(), name == "recommended" ? "tangent" : name);
+    EXPECT_EQ(algorithm->name(), name == "recommended" ? recommended_planner() : name);
   }
 }
 
@@ -68,6 +68,14 @@ TEST(RegistryTest, AnUnknownNameIsAnInputErrorListingEveryName) {
     for (const std::string& name : every_name())
       EXPECT_NE(e.rule().find(name), std::string::npos) << name;
   }
+}
+
+TEST(RegistryTest, RecommendedIsTheTangentPlannerWithItsBudget) {
+  EXPECT_STREQ(recommended_planner(), "tangent");
+  PlannerSettings s;
+  s.tangent_rescue = 900;
+  EXPECT_EQ(budget_text("recommended", s), budget_text("tangent", s));
+  EXPECT_EQ(population_and_iterations("recommended", s), population_and_iterations("tangent", s));
 }
 
 TEST(RegistryTest, TheShortcutPlannersOptimiserAndItsBudget) {

@@ -37,7 +37,7 @@ constexpr double kDefaultVideoSeconds = 40;  // Length of the video without --ti
 // A pane's heading: the planner as a reader knows it.
 std::string heading_of(const std::string& algo) {
   if (algo == "isca") return "iSCA, the paper's planner";
-  if (algo == "recommended") return "recommended planner (tangent)";
+  if (algo == "recommended") return std::string("recommended planner (") + recommended_planner() + ")";
   return algo;
 }
 

@@ -28,6 +28,20 @@ JointAddress joint_address(const mjModel* m, int i) {
 
 }  // namespace
 
+int hull_geom(const mjModel* m, int drone) {
+  return mj_name2id(m, mjOBJ_GEOM, (drone_name(drone) + "_hull").c_str());
+}
+
+void assign_roles(const Scene& scene, PhysicsPart& part) {
+  const mjModel* m = part.model.get();
+  part.roles.assign(m->ngeom, GeomRole{});
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+    part.roles[mj_name2id(m, mjOBJ_GEOM, obstacle_name(k).c_str())] = {GeomRole::kObstacle,
+                                                                       static_cast<int>(k)};
+  part.roles[mj_name2id(m, mjOBJ_GEOM, "ground")] = {GeomRole::kGround, 0};
+  for (int i : part.drones) part.roles[hull_geom(m, i)] = {GeomRole::kDrone, i};
+}
+
 int flight_part_count(int drones, const FlightOptions& options) {
   if (options.actuated) return 1;
   const int per_part = options.drones_per_part > 0 ? options.drones_per_part : kDronesPerPart;
@@ -87,8 +101,6 @@ bool merge_parts_if_near(const FlightInput& in, FlightState& s) {
   mjModel* wm = ph.whole_model.get();
   mjData* wd = ph.whole_data.get();
   ContactState& c = s.contacts;
-  PhysicsPart whole;
-  whole.roles.resize(wm->ngeom);
   std::vector<int> whole_hull(in.drones);
   for (int i = 0; i < in.drones; ++i) {
     const PhysicsPart& part = ph.parts[ph.part_of[i]];
@@ -101,27 +113,20 @@ bool merge_parts_if_near(const FlightInput& in, FlightState& s) {
                                          &mjData::qfrc_applied})
       std::copy(d->*field + a.qvel, d->*field + a.qvel + 6, wd->*field + w.qvel);
     wm->body_mass[w.body] = m->body_mass[a.body];
-    whole_hull[i] = mj_name2id(wm, mjOBJ_GEOM, (drone_name(i) + "_hull").c_str());
+    whole_hull[i] = hull_geom(wm, i);
     wm->geom_contype[whole_hull[i]] = m->geom_contype[c.hull_geom[i]];
     wm->geom_conaffinity[whole_hull[i]] = m->geom_conaffinity[c.hull_geom[i]];
-    whole.roles[whole_hull[i]] = {GeomRole::kDrone, i};
     a.body = w.body, a.qpos = w.qpos, a.qvel = w.qvel;
   }
-  std::vector<int> whole_obstacle(in.scene.obstacles.size());
-  for (std::size_t k = 0; k < whole_obstacle.size(); ++k) {
-    whole_obstacle[k] = mj_name2id(wm, mjOBJ_GEOM, obstacle_name(k).c_str());
-    whole.roles[whole_obstacle[k]] = {GeomRole::kObstacle, static_cast<int>(k)};
-  }
-  const int ground = mj_name2id(wm, mjOBJ_GEOM, "ground");
-  whole.roles[ground] = {GeomRole::kGround, 0};
-  // The pairs in contact, in the whole model's geom ids.
+  // The pairs in contact, in the whole model's geom ids (only hulls, obstacles and the ground
+  // collide).
   std::set<std::array<int, 3>> touching;
   for (const auto& [p, g1, g2] : c.touching) {
     const auto id = [&](int g) {
       const GeomRole r = ph.parts[p].roles[g];
-      return r.kind == GeomRole::kDrone      ? whole_hull[r.index]
-             : r.kind == GeomRole::kObstacle ? whole_obstacle[r.index]
-                                             : ground;
+      if (r.kind == GeomRole::kDrone) return whole_hull[r.index];
+      const std::string name = r.kind == GeomRole::kObstacle ? obstacle_name(r.index) : "ground";
+      return mj_name2id(wm, mjOBJ_GEOM, name.c_str());
     };
     touching.insert({0, std::min(id(g1), id(g2)), std::max(id(g1), id(g2))});
   }
@@ -129,9 +134,11 @@ bool merge_parts_if_near(const FlightInput& in, FlightState& s) {
   c.hull_geom = whole_hull;
   wd->time = ph.time();
   wm->opt.disableflags = ph.parts[0].model->opt.disableflags;
+  PhysicsPart whole;
   for (int i = 0; i < in.drones; ++i) whole.drones.push_back(i);
   whole.model = std::move(ph.whole_model);
   whole.data = std::move(ph.whole_data);
+  assign_roles(in.scene, whole);
   ph.parts.clear();
   ph.parts.push_back(std::move(whole));
   ph.part_of.assign(in.drones, 0);

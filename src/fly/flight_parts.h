@@ -30,6 +30,13 @@ int flight_part_count(int drones, const FlightOptions& options);
 // Part p holds the drones [p n / P, (p + 1) n / P).
 void load_parts(const FlightInput& in, FlightState& s);
 
+// Drone i's hull geom id in m.
+int hull_geom(const mjModel* m, int drone);
+
+// Writes part.roles: every geom's role in part.model, its drones' hulls, the obstacles and the
+// ground (any other geom collides with nothing).
+void assign_roles(const Scene& scene, PhysicsPart& part);
+
 // Reads and writes physics: one mj_step of every part.
 void step_parts(FlightState& s);
 

@@ -90,15 +90,7 @@ void set_up_drones(const FlightInput& in, FlightState& s) {
   ContactState& c = s.contacts;
   const int n = in.drones;
   const double tau = in.scene.disturbance.motor_time_constant;
-  // Every geom's role in its part: the obstacles' and the ground's.
-  for (PhysicsPart& part : s.physics.parts) {
-    const mjModel* m = part.model.get();
-    part.roles.resize(m->ngeom);
-    for (std::size_t k = 0; k < in.scene.obstacles.size(); ++k)
-      part.roles[mj_name2id(m, mjOBJ_GEOM, obstacle_name(k).c_str())] = {GeomRole::kObstacle,
-                                                                         static_cast<int>(k)};
-    part.roles[mj_name2id(m, mjOBJ_GEOM, "ground")] = {GeomRole::kGround, 0};
-  }
+  for (PhysicsPart& part : s.physics.parts) assign_roles(in.scene, part);
   // Airframe, gains and reference of each drone; its hull is a drone geom.
   for (int i = 0; i < n; ++i) {
     const mjModel* m = s.physics.model_of(i);
@@ -107,9 +99,7 @@ void set_up_drones(const FlightInput& in, FlightState& s) {
       throw std::logic_error("the actuated model has no thrust actuators");
     dr.gains.push_back(tracker_gains(dr.airframes.back(), in.settings, tau));
     dr.references.emplace_back(in.paths[i], reference_limits(in.settings));
-    const int hull = mj_name2id(m, mjOBJ_GEOM, (drone_name(i) + "_hull").c_str());
-    s.physics.parts[s.physics.part_of[i]].roles[hull] = {GeomRole::kDrone, i};
-    c.hull_geom.push_back(hull);
+    c.hull_geom.push_back(hull_geom(m, i));
   }
   dr.tracker_states.resize(n);
   dr.pace.assign(n, 1.0);

@@ -43,6 +43,9 @@ Built build_cmaes_shortcut(const PlannerSettings& s) {
       s, make_algorithm(shortcut_optimiser(), CmaesShortcut::optimiser_settings(s)));
 }
 
+// The planner `recommended` names.
+Built build_recommended(const PlannerSettings& s) { return make_algorithm(recommended_planner(), s); }
+
 // The tangent planner, with OMPL's RRT* (planner.tangent_rescue iterations) as its rescue where
 // OMPL is built in and the rescue asked for.
 Built build_tangent(const PlannerSettings& s) {
@@ -72,8 +75,8 @@ const std::vector<Entry>& table() {
       {"abc", Group::kPaper, build<BeeColony>},
       {"random", Group::kExtra, build<RandomSearch>},
       {"isca-origin-free", Group::kExtra, build<SineCosine, SC::kISCAOriginFree>},
-      // `recommended` names whatever planner is best (docs/planners.md): the tangent planner.
-      {"recommended", Group::kExtra, build_tangent},
+      // `recommended` names whatever planner is best: recommended_planner().
+      {"recommended", Group::kExtra, build_recommended},
       {"tangent", Group::kExtra, build_tangent},
       {"cmaes-shortcut", Group::kExtra, build_cmaes_shortcut},
 #ifdef SWARMSIM_HAVE_PAGMO
@@ -128,13 +131,15 @@ std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const Planner
 }
 
 std::pair<int, int> population_and_iterations(const std::string& name, const PlannerSettings& s) {
+  if (name == "recommended") return population_and_iterations(recommended_planner(), s);
   if (name == "cmaes-shortcut") return {s.recommended_population, s.recommended_iterations};
   return {s.population, s.iterations};
 }
 
 std::string budget_text(const std::string& name, const PlannerSettings& s) {
   char buf[160];
-  if (name == "tangent" || name == "recommended") {
+  if (name == "recommended") return budget_text(recommended_planner(), s);
+  if (name == "tangent") {
 #ifdef SWARMSIM_HAVE_OMPL
     if (s.tangent_rescue > 0) {
       std::snprintf(buf, sizeof buf, "no iteration budget, RRT* rescue of %d iterations", s.tangent_rescue);
@@ -152,6 +157,8 @@ std::string budget_text(const std::string& name, const PlannerSettings& s) {
   std::snprintf(buf, sizeof buf, "N = %d, T = %d, D = %d", population, iterations, s.waypoints);
   return buf;
 }
+
+const char* recommended_planner() { return "tangent"; }
 
 const char* shortcut_optimiser() {
 #ifdef SWARMSIM_HAVE_PAGMO

@@ -37,6 +37,9 @@ std::string budget_text(const std::string& name, const PlannerSettings& s);
 std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const PlannerSettings& settings,
                                           const std::string& field = "--algo");
 
+// The planner `recommended` builds, the best of them (docs/planners.md): "tangent".
+const char* recommended_planner();
+
 // The optimiser inside cmaes-shortcut (docs/peers.md says why): pagmo-cmaes, or pso in a build
 // without pagmo.
 const char* shortcut_optimiser();
