@@ -79,9 +79,11 @@ Scene lanes(int n, bool obstacles) {
   return s;
 }
 
-// Wall time of one formation of n drones; the counter is the time per drone.
-void BM_TangentLanes(benchmark::State& state, bool obstacles) {
-  const Scene s = lanes(static_cast<int>(state.range(0)), obstacles);
+// Wall time of one formation of n drones; the counter is the time per drone. skip: the paper's
+// cost left out (planner.paper_cost = "skip"), whose F_mc is the one all-pairs part.
+void BM_TangentLanes(benchmark::State& state, bool obstacles, bool skip) {
+  Scene s = lanes(static_cast<int>(state.range(0)), obstacles);
+  if (skip) s.planner.paper_cost = PaperCost::kSkip;
   const auto a = make_algorithm("tangent", s.planner);
   int certified = 0;
   double search = 0, formation = 0, total = 0;  // Sums over the iterations (s).
@@ -101,13 +103,16 @@ void BM_TangentLanes(benchmark::State& state, bool obstacles) {
   state.counters["search_us"] = search * per;
   state.counters["paper_cost_us"] = (formation - search) * per;
   state.counters["certificate_us"] = (total - formation) * per;
+  state.counters["whole_us"] = total * per;
   state.counters["certified"] = certified;
   state.counters["per_drone"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * state.range(0),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK_CAPTURE(BM_TangentLanes, straight, false)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TangentLanes, obstacles, true)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TangentLanes, straight, false, false)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TangentLanes, obstacles, true, false)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TangentLanes, straight_skip, false, true)->Arg(10)->Arg(100)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TangentLanes, obstacles_skip, true, true)->Arg(10)->Arg(100)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
 
 // Deconfliction of n drones on straight paths in the generated crossing family with both flows
 // at one level (`scene generate --family crossing --levels 1 --drones n --obstacles 0`, space

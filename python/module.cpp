@@ -475,6 +475,15 @@ void bind_settings(py::module_& m) {
                                "must be \"space\" or \"time\", got \"" + v + "\"");
             p.deconfliction = v == "time" ? Deconfliction::kTime : Deconfliction::kSpace;
           })
+      .def_property(
+          "paper_cost",
+          [](const PlannerSettings& p) { return to_string(p.paper_cost); },
+          [](PlannerSettings& p, const std::string& v) {
+            if (v != "report" && v != "skip")
+              throw InputError("scene", "planner.paper_cost",
+                               "must be \"report\" or \"skip\", got \"" + v + "\"");
+            p.paper_cost = v == "skip" ? PaperCost::kSkip : PaperCost::kReport;
+          })
       .def_readwrite("max_delay", &PlannerSettings::max_delay)
       .def_readwrite("seed", &PlannerSettings::seed)
       .def_readwrite("drone_radius", &PlannerSettings::drone_radius)

@@ -55,7 +55,7 @@ TEST(PlannerSettingsTable, KeysAreUniqueAndEveryOneIsDocumented) {
     EXPECT_EQ(integer, s.integer != nullptr) << s.key;
     EXPECT_EQ(number, s.number != nullptr) << s.key;
   }
-  EXPECT_EQ(keys.size(), 35u);
+  EXPECT_EQ(keys.size(), 36u);
 }
 
 TEST(PlannerSettingsTable, EveryNumericSettingIsReadIntoItsMember) {
@@ -116,6 +116,14 @@ TEST(PlannerSettingsTable, AnIntegerOutsideItsReadRangeNamesTheRange) {
                                  "field 'planner.recommended_population': must be in [5, 1000000], got 4");
   testing::expect_scene_rejected(small_scene("abc_limit = -1\n"), "t.toml",
                                  "field 'planner.abc_limit': must be in [0, 100000000], got -1");
+}
+
+TEST(PlannerSettingsTable, PaperCostIsReportOrSkip) {
+  EXPECT_EQ(parse_scene(small_scene(), "t.toml").planner.paper_cost, PaperCost::kReport);
+  EXPECT_EQ(parse_scene(small_scene("paper_cost = \"skip\"\n"), "t.toml").planner.paper_cost,
+            PaperCost::kSkip);
+  testing::expect_scene_rejected(small_scene("paper_cost = \"never\"\n"), "t.toml",
+                                 "field 'planner.paper_cost': must be \"report\" or \"skip\", got \"never\"");
 }
 
 TEST(SceneFile, ADirectoryIsRefusedAsADirectory) {

@@ -8,6 +8,7 @@
 
 #include "experiment/segment_check.h"
 #include "plan/feasibility.h"
+#include "plan/paths_io.h"
 #include "plan/swarm_planner.h"
 #include "plan/tangent_graph.h"
 #include "planners/registry.h"
@@ -183,6 +184,43 @@ TEST(TangentGraph, UnderTimeDeconflictionPathsMayCross) {
     EXPECT_EQ(plan.drones[d].path, (Path{s.drones[d].start, s.drones[d].goal})) << "drone " << d + 1;
     EXPECT_TRUE(plan.feasibility[d].certified) << plan.feasibility[d].why;
   }
+}
+
+// The paper's cost of two straight parallel paths 100 m apart (sd = 20 m, alpha = 1): F_pl = 1,
+// F_oc = 0 (no obstacle), and the later drone's F_mc pairs its two waypoints with the earlier
+// drone's: 2 exp(-100 / 20) + 2 exp(-sqrt(1600^2 + 100^2) / 20) = 0.0134759 (the second term is
+// exp(-80.2), below 1e-34). Under paper_cost = "skip" the same paths and F_pl, and F_oc, F_mc
+// and F not computed: NaN, null in paths.json.
+TEST(TangentGraph, ThePaperCostIsReportedOrSkipped) {
+  Scene s = box({200, 1000, 800}, {1800, 1000, 800}, {});
+  s.drones.push_back({{200, 1100, 800}, {1800, 1100, 800}});
+  const SwarmPlan reported = plan_tangent(s);
+  const double mc = 2 * std::exp(-5.0) + 2 * std::exp(-std::sqrt(1600.0 * 1600 + 100 * 100) / 20);
+  EXPECT_NEAR(mc, 0.0134759, 1e-7);
+  double sum = 0;
+  for (const DronePlan& dp : reported.drones) {
+    ASSERT_EQ(dp.path.size(), 2u);
+    EXPECT_DOUBLE_EQ(dp.cost.pl, 1.0);
+    EXPECT_EQ(dp.cost.oc, 0.0);
+    EXPECT_DOUBLE_EQ(dp.cost.total, dp.cost.pl + dp.cost.oc + dp.cost.mc);
+    sum += dp.cost.mc;
+  }
+  EXPECT_NEAR(sum, mc, 1e-15);  // One of the two is 0: the first drone has no earlier one.
+
+  s.planner.paper_cost = PaperCost::kSkip;
+  const SwarmPlan skipped = plan_tangent(s);
+  for (std::size_t d = 0; d < 2; ++d) {
+    EXPECT_EQ(skipped.drones[d].path, reported.drones[d].path);
+    EXPECT_EQ(skipped.drones[d].cost.pl, reported.drones[d].cost.pl);
+    EXPECT_TRUE(std::isnan(skipped.drones[d].cost.oc));
+    EXPECT_TRUE(std::isnan(skipped.drones[d].cost.mc));
+    EXPECT_TRUE(std::isnan(skipped.drones[d].cost.total));
+    EXPECT_TRUE(skipped.feasibility[d].certified);
+  }
+  const std::string json = paths_json(skipped, s);
+  EXPECT_NE(json.find("\"mc\": null"), std::string::npos) << json.substr(0, 600);
+  EXPECT_NE(json.find("\"paper_fv_below_threshold\": null"), std::string::npos);
+  EXPECT_EQ(paths_json(reported, s).find("\"mc\": null"), std::string::npos);
 }
 
 TEST(TangentGraph, GeneratedScenesAreCertifiedShortAndTheSameTwice) {

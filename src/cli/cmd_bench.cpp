@@ -264,6 +264,9 @@ int run_bench(int argc, char** argv) {
   }
   // 1 - Everything is checked before anything runs or is written.
   const Scene scene = load_scene_with_overrides(args);
+  if (scene.planner.paper_cost == PaperCost::kSkip)
+    throw InputError(scene.source, "planner.paper_cost",
+                     "must be \"report\" for bench: it compares the paper's FV");
   Scene flown_scene = scene;
   const bool fly_plans_too = args.has("--fly");
   if (fly_plans_too) {

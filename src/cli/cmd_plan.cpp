@@ -1,4 +1,5 @@
 // swarmsim plan SCENE [--algo NAME] [--seed S] [--out DIR]
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -6,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "common/atomic_file.h"
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "plan/paths_io.h"
 #include "plan/swarm_planner.h"
@@ -49,10 +51,16 @@ int run_plan(int argc, char** argv) {
   std::snprintf(paper_column, sizeof paper_column, "paper FV<%.2f", p.failure_threshold);
   std::printf("  drone        FV       F_pl       F_oc       F_mc  %13s  evaluations  time\n",
               paper_column);
+  // F_oc, F_mc and F read "-" where they were not computed (planner.paper_cost = "skip").
+  auto figure = [](const char* format, double v) {
+    return std::isnan(v) ? std::string("-") : format_text(format, v);
+  };
   const SwarmPlan plan = plan_swarm(scene, *algorithm, seed, [&](int d, const DronePlan& dp) {
-    std::printf("  %5d  %8.5f  %9.5f  %9.3e  %9.3e  %13s  %11lld  %.3f s\n", number_of(d),
-                dp.cost.total, dp.cost.pl, dp.cost.oc, dp.cost.mc,
-                dp.cost.total < p.failure_threshold ? "yes" : "NO", dp.evaluations, dp.seconds);
+    std::printf("  %5d  %8s  %9.5f  %9s  %9s  %13s  %11lld  %.3f s\n", number_of(d),
+                figure("%.5f", dp.cost.total).c_str(), dp.cost.pl,
+                figure("%.3e", dp.cost.oc).c_str(), figure("%.3e", dp.cost.mc).c_str(),
+                std::isnan(dp.cost.total) ? "-" : dp.cost.total < p.failure_threshold ? "yes" : "NO",
+                dp.evaluations, dp.seconds);
     std::fflush(stdout);
   });
   double formation = 0;
@@ -71,8 +79,12 @@ int run_plan(int argc, char** argv) {
     if (!feas[d].certified)
       uncertified += "\n    drone " + std::to_string(number_of(d)) + ": " + feas[d].why;
   }
-  std::printf("  certified %d of %zu; paper's criterion FV < %g: %d of %zu\n", certified,
-              feas.size(), p.failure_threshold, below, plan.drones.size());
+  if (std::isnan(formation))
+    std::printf("  certified %d of %zu; paper's criterion not computed (planner.paper_cost = "
+                "\"skip\")\n", certified, feas.size());
+  else
+    std::printf("  certified %d of %zu; paper's criterion FV < %g: %d of %zu\n", certified,
+                feas.size(), p.failure_threshold, below, plan.drones.size());
   const CertificateRules rules = certificate_rules(scene);
   char apart[160];
   if (plan.scheduled)
@@ -90,8 +102,8 @@ int run_plan(int argc, char** argv) {
                 r.delayed, r.total_delay, r.max_delay, r.makespan, r.undelayed_makespan, r.offset,
                 r.unresolved);
   }
-  std::printf("  formation FV %.5f, %lld evaluations, wall time %.3f s\n", formation,
-              plan.evaluations(), plan.seconds);
+  std::printf("  formation FV %s, %lld evaluations, wall time %.3f s\n",
+              figure("%.5f", formation).c_str(), plan.evaluations(), plan.seconds);
 
   // 3 - Outputs, each written whole or not at all.
   namespace fs = std::filesystem;

@@ -178,7 +178,7 @@ DronePlan OmplRrtStar::plan_drone(const Scene& scene, int drone, const std::vect
   } else {
     dp.path = {start, goal};
   }
-  dp.cost = path_cost(scene, drone, dp.path, prior);
+  dp.cost = reported_cost(scene, drone, dp.path, prior);
   dp.evaluations = free.checks;
   dp.curve = {dp.cost.total};
   return dp;

@@ -204,12 +204,28 @@ std::vector<double> PathCost::decision(const Path& path) const {
 
 CostParts path_cost(const Scene& scene, int drone, const Path& path,
                     const std::vector<Path>& prior) {
-  Scene s = scene;
+  // The cost reads the obstacles, the settings and this drone's ends: a copy of the whole
+  // scene (every drone) would make a swarm's costs O(n^2) even without F_mc.
+  Scene s;
+  s.planner = scene.planner;
   s.planner.waypoints = static_cast<int>(path.size());
-  s.drones.at(drone) = {path.front(), path.back()};
-  PathCost cost(s, drone, prior);
+  s.obstacles = scene.obstacles;
+  s.drones = {scene.drones.at(drone)};
+  s.drones[0] = {path.front(), path.back()};
+  PathCost cost(s, 0, prior);
   const std::vector<double> x = cost.decision(path);
   return cost.parts(x.data());
+}
+
+CostParts reported_cost(const Scene& scene, int drone, const Path& path,
+                        const std::vector<Path>& prior) {
+  if (scene.planner.paper_cost == PaperCost::kReport) return path_cost(scene, drone, path, prior);
+  Scene alone;  // F_pl alone: no obstacle, no prior path.
+  alone.planner = scene.planner;
+  alone.drones = {scene.drones.at(drone)};
+  CostParts c = path_cost(alone, 0, path, {});
+  c.oc = c.mc = c.total = std::numeric_limits<double>::quiet_NaN();
+  return c;
 }
 
 }  // namespace swarmsim

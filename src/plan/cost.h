@@ -82,4 +82,11 @@ class PathCost {
 // Cost parts of a full path against the scene and prior paths (every term summed).
 CostParts path_cost(const Scene& scene, int drone, const Path& path, const std::vector<Path>& prior);
 
+// The paper's cost of a path from a planner that does not minimise it (tangent, ompl-rrtstar):
+// path_cost, or under planner.paper_cost = "skip" F_pl alone, F_oc, F_mc and F NaN (not
+// computed): F_mc pairs the path with every prior one and F_oc with every obstacle, O(n) a drone
+// and O(n^2) a swarm of n drones among O(n) obstacles.
+CostParts reported_cost(const Scene& scene, int drone, const Path& path,
+                        const std::vector<Path>& prior);
+
 }  // namespace swarmsim

@@ -18,12 +18,17 @@ FreeSpace::FreeSpace(const Scene& scene, const std::vector<Path>& prior) {
   lower_.z = std::max(lower_.z, scene.lower.z + rules.ground_margin + kEpsilon);
   separation_ = rules.separation + kEpsilon;
   separate_ = rules.separation > 0;
-  // Cells twice the separation, and no smaller than 1/16 of the space's largest side: a query
-  // then meets the segments of a few cells, and a prior segment across the space enters about
-  // a hundred.
-  double extent = 0;
+  // Cells twice the separation, and no smaller than 1/16 of a drone's mean travel (start to
+  // goal; the space's largest side if that is larger or zero): a query then meets the segments
+  // of a few cells, and a prior segment as long as a travel enters about a hundred. Sized from
+  // the space instead, a swarm of separated flows whose space grows with it (lanes side by
+  // side) would put O(n) segments in a cell. The cell decides speed only: queries return the
+  // first blocker in order whatever it is.
+  double extent = 0, travel = 0;
   for (int k = 0; k < 3; ++k) extent = std::max(extent, upper_[k] - lower_[k]);
-  const double cell = std::max(2 * separation_, extent / 16);
+  for (const Drone& d : scene.drones) travel += distance(d.start, d.goal) / scene.drones.size();
+  const double scale = travel > 0 && travel < extent ? travel : extent;
+  const double cell = std::max(2 * separation_, scale / 16);
   if (std::isfinite(cell)) {  // validate_scene refuses a space that is not (no grids then)
     if (separate_) index_ = SegmentIndex(separation_, cell);
     if (spheres_.size() > kLinearPriors) {

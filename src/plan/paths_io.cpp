@@ -50,18 +50,24 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
     dj["certified"] = f.certified;
     auto& wps = dj["waypoints"] = nlohmann::ordered_json::array();
     for (const Vec3& w : dp.path) wps.push_back({w.x, w.y, w.z});
-    dj["cost"] = {{"pl", dp.cost.pl}, {"oc", dp.cost.oc}, {"mc", dp.cost.mc},
-                  {"total", dp.cost.total}};
-    dj["evaluations"] = dp.evaluations;
-    // The paper's criterion (FV < planner.failure_threshold, 1.13 in the paper): meaningful on
-    // the paper's scene only. Earlier files called it "success".
-    dj["paper_fv_below_threshold"] = dp.cost.total < scene.planner.failure_threshold;
     auto number_or_null = [](int index) {
       return index >= 0 ? nlohmann::ordered_json(number_of(index)) : nlohmann::ordered_json();
     };
     auto finite_or_null = [](double v) {
       return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
     };
+    // F_oc, F_mc and F are null where they were not computed (planner.paper_cost = "skip").
+    dj["cost"] = {{"pl", dp.cost.pl},
+                  {"oc", finite_or_null(dp.cost.oc)},
+                  {"mc", finite_or_null(dp.cost.mc)},
+                  {"total", finite_or_null(dp.cost.total)}};
+    dj["evaluations"] = dp.evaluations;
+    // The paper's criterion (FV < planner.failure_threshold, 1.13 in the paper): meaningful on
+    // the paper's scene only. Earlier files called it "success".
+    dj["paper_fv_below_threshold"] =
+        std::isnan(dp.cost.total)
+            ? nlohmann::ordered_json()
+            : nlohmann::ordered_json(dp.cost.total < scene.planner.failure_threshold);
     dj["feasibility"] = {{"certified", f.certified},
                          {"why", f.certified ? nlohmann::ordered_json() : nlohmann::ordered_json(f.why)},
                          {"obstacle_crossings", f.obstacle_crossings},

@@ -327,7 +327,7 @@ DronePlan TangentGraph::plan_drone(const Scene& scene, int drone, const std::vec
     checks += obstacles_only.checks();
     dp.note = no_free_path_note(rescue_ != nullptr);
   }
-  dp.cost = path_cost(scene, drone, dp.path, prior);
+  dp.cost = reported_cost(scene, drone, dp.path, prior);
   dp.evaluations = checks;
   dp.curve = {dp.cost.total};
   return dp;
@@ -411,7 +411,7 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
     const int k = order[q];
     DronePlan& dp = plans[k];
     dp.path = paths[k];
-    dp.cost = path_cost(scene, k, dp.path, before);
+    dp.cost = reported_cost(scene, k, dp.path, before);
     dp.evaluations = checks[k];
     dp.curve = {dp.cost.total};
     dp.seconds = seconds[k];

@@ -94,6 +94,9 @@ std::vector<PlannerSetting> make_table() {
       // Separation in space and time (docs/schedule.md).
       other("deconfliction", T::kDeconfliction,
             "\"space\" (paths apart) or \"time\" (scheduled positions apart: departure delays)"),
+      other("paper_cost", T::kPaperCost,
+            "\"report\" or \"skip\": the paper's F_oc, F_mc and F of tangent's and "
+            "ompl-rrtstar's paths (every pair of drones, every drone and obstacle)"),
       number("max_delay", &P::max_delay, closed(0, 1e6), "must be in [0, 1e6] s",
              "longest departure delay deconfliction \"time\" may give a drone (s)"),
       number("schedule_allowance", &P::schedule_allowance, closed(0, 1e4),
@@ -142,6 +145,13 @@ void read_setting(TableReader& r, const PlannerSetting& s, PlannerSettings& p) {
       if (d == "space") p.deconfliction = Deconfliction::kSpace;
       else if (d == "time") p.deconfliction = Deconfliction::kTime;
       else r.fail(key, "must be \"space\" or \"time\", got \"" + d + "\"", r.find(key));
+      break;
+    }
+    case T::kPaperCost: {
+      const std::string c = r.string_or(key, to_string(p.paper_cost));
+      if (c == "report") p.paper_cost = PaperCost::kReport;
+      else if (c == "skip") p.paper_cost = PaperCost::kSkip;
+      else r.fail(key, "must be \"report\" or \"skip\", got \"" + c + "\"", r.find(key));
       break;
     }
   }

@@ -23,6 +23,12 @@ enum class Deconfliction {
   kTime,   // Scheduled positions apart at every instant: departures delayed where needed.
 };
 
+// Whether the paper's cost is reported for the paths of planners that do not minimise it.
+enum class PaperCost {
+  kReport,  // F_pl, F_oc, F_mc and F for every drone (F_mc: every pair of waypoints of two drones).
+  kSkip,    // F_pl only: F_oc, F_mc and F not computed (NaN; null in paths.json).
+};
+
 // Which cost the planner minimises.
 enum class CostModel {
   kPaper,    // Eqs 6-11 as printed: obstacle and member terms on waypoints only.
@@ -77,6 +83,11 @@ struct PlannerSettings {
   // verdict's limit. 0 = half the corridor (the tracker's cross-track bound); larger values also
   // cover along-track lag, which the corridor does not bound (docs/schedule.md).
   double schedule_allowance = 0;
+  // The paper's cost of the paths of tangent and ompl-rrtstar, which do not minimise it
+  // (docs/planners.md): its F_mc sums over every pair of drones and F_oc over every drone and
+  // obstacle, O(n^2), most of a 1000-drone plan's time; "skip" reports F_pl alone. Planners
+  // that minimise F report it either way.
+  PaperCost paper_cost = PaperCost::kReport;
 };
 
 // A range of values: [lo, hi], either end open or unbounded.
@@ -98,6 +109,7 @@ struct PlannerSetting {
     kBoundary,  // "clamp" | "reflect".
     kCost,      // "paper" | "segment".
     kDeconfliction,  // "space" | "time".
+    kPaperCost,      // "report" | "skip".
   };
   const char* key;
   Type type;

@@ -39,5 +39,6 @@ const char* to_string(BoundaryHandling b) {
 }
 const char* to_string(CostModel c) { return c == CostModel::kPaper ? "paper" : "segment"; }
 const char* to_string(Deconfliction d) { return d == Deconfliction::kTime ? "time" : "space"; }
+const char* to_string(PaperCost c) { return c == PaperCost::kSkip ? "skip" : "report"; }
 
 }  // namespace swarmsim

@@ -135,6 +135,7 @@ void apply_turbulence_level(const std::string& level, DisturbanceSettings& d);
 const char* to_string(BoundaryHandling b);
 const char* to_string(CostModel c);
 const char* to_string(Deconfliction d);  // "space" or "time"
+const char* to_string(PaperCost c);      // "report" or "skip"
 
 }  // namespace swarmsim
 
