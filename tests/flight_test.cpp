@@ -289,6 +289,48 @@ TEST(FlightTest, PartsChangeNoNumber) {
   EXPECT_EQ(flight_csv(four.log), flight_csv(one.log));
 }
 
+// A flight in parts that diverges names the drone and MuJoCo's own text of the warning. The
+// divergence is fly_fault_test's: 1 s steps in 10 m/s of crosswind; a drone flying across the
+// wind diverges at 6 s, drones hovering on their starts (start = goal) do not within 60 s.
+// Sixteen drones, each its own part, on two threads, each in turn the diverging one. (Its speed
+// before the warning widens its guard, so the parts merge a step before it: the text the error
+// gives is then the whole model's. Each part keeps the text its own step raised, whichever
+// thread stepped it, for a part that warns unmerged.)
+TEST(FlightTest, ADivergingSwarmInPartsNamesTheDroneAndMuJoCosText) {
+  const Scene across = one_drone(
+      "[flight]\nmax_time = 60\nattitude_bandwidth = 50.0\ntimestep = 1.0\ncheck_gains = false\n"
+      "[disturbance]\nwind = [0, 10, 0]\n");
+  FlightOptions options;
+  options.drones_per_part = 1;
+  options.threads = 2;
+  constexpr int kDrones = 16;
+  for (int diverging = 0; diverging < kDrones; ++diverging) {
+    // The others hover 200 m and more above it and from each other.
+    Scene s = across;
+    s.drones.clear();
+    for (int i = 0, h = 0; i < kDrones; ++i) {
+      if (i == diverging) {
+        s.drones.push_back(across.drones[0]);
+        continue;
+      }
+      const Vec3 at{200.0 + 300 * (h % 3), 500, 300.0 + 150 * (h / 3)};
+      s.drones.push_back({at, at});
+      ++h;
+    }
+    std::vector<Path> paths;
+    for (const Drone& d : s.drones) paths.push_back({d.start, d.goal});
+    for (int run = 0; run < 2; ++run) {
+      const FlightResult r = fly(s, paths, options);
+      ASSERT_EQ(r.parts, kDrones);
+      EXPECT_EQ(r.merged_time, 5);
+      const std::string named = "MuJoCo warning 'bad qacc' on drone " + std::to_string(diverging + 1);
+      ASSERT_NE(r.error.find("flight stopped at t = 6.000 s: " + named), std::string::npos) << r.error;
+      EXPECT_NE(r.error.find(" (Nan, Inf or huge value in QACC at DOF "), std::string::npos)
+          << "drone " << diverging + 1 << ", run " << run << ": " << r.error;
+    }
+  }
+}
+
 TEST(FlightTest, FramesEveryIntervalOfSimulatedTime) {
   const Scene s = one_drone();
   FlightOptions o;

@@ -28,6 +28,12 @@ void capture_warnings() {
   g_warning_text.clear();
 }
 
+}  // namespace
+
+std::string take_warning_text() { return std::exchange(g_warning_text, std::string()); }
+
+namespace {
+
 // The drone of a part whose MuJoCo warning's info (a dof, qpos or actuator index) falls in it,
 // or -1.
 int drone_of_warning(const PhysicsPart& part, const FlightState& s, int warning, int info) {
@@ -45,8 +51,8 @@ int drone_of_warning(const PhysicsPart& part, const FlightState& s, int warning,
 
 // Reads physics; writes result.error. A MuJoCo warning or a non-finite drone state: the flight
 // stops here (false). t is the simulated time of the step (s): on a bad-qacc warning MuJoCo
-// resets mjData, so d->time no longer says it. (A warning of a part stepped on another thread
-// leaves its text there: the error names the warning and the drone without it.)
+// resets mjData, so d->time no longer says it. The warning's text is its part's: the thread that
+// stepped the part kept it there.
 bool check_state(const FlightInput& in, FlightState& s, double t) {
   static const std::pair<int, const char*> kChecked[] = {
       {mjWARN_BADQACC, "bad qacc"}, {mjWARN_BADQPOS, "bad qpos"}, {mjWARN_BADQVEL, "bad qvel"},
@@ -58,7 +64,7 @@ bool check_state(const FlightInput& in, FlightState& s, double t) {
       const int drone = drone_of_warning(part, s, w, d->warning[w].lastinfo);
       s.result.error = format_doubles("flight stopped at t = %.3f s: MuJoCo warning '", t) + what +
                        "' on drone " + (drone >= 0 ? std::to_string(number_of(drone)) : "?") +
-                       (g_warning_text.empty() ? "" : " (" + g_warning_text + ")");
+                       (part.warning_text.empty() ? "" : " (" + part.warning_text + ")");
       return false;
     }
   for (int i = 0; i < in.drones; ++i)

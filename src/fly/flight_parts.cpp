@@ -73,7 +73,10 @@ void load_parts(const FlightInput& in, FlightState& s) {
 void step_parts(FlightState& s) {
   std::vector<PhysicsPart>& parts = s.physics.parts;
   const auto step = [&](int begin, int end) {
-    for (int p = begin; p < end; ++p) mj_step(parts[p].model.get(), parts[p].data.get());
+    for (int p = begin; p < end; ++p) {
+      mj_step(parts[p].model.get(), parts[p].data.get());
+      if (std::string text = take_warning_text(); !text.empty()) parts[p].warning_text = std::move(text);
+    }
   };
   const int count = static_cast<int>(parts.size());
   if (s.pool && count > 1) s.pool->run(count, step, 1);

@@ -38,7 +38,13 @@ int hull_geom(const mjModel* m, int drone);
 void assign_roles(const Scene& scene, PhysicsPart& part);
 
 // Reads and writes physics: one mj_step of every part.
+// Each part keeps the text of a MuJoCo warning its step raised (warning_text), whichever thread
+// stepped it.
 void step_parts(FlightState& s);
+
+// MuJoCo's last warning text in the calling thread, and whether one is kept (fly/flight_loop.cpp
+// installs the handler that writes it); take_warning_text() moves it out, leaving it empty.
+std::string take_warning_text();
 
 // Reads monitor (touch, nearest, positions), physics; writes physics, drones.airframes,
 // contacts: when the swarm flies in parts and a drone may touch a drone of another part in the

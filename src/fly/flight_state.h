@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -57,6 +58,7 @@ struct PhysicsPart {
   DataPtr data;
   std::vector<int> drones;      // Its drones (indices into the scene's), in its body order.
   std::vector<GeomRole> roles;  // By its geom id.
+  std::string warning_text;     // MuJoCo's text of the last warning its steps raised, if any.
 };
 
 // The MuJoCo models flown and their data (model/data split: the stages take them from here).
