@@ -48,6 +48,40 @@ def test_plan_equals_cli_paths_json_byte_for_byte(cli_plan):
     assert p.seed == 7 and p.algorithm == "pso"
 
 
+def test_skipped_paper_cost_is_nan_here_and_null_in_the_file():
+    # Two straight lanes 100 m apart, sd = 20 m: the paths and F_pl = 1 either way; reported,
+    # the later drone's F_mc is 2 exp(-5) + 2 exp(-sqrt(1600^2 + 100^2) / 20) by hand.
+    text = """name = "two"
+[space]
+lower = [0, 0, 0]
+upper = [2000, 2000, 2000]
+[[drone]]
+start = [200, 1000, 800]
+goal = [1800, 1000, 800]
+[[drone]]
+start = [200, 1100, 800]
+goal = [1800, 1100, 800]
+[planner]
+safety_distance = 20.0
+"""
+    scene = swarmsim.Scene(toml=text)
+    reported = swarmsim.plan(scene, algo="tangent")
+    assert reported.costs[:, 2].sum() == pytest.approx(
+        2 * math.exp(-5) + 2 * math.exp(-math.hypot(1600, 100) / 20), rel=1e-12)
+    scene.planner.paper_cost = "skip"
+    skipped = swarmsim.plan(scene, algo="tangent")
+    for a, b in zip(reported.waypoints, skipped.waypoints):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(skipped.costs[:, 0], [1.0, 1.0])
+    assert np.isnan(skipped.costs[:, 1:]).all()
+    assert skipped.certified.all()
+    d = json.loads(skipped.to_json())
+    assert d["drones"][0]["cost"] == {"pl": 1.0, "oc": None, "mc": None, "total": None}
+    assert d["drones"][1]["paper_fv_below_threshold"] is None
+    with pytest.raises(Exception, match="planner.paper_cost"):
+        scene.planner.paper_cost = "never"
+
+
 def test_plan_from_json_round_trip(cli_plan):
     scene = swarmsim.Scene(PAPER)
     p = swarmsim.Plan.from_json(str(cli_plan / "paths.json"), scene)
