@@ -452,6 +452,22 @@ void bind_errors(py::module_& m) {
   });
 }
 
+// A [planner] setting of two named values, read and set by its name (planner.KEY's rule).
+template <class E>
+auto choice_getter(E PlannerSettings::*member) {
+  return [member](const PlannerSettings& p) { return std::string(to_string(p.*member)); };
+}
+template <class E>
+auto choice_setter(const char* key, E PlannerSettings::*member, std::pair<const char*, E> a,
+                   std::pair<const char*, E> b) {
+  return [=](PlannerSettings& p, const std::string& v) {
+    if (v != a.first && v != b.first)
+      throw InputError("scene", std::string("planner.") + key,
+                       std::string("must be \"") + a.first + "\" or \"" + b.first + "\", got \"" + v + "\"");
+    p.*member = v == a.first ? a.second : b.second;
+  };
+}
+
 // The scene's settings: planner, flight and disturbance.
 void bind_settings(py::module_& m) {
   py::class_<PlannerSettings>(m, "PlannerSettings")
@@ -466,24 +482,12 @@ void bind_settings(py::module_& m) {
       .def_readwrite("failure_threshold", &PlannerSettings::failure_threshold)
       .def_property_readonly("boundary", [](const PlannerSettings& p) { return to_string(p.boundary); })
       .def_property_readonly("cost", [](const PlannerSettings& p) { return to_string(p.cost); })
-      .def_property(
-          "deconfliction",
-          [](const PlannerSettings& p) { return to_string(p.deconfliction); },
-          [](PlannerSettings& p, const std::string& v) {
-            if (v != "space" && v != "time")
-              throw InputError("scene", "planner.deconfliction",
-                               "must be \"space\" or \"time\", got \"" + v + "\"");
-            p.deconfliction = v == "time" ? Deconfliction::kTime : Deconfliction::kSpace;
-          })
-      .def_property(
-          "paper_cost",
-          [](const PlannerSettings& p) { return to_string(p.paper_cost); },
-          [](PlannerSettings& p, const std::string& v) {
-            if (v != "report" && v != "skip")
-              throw InputError("scene", "planner.paper_cost",
-                               "must be \"report\" or \"skip\", got \"" + v + "\"");
-            p.paper_cost = v == "skip" ? PaperCost::kSkip : PaperCost::kReport;
-          })
+      .def_property("deconfliction", choice_getter(&PlannerSettings::deconfliction),
+                    choice_setter("deconfliction", &PlannerSettings::deconfliction,
+                                  {"space", Deconfliction::kSpace}, {"time", Deconfliction::kTime}))
+      .def_property("paper_cost", choice_getter(&PlannerSettings::paper_cost),
+                    choice_setter("paper_cost", &PlannerSettings::paper_cost,
+                                  {"report", PaperCost::kReport}, {"skip", PaperCost::kSkip}))
       .def_readwrite("max_delay", &PlannerSettings::max_delay)
       .def_readwrite("seed", &PlannerSettings::seed)
       .def_readwrite("drone_radius", &PlannerSettings::drone_radius)

@@ -1,6 +1,7 @@
 #include "scene/planner_settings.h"
 
 #include <string>
+#include <utility>
 
 #include "common/error.h"
 #include "scene/scene.h"
@@ -106,6 +107,18 @@ std::vector<PlannerSetting> make_table() {
   };
 }
 
+// A setting of two named values: the key's text, if given, over e (its value so far).
+template <class E>
+void read_choice(TableReader& r, const std::string& key, E& e, std::pair<const char*, E> a,
+                 std::pair<const char*, E> b) {
+  const std::string v = r.string_or(key, e == a.second ? a.first : b.first);
+  if (v == a.first) e = a.second;
+  else if (v == b.first) e = b.second;
+  else
+    r.fail(key, std::string("must be \"") + a.first + "\" or \"" + b.first + "\", got \"" + v + "\"",
+           r.find(key));
+}
+
 // Reads one setting's key, if given, over its value in p.
 void read_setting(TableReader& r, const PlannerSetting& s, PlannerSettings& p) {
   const std::string key = s.key;
@@ -126,34 +139,20 @@ void read_setting(TableReader& r, const PlannerSetting& s, PlannerSettings& p) {
       p.seed = static_cast<std::uint64_t>(seed);
       break;
     }
-    case T::kBoundary: {
-      const std::string b = r.string_or(key, "clamp");
-      if (b == "clamp") p.boundary = BoundaryHandling::kClamp;
-      else if (b == "reflect") p.boundary = BoundaryHandling::kReflect;
-      else r.fail(key, "must be \"clamp\" or \"reflect\", got \"" + b + "\"", r.find(key));
+    case T::kBoundary:
+      read_choice(r, key, p.boundary, {"clamp", BoundaryHandling::kClamp},
+                  {"reflect", BoundaryHandling::kReflect});
       break;
-    }
-    case T::kCost: {
-      const std::string c = r.string_or(key, "paper");
-      if (c == "paper") p.cost = CostModel::kPaper;
-      else if (c == "segment") p.cost = CostModel::kSegment;
-      else r.fail(key, "must be \"paper\" or \"segment\", got \"" + c + "\"", r.find(key));
+    case T::kCost:
+      read_choice(r, key, p.cost, {"paper", CostModel::kPaper}, {"segment", CostModel::kSegment});
       break;
-    }
-    case T::kDeconfliction: {
-      const std::string d = r.string_or(key, to_string(p.deconfliction));
-      if (d == "space") p.deconfliction = Deconfliction::kSpace;
-      else if (d == "time") p.deconfliction = Deconfliction::kTime;
-      else r.fail(key, "must be \"space\" or \"time\", got \"" + d + "\"", r.find(key));
+    case T::kDeconfliction:
+      read_choice(r, key, p.deconfliction, {"space", Deconfliction::kSpace},
+                  {"time", Deconfliction::kTime});
       break;
-    }
-    case T::kPaperCost: {
-      const std::string c = r.string_or(key, to_string(p.paper_cost));
-      if (c == "report") p.paper_cost = PaperCost::kReport;
-      else if (c == "skip") p.paper_cost = PaperCost::kSkip;
-      else r.fail(key, "must be \"report\" or \"skip\", got \"" + c + "\"", r.find(key));
+    case T::kPaperCost:
+      read_choice(r, key, p.paper_cost, {"report", PaperCost::kReport}, {"skip", PaperCost::kSkip});
       break;
-    }
   }
 }
 
