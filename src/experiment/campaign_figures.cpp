@@ -51,8 +51,10 @@ std::string data_blocks(const FigureData& d, bool flown) {
     for (std::size_t pi = 0; pi < d.planners.size(); ++pi) {
       const std::string& p = d.planners[pi];
       data << "# " << f << " " << p << "\n";
+      int rows = 0;
       for (const auto& [k, v] : d.cells) {
         if (std::get<0>(k) != f || std::get<1>(k) != p) continue;
+        ++rows;
         const long long kk = flown ? v.formation_pass : v.certified_formations;
         const long long nn = flown ? v.flights : v.jobs;
         const Interval ci = nn ? wilson_interval(kk, nn) : Interval{0, 0};
@@ -62,6 +64,10 @@ std::string data_blocks(const FigureData& d, bool flown) {
         data << std::get<2>(k) + shift << " " << (nn ? 100.0 * kk / nn : 0) << " " << 100 * ci.lower << " "
              << 100 * ci.upper << " " << std::max(1e-3, median(v.plan_seconds)) << "\n";
       }
+      // A planner with no row here (every job of it failed) still gets its block: gnuplot's
+      // `index` does not count an empty block, and every later series would take the next one's
+      // data under this one's name.
+      if (rows == 0) data << "NaN NaN NaN NaN NaN\n";
       data << "\n\n";
     }
   return data.str();
