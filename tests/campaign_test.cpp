@@ -280,6 +280,50 @@ TEST(CampaignFigures, AnUnwritableDirectoryIsSaidNotThrown) {
             "no job finished without failing");
 }
 
+// A planner whose every job of a family failed still has its data block in campaign.dat (a
+// missing point), so gnuplot's `index n` is the n-th (family, planner) series: an empty block is
+// not counted by gnuplot, and the later series had taken the next one's data under its name.
+// Planner a's only lanes job failed; b flew its lanes job safe, and both flew a crossing one.
+TEST(CampaignFigures, APlannerWithNoFinishedJobInAFamilyKeepsItsBlock) {
+  const std::vector<std::string> cols = split_csv_line(results_header());
+  int job = 0;
+  auto row = [&](const std::string& family, const std::string& planner, bool failed) {
+    std::vector<std::string> f(cols.size());
+    auto set = [&](const char* name, const std::string& v) {
+      f.at(std::find(cols.begin(), cols.end(), name) - cols.begin()) = v;
+    };
+    set("job", std::to_string(++job)), set("scene", family + "-s1"), set("family", family), set("drones", "2");
+    set("planner", planner), set("seed", "0x1"), set("status", failed ? "failed" : "ok");
+    set("drone", "1"), set("certified", "1"), set("flights", failed ? "0" : "1");
+    if (!failed) set("formation_pass", "1"), set("drone_pass", "1");
+    set("plan_seconds", "0.5");
+    std::string line;
+    for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
+    return line;
+  };
+  CampaignSpec spec;
+  spec.planners = {{"a", "pso", ""}, {"b", "pso", ""}};
+  const std::string dir = testing::temp_dir("campaign_empty_block");
+  write_campaign_figures(spec, {row("crossing", "a", false), row("crossing", "b", false),
+                                row("lanes", "a", true), row("lanes", "b", false)}, dir);
+  const std::string dat = testing::read_text(dir + "/campaign.dat");
+  // Blocks are separated by two blank lines; every (family, planner) has one, with a row.
+  std::vector<std::string> blocks;
+  for (std::size_t at = 0, next; at < dat.size(); at = next + 3) {
+    next = dat.find("\n\n\n", at);
+    if (next == std::string::npos) break;
+    blocks.push_back(dat.substr(at, next - at));
+  }
+  ASSERT_EQ(blocks.size(), 6u) << dat;  // crossing, lanes, all families x a, b
+  for (const std::string& b : blocks) EXPECT_NE(b.find('\n'), std::string::npos) << "empty block: " << b;
+  const auto lanes_a = std::find_if(blocks.begin(), blocks.end(),
+                                    [](const std::string& b) { return b.rfind("# lanes a", 0) == 0; });
+  ASSERT_NE(lanes_a, blocks.end()) << dat;
+  EXPECT_NE(lanes_a->find("\nNaN NaN NaN NaN NaN"), std::string::npos) << *lanes_a;
+  const auto lanes_b = lanes_a + 1;
+  EXPECT_EQ(lanes_b->rfind("# lanes b\n2", 0), 0u) << *lanes_b;  // b's own row at 2 drones
+}
+
 // FNV-1a 64 as published (draft-eastlake-fnv test vectors): offset basis 14695981039346656037.
 TEST(CampaignManifest, HashesAreStandardFnv1a64) {
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
