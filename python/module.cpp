@@ -462,8 +462,7 @@ auto choice_setter(const char* key, E PlannerSettings::*member, std::pair<const 
                    std::pair<const char*, E> b) {
   return [=](PlannerSettings& p, const std::string& v) {
     if (v != a.first && v != b.first)
-      throw InputError("scene", std::string("planner.") + key,
-                       std::string("must be \"") + a.first + "\" or \"" + b.first + "\", got \"" + v + "\"");
+      throw InputError("scene", std::string("planner.") + key, choice_rule(a.first, b.first, v));
     p.*member = v == a.first ? a.second : b.second;
   };
 }

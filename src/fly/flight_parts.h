@@ -42,8 +42,8 @@ void assign_roles(const Scene& scene, PhysicsPart& part);
 // stepped it.
 void step_parts(FlightState& s);
 
-// MuJoCo's last warning text in the calling thread, and whether one is kept (fly/flight_loop.cpp
-// installs the handler that writes it); take_warning_text() moves it out, leaving it empty.
+// MuJoCo's last warning text in the calling thread, moved out (empty if none since the last
+// take; fly/flight_loop.cpp installs the handler that writes it).
 std::string take_warning_text();
 
 // Reads monitor (touch, nearest, positions), physics; writes physics, drones.airframes,

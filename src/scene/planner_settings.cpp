@@ -114,9 +114,7 @@ void read_choice(TableReader& r, const std::string& key, E& e, std::pair<const c
   const std::string v = r.string_or(key, e == a.second ? a.first : b.first);
   if (v == a.first) e = a.second;
   else if (v == b.first) e = b.second;
-  else
-    r.fail(key, std::string("must be \"") + a.first + "\" or \"" + b.first + "\", got \"" + v + "\"",
-           r.find(key));
+  else r.fail(key, choice_rule(a.first, b.first, v), r.find(key));
 }
 
 // Reads one setting's key, if given, over its value in p.
@@ -157,6 +155,10 @@ void read_setting(TableReader& r, const PlannerSetting& s, PlannerSettings& p) {
 }
 
 }  // namespace
+
+std::string choice_rule(const char* a, const char* b, const std::string& got) {
+  return std::string("must be \"") + a + "\" or \"" + b + "\", got \"" + got + "\"";
+}
 
 const std::vector<PlannerSetting>& planner_settings() {
   static const std::vector<PlannerSetting> table = make_table();

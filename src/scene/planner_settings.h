@@ -124,6 +124,9 @@ struct PlannerSetting {
 // Every setting, in the order the reader reads them (the first bad one is the one reported).
 const std::vector<PlannerSetting>& planner_settings();
 
+// The rule of a setting of two named values, a or b, given `got`: must be "a" or "b", got "got".
+std::string choice_rule(const char* a, const char* b, const std::string& got);
+
 // Checks `p` against every setting's `valid` range. Throws InputError naming `file` and the field
 // planner.KEY with the setting's rule.
 void validate_planner_settings(const PlannerSettings& p, const std::string& file);
