@@ -384,6 +384,41 @@ TEST(ScheduleTest, AReferenceHeldBackByAGustCatchesUpWithTheSchedule) {
   EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
 }
 
+// While the governor leaves a drone alone its schedule is not stepped apart from its reference
+// (fly/flight_state.h, schedule_shared); the gust above holds the drone back, and from then on
+// the two differ. Either way the slip must be from the reference on the clock: here that
+// reference is stepped on its own, a step at a time, and every row's slip is measured from it.
+TEST(ScheduleTest, TheSlipIsFromTheReferenceOnTheClockBeforeAndAfterTheGovernorActs) {
+  const std::vector<Path> paths = {{{20, 100, 60}, {1520, 100, 60}}};
+  Scene s = testing::box_scene({0, 0, 0}, {1540, 200, 120}, paths, {}, 12.0, "gust");
+  s.planner.deconfliction = Deconfliction::kTime;
+  s.planner.schedule_allowance = 30;
+  s.disturbance.gust.amplitude = 7;
+  s.disturbance.gust.length = 80;
+  s.disturbance.gust.times = {20};
+  s.disturbance.gust.direction = {-1, 0, 0};
+  validate_scene(s);
+  FlightOptions o;
+  o.departures = {0.0};
+  const FlightResult f = fly(s, paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  Reference clock(paths[0], reference_limits(s.flight));
+  const double dt = s.flight.timestep;
+  long long stepped = 0;
+  double behind = 0;  // The farthest the flown reference fell behind the clock's (m).
+  int rows = 0;
+  for (const LogRow& row : f.log) {
+    const long long k = std::llround(row.time / dt);
+    ASSERT_GE(k, stepped);
+    for (; stepped < k; ++stepped) clock.advance(dt);
+    ASSERT_DOUBLE_EQ(row.schedule_slip, distance(row.position, clock.state().position)) << "t = " << row.time;
+    behind = std::max(behind, distance(row.reference, clock.state().position));
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000);
+  EXPECT_GT(behind, 1.0);  // The governor did hold the reference back: both ways were flown.
+}
+
 TEST(ScheduleTest, AScheduleFlownPerturbedBeyondItsSlackIsCaughtByTheVerdict) {
   // The certified schedule departs drone 2 at 2.0 s; flown at 0.5 s instead, the drones pass the
   // crossing v 0.5 / sqrt(2) = 5.3 m apart in schedule, so in flight under 15 m (S less two

@@ -122,7 +122,7 @@ TrackerStep tracker_step(const FlightInput& in, FlightState& s, int i) {
   t.wind = dist.advance_wind(i, t.truth.position, t.truth.velocity, dt);
   t.sensed = dist.sensed(i, t.truth, s.disturbance.specific_force[i], gravity);
   const double catch_up = dr.schedules.empty() ? 1.0
-                         : catch_up_pace(dr.schedules[i].state(), dr.references[i].state(),
+                         : catch_up_pace(dr.schedule_state(i), dr.references[i].state(),
                                          in.settings.cruise_speed);
   t.reference = governed_reference(dr.references[i].state(), t.sensed, in.settings.corridor,
                                    catch_up, &dr.pace[i]);
@@ -134,13 +134,15 @@ TrackerStep tracker_step(const FlightInput& in, FlightState& s, int i) {
 
 // Reads physics, contacts.frozen, drones.references; writes drones (pace, tracker states),
 // disturbance, d->qfrc_applied (or d->ctrl).
+void control_drone(const FlightInput& in, FlightState& s, int i) {
+  if (s.contacts.frozen[i]) return;  // hold_frozen() keeps it at rest with no force.
+  const TrackerStep t = tracker_step(in, s, i);
+  apply_rotors(in, s, i, t.truth, t.wind, t.rotors);
+}
+
 void control_drones(const FlightInput& in, FlightState& s) {
   for_drone_parts(s, in.drones, [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      if (s.contacts.frozen[i]) continue;  // hold_frozen() keeps it at rest with no force.
-      const TrackerStep t = tracker_step(in, s, i);
-      apply_rotors(in, s, i, t.truth, t.wind, t.rotors);
-    }
+    for (int i = begin; i < end; ++i) control_drone(in, s, i);
   });
 }
 

@@ -11,6 +11,8 @@ namespace swarmsim {
 // tracker states, the disturbance's wind, sensors, motors and drags, and d->qfrc_applied (or
 // d->ctrl).
 void control_drones(const FlightInput& in, FlightState& s);
+// The same for drone i alone (nothing when it is frozen): what control_drones does for each.
+void control_drone(const FlightInput& in, FlightState& s, int i);
 
 // control_drones with an external controller (FlightOptions::external_control) between the
 // tracker and the motors: it sees every drone's state, governed reference and the tracker's

@@ -125,6 +125,46 @@ void sense_specific_forces(const FlightInput& in, FlightState& s) {
   }
 }
 
+// Reads drones.pace; writes drones (references, schedules, schedule_shared). Drone i's
+// reference runs on the schedule's clock: from its departure, the part of the step ending at
+// `time` (s) after it; at its pace, its schedule at pace 1.
+void advance_reference(const FlightInput& in, FlightState& s, int i, double time) {
+  FlightDrones& dr = s.drones;
+  const double moving = std::min(s.physics.dt, time - in.options.departure(i));
+  if (!(moving > 0)) return;
+  const double pace = dr.pace[i];
+  if (!dr.schedules.empty()) {
+    // Shared until the pace first differs from 1: the schedule is then the reference as it is
+    // now, before this step.
+    if (dr.schedule_shared[i] && pace != 1.0) dr.schedules[i] = dr.references[i], dr.schedule_shared[i] = 0;
+    if (!dr.schedule_shared[i]) dr.schedules[i].advance(moving);
+  }
+  dr.references[i].advance(pace * moving);
+}
+
+// Control, step and the references' advance, part by part (on the step pool's threads when there
+// are any): a part's drones are controlled from its state, it steps, and their references move
+// on, while the part's data is still in the cache. The same numbers as control_drones(),
+// step_parts() and every reference's advance in turn: each stage of a drone reads and writes
+// only its own part's physics and its own state, and the references read only the pace the
+// control just set. Reads and writes what those three do.
+void step_parts_fused(const FlightInput& in, FlightState& s) {
+  std::vector<PhysicsPart>& parts = s.physics.parts;
+  const auto step = [&](int begin, int end) {
+    for (int p = begin; p < end; ++p) {
+      PhysicsPart& part = parts[p];
+      for (int i : part.drones) control_drone(in, s, i);
+      mj_step(part.model.get(), part.data.get());
+      if (std::string text = take_warning_text(); !text.empty()) part.warning_text = std::move(text);
+      const double time = part.data->time;
+      for (int i : part.drones) advance_reference(in, s, i, time);
+    }
+  };
+  const int count = static_cast<int>(parts.size());
+  if (s.pool) s.pool->run(count, step, 1);
+  else step(0, count);
+}
+
 // A frame of the whole swarm now.
 void frame(const FlightInput& in, FlightState& s) {
   const auto [m, d] = whole_state(in, s);
@@ -136,10 +176,17 @@ void frame(const FlightInput& in, FlightState& s) {
 // ends here (an error, or every drone settled).
 bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   const FlightOptions& o = in.options;
-  if (in.options.external_control) control_drones_external(in, s);
-  else control_drones(in, s);
+  // In parts, part by part; else stage by stage, each shared out by drones (or the external
+  // controller's, which sees every drone at once).
+  const bool fused = s.physics.parts.size() > 1 && !o.external_control;
   gate_collisions(in, s);
-  step_parts(s);
+  if (fused) {
+    step_parts_fused(in, s);
+  } else {
+    if (o.external_control) control_drones_external(in, s);
+    else control_drones(in, s);
+    step_parts(s);
+  }
   ++st.step;
   const double time = s.physics.time();
   for (int i = 0; i < in.drones; ++i)
@@ -147,15 +194,10 @@ bool step_once(const FlightInput& in, FlightState& s, Stepping& st) {
   sense_specific_forces(in, s);
   if (o.on_progress && st.step % 2000 == 0) o.on_progress(time, s.clock.max_time);
   if (!check_state(in, s, st.step * s.physics.dt)) return false;
-  // The references run on the schedule's clock: from each drone's departure, the part of the
-  // step after it.
-  for_drone_parts(s, in.drones, [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      const double moving = std::min(s.physics.dt, time - o.departure(i));
-      if (moving > 0) s.drones.references[i].advance(s.drones.pace[i] * moving);
-      if (moving > 0 && !s.drones.schedules.empty()) s.drones.schedules[i].advance(moving);
-    }
-  });
+  if (!fused)
+    for_drone_parts(s, in.drones, [&](int begin, int end) {
+      for (int i = begin; i < end; ++i) advance_reference(in, s, i, time);
+    });
   record_contacts(s);
   update_crashes(in, s);
   st.logged_last = st.step % s.clock.log_every == 0;

@@ -44,7 +44,7 @@ Measurement measure_drone(const FlightInput& in, const FlightState& s, int i) {
   x.cos_tilt = cos_tilt(s.physics.data_of(i), s.drones.airframes[i]);
   x.separation = mon.nearest.distance()[i];
   x.other = mon.nearest.drone()[i];
-  if (!s.drones.schedules.empty()) x.slip = distance(x.position, s.drones.schedules[i].state().position);
+  if (!s.drones.schedules.empty()) x.slip = distance(x.position, s.drones.schedule_state(i).position);
   return x;
 }
 

@@ -200,6 +200,7 @@ void set_up_summary(const FlightInput& in, FlightState& s) {
     lim.schedule_allowance = rules.allowance;
     lim.schedule_separation = rules.separation - 2 * rules.allowance;
     s.drones.schedules = s.drones.references;
+    s.drones.schedule_shared.assign(n, 1);
   }
   sum.certificate = certificate_rules(in.scene);
   sum.all_certified = true;

@@ -88,6 +88,14 @@ struct FlightDrones {
   // Under deconfliction "time": each drone's scheduled position, its reference on the clock
   // (pace 1, not governed); empty otherwise.
   std::vector<Reference> schedules;
+  // schedule_shared[i] (under "time"): drone i's reference has so far moved exactly as its
+  // schedule would (at pace 1 every step, so by the same steps, bit for bit), and schedules[i] is
+  // not stepped: the reference's state is the schedule's. The first step at another pace sets
+  // schedules[i] from the reference, and from then on both are stepped (fly/flight_loop.cpp).
+  std::vector<char> schedule_shared;
+  const ReferenceState& schedule_state(int i) const {
+    return schedule_shared[i] ? references[i].state() : schedules[i].state();
+  }
   std::vector<TrackerState> tracker_states;
   std::vector<double> pace;   // Reference time per simulated time: the governor, in [0, 1], and
                               // on a schedule its catch-up, up to 1.1 (fly/flight_control.cpp).

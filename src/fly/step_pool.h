@@ -1,10 +1,15 @@
 // Threads that share the per-drone work of one flight step (the trackers, the references, the
-// measurements). Each call cuts the drones into small contiguous chunks that the caller's thread
-// and the workers take in turn until none is left, and returns when every chunk is done. A
-// drone's work touches only that drone's state, so the numbers are the same for any thread
-// count and however the chunks fall (FlightTest.ThreadCountChangesNoNumber). On a busy machine
-// a worker that is not running takes no chunk and the caller does them: it never waits for more
-// than the chunks already under way.
+// measurements). Each call cuts the drones into small contiguous chunks and returns when every
+// chunk is done. A drone's work touches only that drone's state, so the numbers are the same for
+// any thread count and however the chunks fall (FlightTest.ThreadCountChangesNoNumber).
+//
+// The chunks are dealt in contiguous home ranges, one a thread (the caller's first): each thread
+// takes its own range's chunks, then whatever is left of the others'. So while every thread keeps
+// up, a thread handles the same drones in every run of a step and in every step, and their state
+// stays in its core's cache (dealing chunks to whoever came first made a 1000-drone flight about
+// a tenth slower: docs/flight.md). On a busy machine a worker that is not running takes no chunk
+// and the others do its range: the caller never waits for more than the chunks already under
+// way.
 //
 // Waiting workers spin (yielding the core) for 2 ms, a few steps of a large swarm, then sleep,
 // so a worker is awake when the next step's work comes and idle when the flight is over.
@@ -15,6 +20,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -36,20 +42,24 @@ class StepPool {
   void run(int n, const Part& part, int min_chunk = 16);
 
  private:
-  void work();
-  // Takes and does chunks of run `generation` while there are any; false once there are none.
-  void take_chunks(std::uint64_t generation);
+  void work(int home);
+  // Takes and does chunks of run `generation` while there are any, those of range `home` first.
+  void take_chunks(std::uint64_t generation, int home);
 
   const int threads_;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  // The run, its chunk count and its next chunk, one word (generation << 32 | chunks << 16 |
-  // chunk), so a worker late for one run can never take a chunk of the next, whatever their
-  // chunk counts.
-  std::atomic<std::uint64_t> claim_{0};
+  // Each home range's claim: the run, the range's chunk count and its next chunk, one word
+  // (generation << 32 | chunks << 16 | chunk), so a worker late for one run can never take a
+  // chunk of the next, whatever their chunk counts. One a thread, each on its own cache line.
+  struct alignas(64) Claim {
+    std::atomic<std::uint64_t> word{0};
+  };
+  std::unique_ptr<Claim[]> claims_;
+  std::uint64_t generation_ = 0;  // The last run's (the caller's alone).
   std::atomic<const Part*> part_{nullptr};
-  std::atomic<int> n_{0}, chunk_{1};
+  std::atomic<int> n_{0}, chunk_{1}, chunks_{0};
   std::atomic<int> done_{0};
   std::atomic<int> sleeping_{0};
   std::atomic<bool> stop_{false};

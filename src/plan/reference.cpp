@@ -248,6 +248,16 @@ double Reference::next_speed(double dt) const {
   sum_.acceleration = sum_.acceleration + (in.acceleration - out.acceleration);
   out = in;
   if (++head_ == ring_.size()) head_ = 0;
+  prefetch_head();
+}
+
+[[gnu::always_inline]] inline void Reference::prefetch_head() const {
+  // The slot the next push overwrites was last touched a window ago: in a swarm's flight, with
+  // two references a drone, it has long left the cache by then. Fetching it now hides that miss
+  // behind the rest of the step (a hint only: no number changes).
+  const char* next = reinterpret_cast<const char*>(&ring_[head_]);
+  __builtin_prefetch(next, 1);
+  __builtin_prefetch(next + sizeof(Sample) - 1, 1);
 }
 
 void Reference::average() {
@@ -311,6 +321,7 @@ int Reference::cruise(double dt, int count) {
     sum_.position = sum_.position + (in - out.position);
     out.position = in;
     if (++head_ == ring_.size()) head_ = 0;
+    prefetch_head();
   }
   if (k == 0) return 0;
   // A single step's sample is not counted: the next run starts its count afresh.

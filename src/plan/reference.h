@@ -121,6 +121,7 @@ class Reference {
   };
   // The moving average: a sample into the window; state_ out of it.
   void push(const Sample& in);
+  void prefetch_head() const;  // The next push's slot into the cache.
   void average();
 
   ReferenceLimits limits_;
