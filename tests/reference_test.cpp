@@ -331,6 +331,61 @@ TEST(ReferencePropertyTest, ThousandsOfHostilePolylines) {
   EXPECT_EQ(tested, 4000);
 }
 
+// The smoothed reference is the moving average of the C1 law's last N samples (the window
+// starting full of the first waypoint at rest), worked out here the plain way: a queue of the
+// law's states, summed afresh every step. Legs straight, and turns only sharp enough to stop on
+// (no fillet, so the law is the same with and without the window), over seeded lengths,
+// directions, speeds and windows: the cruise's shortcuts (positions alone pushed once the window
+// holds a whole cruise, fly/flight's single steps and runs alike) must give the same average.
+TEST(ReferencePropertyTest, TheSmoothedReferenceIsTheMovingAverageOfTheLaw) {
+  const std::uint64_t seed = 20261222;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  Rng rng(seed);
+  double worst = 0;
+  long compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Path p = {{rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(0, 50)}};
+    Vec3 u{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.3, 0.3)};
+    for (int leg = 0, legs = 1 + trial % 3; leg < legs; ++leg) {
+      u = (1.0 / norm(u)) * u;
+      p.push_back(p.back() + rng.uniform(20, 400) * u);
+      // Back the other way within 30 degrees: a turn of 150 degrees or more, a stop.
+      u = -1.0 * u + Vec3{rng.uniform(-0.25, 0.25), rng.uniform(-0.25, 0.25), rng.uniform(-0.1, 0.1)};
+    }
+    ReferenceLimits l = limits(rng.uniform(1, 5));
+    l.cruise_speed = rng.uniform(3, 20);
+    l.smoothing = rng.uniform(0.05, 1.0), l.step = kDt;
+    ReferenceLimits law_limits = l;
+    law_limits.smoothing = 0;
+    Reference law(p, law_limits), smoothed(p, l);
+    ASSERT_EQ(law.stops(), smoothed.stops());
+    const int n = static_cast<int>(std::llround(smoothed.smoothing_window() / kDt));
+    ASSERT_GT(n, 1) << "trial " << trial;
+    std::vector<ReferenceState> window(n, ReferenceState{p.front(), {}, {}, false});
+    std::size_t head = 0;
+    for (long k = 0; !smoothed.state().done && k < 10000000; ++k) {
+      window[head] = law.advance(kDt);
+      head = (head + 1) % window.size();
+      const ReferenceState& got = smoothed.advance(kDt);
+      Vec3 position{}, velocity{}, acceleration{};
+      for (const ReferenceState& w : window) {
+        position = position + (w.position - p.front());
+        velocity = velocity + w.velocity;
+        acceleration = acceleration + w.acceleration;
+      }
+      const double e = std::max({distance(got.position, p.front() + (1.0 / n) * position),
+                                 distance(got.velocity, (1.0 / n) * velocity),
+                                 distance(got.acceleration, (1.0 / n) * acceleration)});
+      worst = std::max(worst, e);
+      ++compared;
+      ASSERT_LT(e, 1e-7) << "trial " << trial << ", step " << k;
+    }
+    EXPECT_TRUE(smoothed.state().done) << "trial " << trial;
+  }
+  std::printf("worst difference %.3g over %ld steps\n", worst, compared);
+  EXPECT_GT(compared, 100000);
+}
+
 // advance_steps(dt, n) is n calls of advance(dt), bit for bit, over hostile polylines smoothed
 // and not, in runs of random length; it stops after the step that brings the reference to rest.
 // (That its straight-cruise shortcut gives what the general law gives is held by the flights'

@@ -154,7 +154,7 @@ void step_parts_fused(const FlightInput& in, FlightState& s) {
     for (int p = begin; p < end; ++p) {
       PhysicsPart& part = parts[p];
       for (int i : part.drones) control_drone(in, s, i);
-      mj_step(part.model.get(), part.data.get());
+      step_model(part.model.get(), part.data.get());
       if (std::string text = take_warning_text(); !text.empty()) part.warning_text = std::move(text);
       const double time = part.data->time;
       for (int i : part.drones) advance_reference(in, s, i, time);

@@ -1,6 +1,7 @@
 #include "fly/flight_parts.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -70,11 +71,30 @@ void load_parts(const FlightInput& in, FlightState& s) {
   ph.gravity = -ph.parts[0].model->opt.gravity[2];
 }
 
+void step_model(const mjModel* m, mjData* d) {
+  // Any value MuJoCo's check would find bad (NaN, or beyond mjMAXVAL either way) fails this.
+  const auto any_bad = [](const mjtNum* x, int n) {
+    bool bad = false;
+    for (int k = 0; k < n; ++k) bad |= !(std::abs(x[k]) <= mjMAXVAL);
+    return bad;
+  };
+  if ((m->opt.enableflags & mjENBL_FWDINV) || m->opt.integrator != mjINT_EULER || mjcb_time) {
+    mj_step(m, d);
+    return;
+  }
+  if (any_bad(d->qpos, m->nq)) mj_checkPos(m, d);
+  if (any_bad(d->qvel, m->nv)) mj_checkVel(m, d);
+  mj_forward(m, d);
+  if (any_bad(d->qacc, m->nv)) mj_checkAcc(m, d);
+  mj_Euler(m, d);
+  ++d->timer[mjTIMER_STEP].number;
+}
+
 void step_parts(FlightState& s) {
   std::vector<PhysicsPart>& parts = s.physics.parts;
   const auto step = [&](int begin, int end) {
     for (int p = begin; p < end; ++p) {
-      mj_step(parts[p].model.get(), parts[p].data.get());
+      step_model(parts[p].model.get(), parts[p].data.get());
       if (std::string text = take_warning_text(); !text.empty()) parts[p].warning_text = std::move(text);
     }
   };

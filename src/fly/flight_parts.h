@@ -37,7 +37,15 @@ int hull_geom(const mjModel* m, int drone);
 // ground (any other geom collides with nothing).
 void assign_roles(const Scene& scene, PhysicsPart& part);
 
-// Reads and writes physics: one mj_step of every part.
+// mj_step(m, d), the same numbers, without its checks' cost: MuJoCo 2.2.2's step checks every
+// qpos, qvel and qacc through a call a value (mj_checkPos, mj_checkVel, mj_checkAcc: 4 % of a
+// 1000-drone flight). Here one inline scan a vector looks for a bad value and, only where it
+// finds one, calls MuJoCo's own check, which warns and resets as mj_step would. Then mj_forward
+// and mj_Euler, as mj_step calls them; a model with another integrator, the forward-inverse
+// comparison or a timer callback is stepped by mj_step itself.
+void step_model(const mjModel* m, mjData* d);
+
+// Reads and writes physics: one step (step_model) of every part.
 // Each part keeps the text of a MuJoCo warning its step raised (warning_text), whichever thread
 // stepped it.
 void step_parts(FlightState& s);

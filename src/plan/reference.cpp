@@ -73,7 +73,7 @@ Reference::Reference(const Path& waypoints, const ReferenceLimits& limits) : lim
     const double t = std::min(limits_.smoothing, std::sqrt(4 * limits_.max_offset / a_max));
     window_ = std::max(1, static_cast<int>(std::floor(t / limits_.step + 1e-9)));
   }
-  if (window_ > 1) ring_.assign(window_, Sample{});
+  if (window_ > 1) ring_position_.assign(window_, Vec3{}), ring_motion_.assign(window_, Motion{});
   const double e = limits_.max_offset - smoothing_offset(a_max, smoothing_window());
   std::vector<Vec3> dir(n - 1);  // Unit direction of each leg.
   std::vector<double> len(n - 1);
@@ -242,22 +242,28 @@ double Reference::next_speed(double dt) const {
 [[gnu::always_inline]] inline void Reference::push(const Sample& in) {
   // The newest sample replaces the oldest in the ring and in the sums. Positions are kept from
   // the first waypoint, so the sums stay small beside the coordinates.
-  Sample& out = ring_[head_];
-  sum_.position = sum_.position + (in.position - out.position);
+  Vec3& out_position = ring_position_[head_];
+  Motion& out = ring_motion_[head_];
+  sum_.position = sum_.position + (in.position - out_position);
   sum_.velocity = sum_.velocity + (in.velocity - out.velocity);
   sum_.acceleration = sum_.acceleration + (in.acceleration - out.acceleration);
-  out = in;
-  if (++head_ == ring_.size()) head_ = 0;
-  prefetch_head();
+  out_position = in.position;
+  out = {in.velocity, in.acceleration};
+  if (++head_ == ring_position_.size()) head_ = 0;
+  prefetch_head(true);
 }
 
-[[gnu::always_inline]] inline void Reference::prefetch_head() const {
+[[gnu::always_inline]] inline void Reference::prefetch_head(bool motion) const {
   // The slot the next push overwrites was last touched a window ago: in a swarm's flight, with
-  // two references a drone, it has long left the cache by then. Fetching it now hides that miss
-  // behind the rest of the step (a hint only: no number changes).
-  const char* next = reinterpret_cast<const char*>(&ring_[head_]);
-  __builtin_prefetch(next, 1);
-  __builtin_prefetch(next + sizeof(Sample) - 1, 1);
+  // a reference (and a schedule) a drone, it has long left the cache by then. Fetching it now
+  // hides that miss behind the rest of the step (a hint only: no number changes).
+  const char* position = reinterpret_cast<const char*>(&ring_position_[head_]);
+  __builtin_prefetch(position, 1);
+  __builtin_prefetch(position + sizeof(Vec3) - 1, 1);
+  if (!motion) return;
+  const char* m = reinterpret_cast<const char*>(&ring_motion_[head_]);
+  __builtin_prefetch(m, 1);
+  __builtin_prefetch(m + sizeof(Motion) - 1, 1);
 }
 
 void Reference::average() {
@@ -291,9 +297,9 @@ int Reference::cruise(double dt, int count) {
   const Vec3 acceleration = a_t * q.u + (v * v) * curvature;
   Vec3 position;
   const auto same_bits = [](const Vec3& x, const Vec3& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
-  // A single step (the flight's advance()) pushes as any step does; runs keep count of the
-  // samples of this cruise in the window.
-  const bool run = window_ > 1 && count > 1;
+  // Single steps (the flight's advance()) and runs alike keep count of the samples of this
+  // cruise in the window.
+  const bool run = window_ > 1;
   int fill = 0;
   if (run && same_bits(velocity, cruise_v_) && same_bits(acceleration, cruise_a_)) fill = cruise_fill_;
   bool zeroed = false;
@@ -317,14 +323,13 @@ int Reference::cruise(double dt, int count) {
       sum_.acceleration = sum_.acceleration + Vec3{};
       zeroed = true;
     }
-    Sample& out = ring_[head_];
-    sum_.position = sum_.position + (in - out.position);
-    out.position = in;
-    if (++head_ == ring_.size()) head_ = 0;
-    prefetch_head();
+    Vec3& out = ring_position_[head_];
+    sum_.position = sum_.position + (in - out);
+    out = in;
+    if (++head_ == ring_position_.size()) head_ = 0;
+    prefetch_head(false);
   }
   if (k == 0) return 0;
-  // A single step's sample is not counted: the next run starts its count afresh.
   cruise_fill_ = fill, cruise_v_ = velocity, cruise_a_ = acceleration;
   speed_ = v;
   base_.position = position, base_.velocity = velocity, base_.acceleration = acceleration;

@@ -121,7 +121,9 @@ class Reference {
   };
   // The moving average: a sample into the window; state_ out of it.
   void push(const Sample& in);
-  void prefetch_head() const;  // The next push's slot into the cache.
+  // The next push's slot into the cache: its position, and its velocity and acceleration too
+  // unless only positions are being pushed (a cruise the window holds whole).
+  void prefetch_head(bool motion) const;
   void average();
 
   ReferenceLimits limits_;
@@ -134,10 +136,15 @@ class Reference {
   double speed_ = 0;        // (m/s)
   ReferenceState base_;     // The C1 law.
   ReferenceState state_;    // What advance() returns: base_, or its moving average.
-  // The window: N samples (window_ > 1 when smoothing), the oldest at ring_[head_], their sums,
-  // and how many were pushed since the C1 law came to rest.
+  // The window: N samples (window_ > 1 when smoothing) in a ring, the oldest at head_, their
+  // sums, and how many were pushed since the C1 law came to rest. The ring is kept in two arrays:
+  // a cruise the window holds whole pushes positions only (cruise()), a third of the memory.
+  struct Motion {
+    Vec3 velocity, acceleration;
+  };
   int window_ = 1;
-  std::vector<Sample> ring_;
+  std::vector<Vec3> ring_position_;
+  std::vector<Motion> ring_motion_;
   std::size_t head_ = 0;
   Sample sum_;
   int at_rest_ = 0;
