@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fly/metrics.h"
+#include "fly/step_pool.h"
 
 namespace swarmsim {
 namespace {
@@ -46,6 +47,35 @@ TEST(NearestDronesTest, MatchesAllPairsOnMovingRandomSwarms) {
     }
     EXPECT_GT(nd.rebuilds(), 1) << "the lists were never made again";
     EXPECT_LE(nd.rebuilds(), 31) << "the lists were made more often than the moves ask";
+  }
+}
+
+// The flight makes the lists on the step pool's threads (flight_monitor.cpp): over three
+// threads, the same moving swarms give all pairs' answer at every call.
+TEST(NearestDronesTest, ListsMadeOnThreadsMatchAllPairs) {
+  StepPool pool(3);
+  const NearestDrones::ForRange on_pool = [&](int n, const std::function<void(int, int)>& part) {
+    pool.run(n, part);
+  };
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 10; ++trial) {
+    const int n = 2 + static_cast<int>(rng() % 400);
+    std::uniform_real_distribution<double> where(0, 300), step(-0.3, 0.3);
+    std::vector<Vec3> p(n);
+    for (Vec3& q : p) q = {where(rng), where(rng), where(rng) / 10};
+    NearestDrones nd(1.0);
+    std::vector<double> dist;
+    std::vector<int> who;
+    for (int call = 0; call < 40; ++call) {
+      nd.update(p, on_pool);
+      brute_force(p, dist, who);
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(nd.distance()[i], dist[i]) << "trial " << trial << ", drone " << i;
+        ASSERT_EQ(nd.drone()[i], who[i]) << "trial " << trial << ", drone " << i;
+      }
+      for (Vec3& q : p) q = q + Vec3{step(rng), step(rng), step(rng)};
+    }
+    EXPECT_GT(nd.rebuilds(), 1);
   }
 }
 

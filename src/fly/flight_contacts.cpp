@@ -88,6 +88,7 @@ void record_contacts(FlightState& s) {
     GeomRole a = roles[triple[1]], b = roles[triple[2]];
     if (a.kind != GeomRole::kDrone) std::swap(a, b);
     if (a.kind != GeomRole::kDrone) continue;
+    c.touched_ground_or_obstacle |= b.kind == GeomRole::kGround || b.kind == GeomRole::kObstacle;
     count_contact(s.result.summary, a, b, s.physics.time());
   }
   std::swap(c.touching, c.touching_now);
@@ -96,6 +97,9 @@ void record_contacts(FlightState& s) {
 // Reads physics, contacts.touching, result.summary; writes contacts, crash times, physics.
 void update_crashes(const FlightInput& in, FlightState& s) {
   ContactState& c = s.contacts;
+  // Nothing has touched the ground or an obstacle yet: no drone has a first contact (the crash
+  // rule's condition), none touches one now, and every episode is as it began (-1, 0).
+  if (!c.touched_ground_or_obstacle) return;
   const double t = s.physics.time();
   for (int i = 0; i < in.drones; ++i) {
     if (c.frozen[i]) continue;

@@ -67,6 +67,11 @@ bool check_state(const FlightInput& in, FlightState& s, double t) {
                        (part.warning_text.empty() ? "" : " (" + part.warning_text + ")");
       return false;
     }
+  // Each part's step said whether all its qpos are finite; only where one is not is each drone
+  // looked at, in order.
+  bool finite = true;
+  for (const PhysicsPart& part : s.physics.parts) finite &= part.qpos_finite;
+  if (finite) return true;
   for (int i = 0; i < in.drones; ++i)
     for (int k = 0; k < 7; ++k)
       if (!std::isfinite(s.physics.data_of(i)->qpos[s.drones.airframes[i].qpos + k])) {
@@ -154,8 +159,7 @@ void step_parts_fused(const FlightInput& in, FlightState& s) {
     for (int p = begin; p < end; ++p) {
       PhysicsPart& part = parts[p];
       for (int i : part.drones) control_drone(in, s, i);
-      step_model(part.model.get(), part.data.get());
-      if (std::string text = take_warning_text(); !text.empty()) part.warning_text = std::move(text);
+      step_part(part);
       const double time = part.data->time;
       for (int i : part.drones) advance_reference(in, s, i, time);
     }

@@ -137,7 +137,9 @@ void measure(const FlightInput& in, FlightState& s, bool stats, bool log) {
   FlightSummary& sum = s.result.summary;
   // Every drone's position and nearest other drone.
   for (int i = 0; i < in.drones; ++i) mon.positions[i] = drone_position(s.physics.data_of(i), s.drones.airframes[i]);
-  mon.nearest.update(mon.positions);
+  mon.nearest.update(mon.positions, [&](int n, const std::function<void(int, int)>& part) {
+    for_drone_parts(s, n, part);
+  });
   // Whether any hull could touch anything in the coming step: its bounding sphere within the
   // guard of an obstacle, the ground, or another drone's sphere.
   const double guard = contact_guard(in, s);

@@ -90,13 +90,20 @@ void step_model(const mjModel* m, mjData* d) {
   ++d->timer[mjTIMER_STEP].number;
 }
 
+void step_part(PhysicsPart& part) {
+  const mjModel* m = part.model.get();
+  mjData* d = part.data.get();
+  step_model(m, d);
+  if (std::string text = take_warning_text(); !text.empty()) part.warning_text = std::move(text);
+  bool finite = true;
+  for (int k = 0; k < m->nq; ++k) finite &= std::isfinite(d->qpos[k]);
+  part.qpos_finite = finite;
+}
+
 void step_parts(FlightState& s) {
   std::vector<PhysicsPart>& parts = s.physics.parts;
   const auto step = [&](int begin, int end) {
-    for (int p = begin; p < end; ++p) {
-      step_model(parts[p].model.get(), parts[p].data.get());
-      if (std::string text = take_warning_text(); !text.empty()) parts[p].warning_text = std::move(text);
-    }
+    for (int p = begin; p < end; ++p) step_part(parts[p]);
   };
   const int count = static_cast<int>(parts.size());
   if (s.pool && count > 1) s.pool->run(count, step, 1);

@@ -45,7 +45,11 @@ void assign_roles(const Scene& scene, PhysicsPart& part);
 // comparison or a timer callback is stepped by mj_step itself.
 void step_model(const mjModel* m, mjData* d);
 
-// Reads and writes physics: one step (step_model) of every part.
+// One step of a part (step_model), keeping the text of a MuJoCo warning it raised
+// (warning_text) and whether every qpos is finite after it (qpos_finite).
+void step_part(PhysicsPart& part);
+
+// Reads and writes physics: one step (step_part) of every part.
 // Each part keeps the text of a MuJoCo warning its step raised (warning_text), whichever thread
 // stepped it.
 void step_parts(FlightState& s);

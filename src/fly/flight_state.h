@@ -59,6 +59,7 @@ struct PhysicsPart {
   std::vector<int> drones;      // Its drones (indices into the scene's), in its body order.
   std::vector<GeomRole> roles;  // By its geom id.
   std::string warning_text;     // MuJoCo's text of the last warning its steps raised, if any.
+  bool qpos_finite = false;     // Every qpos finite after its last step (false: not known).
 };
 
 // The MuJoCo models flown and their data (model/data split: the stages take them from here).
@@ -154,6 +155,9 @@ struct ContactState {
   std::vector<int> contact_steps;     // Its length in steps.
   std::vector<bool> frozen;           // Crashed and frozen.
   std::vector<std::array<double, 7>> frozen_qpos;  // Where it froze (qpos of its free joint).
+  // Some drone has touched the ground or an obstacle (record_contacts): until then no drone can
+  // have crashed or be in a contact episode, and update_crashes has nothing to do.
+  bool touched_ground_or_obstacle = false;
 };
 
 // Everything a flight changes, stage by stage; result is what fly() returns.

@@ -65,48 +65,55 @@ using AnchorTree =
 
 }  // namespace
 
-void NearestDrones::rebuild(const std::vector<Vec3>& p) {
+void NearestDrones::rebuild(const std::vector<Vec3>& p, const ForRange& for_range) {
   ++rebuilds_;
   const int n = static_cast<int>(p.size());
   anchor_ = p;
   const AnchorCloud cloud{anchor_};
   AnchorTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
-  start_.assign(n + 1, 0);
-  listed_.clear();
-  std::vector<std::pair<std::size_t, double>> found;
-  for (int i = 0; i < n; ++i) {
-    const double q[3] = {p[i].x, p[i].y, p[i].z};
-    // D_i: the nearest other anchor (the two closest hold i itself unless another coincides).
-    std::size_t index[2];
-    double d2[2];
-    const std::size_t k = tree.knnSearch(q, 2, index, d2);
-    double nearest = kInfinity;
-    for (std::size_t m = 0; m < k; ++m)
-      if (static_cast<int>(index[m]) != i) nearest = std::min(nearest, std::sqrt(d2[m]));
-    const double reach = nearest + 4 * skin_;
-    tree.radiusSearch(q, reach * reach, found, nanoflann::SearchParams(32, 0, false));
-    const std::size_t first = listed_.size();
-    for (const auto& [j, unused] : found)
-      if (static_cast<int>(j) != i) listed_.push_back(static_cast<int>(j));
-    std::sort(listed_.begin() + static_cast<std::ptrdiff_t>(first), listed_.end());
-    start_[i + 1] = static_cast<int>(listed_.size());
-  }
+  lists_.resize(n);
+  // Each drone's list on its own (the built tree is only read), so ranges of drones may be
+  // listed side by side.
+  for_range(n, [&](int begin, int end) {
+    std::vector<std::pair<std::size_t, double>> found;
+    for (int i = begin; i < end; ++i) {
+      const double q[3] = {p[i].x, p[i].y, p[i].z};
+      // D_i: the nearest other anchor (the two closest hold i itself unless another coincides).
+      std::size_t index[2];
+      double d2[2];
+      const std::size_t k = tree.knnSearch(q, 2, index, d2);
+      double nearest = kInfinity;
+      for (std::size_t m = 0; m < k; ++m)
+        if (static_cast<int>(index[m]) != i) nearest = std::min(nearest, std::sqrt(d2[m]));
+      const double reach = nearest + 4 * skin_;
+      tree.radiusSearch(q, reach * reach, found, nanoflann::SearchParams(32, 0, false));
+      std::vector<int>& list = lists_[i];
+      list.clear();
+      for (const auto& [j, unused] : found)
+        if (static_cast<int>(j) != i) list.push_back(static_cast<int>(j));
+      std::sort(list.begin(), list.end());
+    }
+  });
 }
 
 void NearestDrones::update(const std::vector<Vec3>& p) {
+  update(p, [](int n, const std::function<void(int, int)>& part) { part(0, n); });
+}
+
+void NearestDrones::update(const std::vector<Vec3>& p, const ForRange& for_range) {
   const int n = static_cast<int>(p.size());
   distance_.assign(n, kInfinity);
   drone_.assign(n, -1);
   if (n < 2) return;
   bool fresh = static_cast<int>(anchor_.size()) == n;
   for (int i = 0; fresh && i < n; ++i) fresh = swarmsim::distance(p[i], anchor_[i]) <= skin_;
-  if (!fresh) rebuild(p);
+  if (!fresh) rebuild(p, for_range);
+  // A few distances a drone: less than handing ranges to other threads costs.
   for (int i = 0; i < n; ++i) {
     double best = kInfinity;
     int who = -1;
-    for (int m = start_[i]; m < start_[i + 1]; ++m) {
-      const int j = listed_[m];
+    for (const int j : lists_[i]) {
       const double dij = swarmsim::distance(p[i], p[j]);
       if (dij < best) best = dij, who = j;
     }

@@ -1,6 +1,7 @@
 // Distances a flight reports, from positions alone (m).
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -38,16 +39,20 @@ class NearestDrones {
   explicit NearestDrones(double skin = 2.0) : skin_(skin) {}
   // distance[i] (m, +inf when alone) and drone[i] (-1 when alone) for positions p.
   void update(const std::vector<Vec3>& p);
+  // The same, with the drones' lists, when they are made again, worked out over ranges of
+  // drones by for_range(n, part), which must call part(begin, end) over ranges covering [0, n)
+  // once each (side by side, as the flight's step pool does: each drone's list is its own).
+  using ForRange = std::function<void(int n, const std::function<void(int begin, int end)>& part)>;
+  void update(const std::vector<Vec3>& p, const ForRange& for_range);
   const std::vector<double>& distance() const { return distance_; }
   const std::vector<int>& drone() const { return drone_; }
   long long rebuilds() const { return rebuilds_; }  // Lists made so far.
 
  private:
-  void rebuild(const std::vector<Vec3>& p);
+  void rebuild(const std::vector<Vec3>& p, const ForRange& for_range);
   double skin_;
   std::vector<Vec3> anchor_;
-  std::vector<int> start_;   // Drone i's list: listed_[start_[i] .. start_[i + 1]), by index.
-  std::vector<int> listed_;
+  std::vector<std::vector<int>> lists_;  // Drone i's list, by index.
   std::vector<double> distance_;
   std::vector<int> drone_;
   long long rebuilds_ = 0;
