@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/rng.h"
 #include "fly/flight.h"
@@ -352,20 +353,27 @@ TEST(ScheduleTest, HubIsSeparatedInTimeAndFliesSafe) {
   }
 }
 
-// A headwind gust holds a drone back beyond what the governor tolerates, so its reference falls
-// behind the schedule; at pace 1 it would stay behind for the rest of the flight. It catches up
-// (fly/flight_control.cpp): the slip peaks in the gust, then shrinks to what still air leaves,
-// well before the goal.
-TEST(ScheduleTest, AReferenceHeldBackByAGustCatchesUpWithTheSchedule) {
+// One drone on a 1500 m leg under deconfliction "time", a headwind gust of 7 m/s at 20 s, and
+// an allowance of 30 m, so that the verdict lets it fall that far behind and its slip is measured.
+std::pair<Scene, std::vector<Path>> gust_scene() {
   const std::vector<Path> paths = {{{20, 100, 60}, {1520, 100, 60}}};
   Scene s = testing::box_scene({0, 0, 0}, {1540, 200, 120}, paths, {}, 12.0, "gust");
   s.planner.deconfliction = Deconfliction::kTime;
-  s.planner.schedule_allowance = 30;  // The verdict lets it be that far behind: slip is measured.
+  s.planner.schedule_allowance = 30;
   s.disturbance.gust.amplitude = 7;
   s.disturbance.gust.length = 80;
   s.disturbance.gust.times = {20};
   s.disturbance.gust.direction = {-1, 0, 0};
   validate_scene(s);
+  return {s, paths};
+}
+
+// A headwind gust holds a drone back beyond what the governor tolerates, so its reference falls
+// behind the schedule; at pace 1 it would stay behind for the rest of the flight. It catches up
+// (fly/flight_control.cpp): the slip peaks in the gust, then shrinks to what still air leaves,
+// well before the goal.
+TEST(ScheduleTest, AReferenceHeldBackByAGustCatchesUpWithTheSchedule) {
+  const auto [s, paths] = gust_scene();
   FlightOptions o;
   o.departures = {0.0};
   const FlightResult f = fly(s, paths, o);
@@ -389,15 +397,7 @@ TEST(ScheduleTest, AReferenceHeldBackByAGustCatchesUpWithTheSchedule) {
 // the two differ. Either way the slip must be from the reference on the clock: here that
 // reference is stepped on its own, a step at a time, and every row's slip is measured from it.
 TEST(ScheduleTest, TheSlipIsFromTheReferenceOnTheClockBeforeAndAfterTheGovernorActs) {
-  const std::vector<Path> paths = {{{20, 100, 60}, {1520, 100, 60}}};
-  Scene s = testing::box_scene({0, 0, 0}, {1540, 200, 120}, paths, {}, 12.0, "gust");
-  s.planner.deconfliction = Deconfliction::kTime;
-  s.planner.schedule_allowance = 30;
-  s.disturbance.gust.amplitude = 7;
-  s.disturbance.gust.length = 80;
-  s.disturbance.gust.times = {20};
-  s.disturbance.gust.direction = {-1, 0, 0};
-  validate_scene(s);
+  const auto [s, paths] = gust_scene();
   FlightOptions o;
   o.departures = {0.0};
   const FlightResult f = fly(s, paths, o);
