@@ -240,20 +240,20 @@ double Reference::next_speed(double dt) const {
 }
 
 [[gnu::always_inline]] inline void Reference::push(const Sample& in) {
-  // The newest sample replaces the oldest in the ring and in the sums. Positions are kept from
-  // the first waypoint, so the sums stay small beside the coordinates.
-  Vec3& out_position = ring_position_[head_];
+  // The newest sample replaces the oldest in the ring and in the sums.
   Motion& out = ring_motion_[head_];
-  sum_.position = sum_.position + (in.position - out_position);
   sum_.velocity = sum_.velocity + (in.velocity - out.velocity);
   sum_.acceleration = sum_.acceleration + (in.acceleration - out.acceleration);
-  out_position = in.position;
   out = {in.velocity, in.acceleration};
-  if (++head_ == ring_position_.size()) head_ = 0;
-  prefetch_head(true);
+  push_position(in.position, true);
 }
 
-[[gnu::always_inline]] inline void Reference::prefetch_head(bool motion) const {
+[[gnu::always_inline]] inline void Reference::push_position(const Vec3& in, bool motion) {
+  // Positions are kept from the first waypoint, so the sums stay small beside the coordinates.
+  Vec3& out = ring_position_[head_];
+  sum_.position = sum_.position + (in - out);
+  out = in;
+  if (++head_ == ring_position_.size()) head_ = 0;
   // The slot the next push overwrites was last touched a window ago: in a swarm's flight, with
   // a reference (and a schedule) a drone, it has long left the cache by then. Fetching it now
   // hides that miss behind the rest of the step (a hint only: no number changes).
@@ -299,9 +299,9 @@ int Reference::cruise(double dt, int count) {
   const auto same_bits = [](const Vec3& x, const Vec3& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
   // Single steps (the flight's advance()) and runs alike keep count of the samples of this
   // cruise in the window.
-  const bool run = window_ > 1;
+  const bool smoothed = window_ > 1;
   int fill = 0;
-  if (run && same_bits(velocity, cruise_v_) && same_bits(acceleration, cruise_a_)) fill = cruise_fill_;
+  if (smoothed && same_bits(velocity, cruise_v_) && same_bits(acceleration, cruise_a_)) fill = cruise_fill_;
   bool zeroed = false;
   int k = 0;
   for (; k < count; ++k) {
@@ -311,9 +311,10 @@ int Reference::cruise(double dt, int count) {
     sigma_ = sigma;
     position = q.a + sigma * q.u;
     const Vec3 in = position - origin_;
-    if (!run || fill < window_) {
-      if (window_ > 1) push({in, velocity, acceleration});
-      fill += run;
+    if (!smoothed) continue;  // No window: state_ is base_, set after the steps.
+    if (fill < window_) {
+      push({in, velocity, acceleration});
+      ++fill;
       continue;
     }
     // The window holds this cruise's velocity and acceleration only: what each push would add
@@ -323,11 +324,7 @@ int Reference::cruise(double dt, int count) {
       sum_.acceleration = sum_.acceleration + Vec3{};
       zeroed = true;
     }
-    Vec3& out = ring_position_[head_];
-    sum_.position = sum_.position + (in - out);
-    out = in;
-    if (++head_ == ring_position_.size()) head_ = 0;
-    prefetch_head(false);
+    push_position(in, false);
   }
   if (k == 0) return 0;
   cruise_fill_ = fill, cruise_v_ = velocity, cruise_a_ = acceleration;

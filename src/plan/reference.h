@@ -121,9 +121,9 @@ class Reference {
   };
   // The moving average: a sample into the window; state_ out of it.
   void push(const Sample& in);
-  // The next push's slot into the cache: its position, and its velocity and acceleration too
-  // unless only positions are being pushed (a cruise the window holds whole).
-  void prefetch_head(bool motion) const;
+  // A position alone into the window (a cruise the window holds whole: cruise()), then the next
+  // push's slot into the cache, its velocity and acceleration too when `motion`.
+  void push_position(const Vec3& in, bool motion);
   void average();
 
   ReferenceLimits limits_;
