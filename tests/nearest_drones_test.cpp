@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "fly/metrics.h"
@@ -21,8 +22,11 @@ void brute_force(const std::vector<Vec3>& p, std::vector<double>& dist, std::vec
       if (j != i && distance(p[i], p[j]) < dist[i]) dist[i] = distance(p[i], p[j]), who[i] = j;
 }
 
-void expect_exact(NearestDrones& nd, const std::vector<Vec3>& p) {
-  nd.update(p);
+// nd.update(p) (over for_range when one is given) against all pairs.
+void expect_exact(NearestDrones& nd, const std::vector<Vec3>& p,
+                  const NearestDrones::ForRange* for_range = nullptr) {
+  if (for_range) nd.update(p, *for_range);
+  else nd.update(p);
   std::vector<double> dist;
   std::vector<int> who;
   brute_force(p, dist, who);
@@ -64,15 +68,9 @@ TEST(NearestDronesTest, ListsMadeOnThreadsMatchAllPairs) {
     std::vector<Vec3> p(n);
     for (Vec3& q : p) q = {where(rng), where(rng), where(rng) / 10};
     NearestDrones nd(1.0);
-    std::vector<double> dist;
-    std::vector<int> who;
     for (int call = 0; call < 40; ++call) {
-      nd.update(p, on_pool);
-      brute_force(p, dist, who);
-      for (int i = 0; i < n; ++i) {
-        ASSERT_EQ(nd.distance()[i], dist[i]) << "trial " << trial << ", drone " << i;
-        ASSERT_EQ(nd.drone()[i], who[i]) << "trial " << trial << ", drone " << i;
-      }
+      SCOPED_TRACE("trial " + std::to_string(trial) + ", call " + std::to_string(call));
+      expect_exact(nd, p, &on_pool);
       for (Vec3& q : p) q = q + Vec3{step(rng), step(rng), step(rng)};
     }
     EXPECT_GT(nd.rebuilds(), 1);
