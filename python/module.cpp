@@ -635,7 +635,8 @@ void bind_plan(py::module_& m) {
         [](const Scene& given, const std::string& algo, py::object seed, py::object population,
            py::object iterations) {
           // As cmd_plan.cpp: the overrides, the algorithm by name, the seed (default the
-          // scene's), then plan_swarm; its progress callback checks for Ctrl-C after each drone.
+          // scene's), then plan_swarm, which asks for Ctrl-C between drones and inside the tangent
+          // graph's search.
           Scene scene = given;
           if (!population.is_none()) scene.planner.population = population.cast<int>();
           if (!iterations.is_none()) scene.planner.iterations = iterations.cast<int>();
@@ -649,10 +650,8 @@ void bind_plan(py::module_& m) {
           SwarmPlan plan;
           try {
             py::gil_scoped_release release;
-            plan = plan_swarm(scene, *algorithm, s, [](int, const DronePlan&) {
-              if (python_interrupted()) throw Interrupted{};
-            });
-          } catch (const Interrupted&) {
+            plan = plan_swarm(scene, *algorithm, s, {}, [] { return python_interrupted(); });
+          } catch (const PlanStopped&) {
             throw py::error_already_set();
           }
           return std::make_pair(plan, paths_json(plan, scene));

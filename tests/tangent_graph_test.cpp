@@ -81,6 +81,26 @@ TEST(TangentGraph, AnOffCentreSphereIsPassedWithinHalfAPercentOfTheTangentPath) 
   EXPECT_LE(length, best * 1.005);
 }
 
+// The stop is asked inside one drone's search, not only between drones: in a one-drone scene
+// whose straight line is blocked, the first question is before the drone and the second before
+// the graph's first round, so a stop that says yes the second time ends the plan there.
+TEST(TangentGraph, AStopAskedInsideOneDronesSearchEndsThePlan) {
+  const Scene s = box({200, 1000, 800}, {1800, 1000, 800}, {{{1000, 1000, 800}, 300}});
+  const auto algorithm = make_algorithm("tangent", s.planner);
+  int asked = 0, progress = 0;
+  EXPECT_THROW(plan_swarm(s, *algorithm, 1, [&](int, const DronePlan&) { ++progress; },
+                          [&] { return ++asked == 2; }),
+               PlanStopped);
+  EXPECT_EQ(asked, 2);
+  EXPECT_EQ(progress, 0);  // No drone was reported planned.
+
+  // A stop that never says yes is asked more often than that and changes nothing.
+  asked = 0;
+  const SwarmPlan asked_plan = plan_swarm(s, *algorithm, 1, {}, [&] { return ++asked < 0; });
+  EXPECT_GT(asked, 2);
+  EXPECT_EQ(paths_json(asked_plan, s), paths_json(plan_tangent(s), s));
+}
+
 TEST(TangentGraph, AFreeSegmentIsTheStraightPath) {
   const Scene s = box({200, 1000, 800}, {1800, 1000, 800}, {{{1000, 1500, 800}, 300}});
   const SwarmPlan plan = plan_tangent(s);

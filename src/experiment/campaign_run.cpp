@@ -86,13 +86,16 @@ void add_flight(std::vector<DroneFlown>& out, const std::vector<DroneSummary>& d
   }
 }
 
-// 1 - The plan, checked against the budget after every drone.
+// 1 - The plan, checked against the budget between drones and inside a formation planner's
+//     search of one drone.
 void plan_job(const CampaignSpec& spec, const CampaignJob& job, JobBudget& budget, JobWork& w) {
   const auto algorithm = make_algorithm(spec.planners[job.planner].algorithm, w.scene.planner);
   const auto t = Clock::now();
-  w.plan = plan_swarm(w.scene, *algorithm, job.seed, [&](int, const DronePlan&) {
-    if (budget.check()) throw JobStopped(budget.reason);
-  });
+  try {
+    w.plan = plan_swarm(w.scene, *algorithm, job.seed, {}, [&] { return budget.check(); });
+  } catch (const PlanStopped&) {
+    throw JobStopped(budget.reason);
+  }
   w.plan_seconds = seconds_since(t);
   w.planned = true;
 }

@@ -70,7 +70,7 @@ void certify_plan(const Scene& scene, SwarmPlan& plan) {
 }  // namespace
 
 SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64_t seed,
-                     const PlanProgress& progress) {
+                     const PlanProgress& progress, const PlanStop& stop) {
   using Clock = std::chrono::steady_clock;
   SwarmPlan plan;
   plan.scene = scene.name;
@@ -80,12 +80,13 @@ SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64
   std::vector<Path> prior;
   const auto t0 = Clock::now();
   if (const auto* formation = dynamic_cast<const FormationPlanner*>(&algorithm)) {
-    plan.drones = formation->plan_formation(scene, rng, progress);
+    plan.drones = formation->plan_formation(scene, rng, progress, stop);
     plan.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     certify_plan(scene, plan);
     return plan;
   }
   for (int d = 0; d < static_cast<int>(scene.drones.size()); ++d) {
+    check_stop(stop);
     const auto td = Clock::now();
     DronePlan dp = algorithm.plan_drone(scene, d, prior, rng);
     dp.seconds = std::chrono::duration<double>(Clock::now() - td).count();

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,21 @@ struct SwarmPlan {
 // Called after each drone is planned (drone index, its plan).
 using PlanProgress = std::function<void(int, const DronePlan&)>;
 
+// Asked at intervals while a plan is made: between drones, and inside the search of a single
+// drone by planners whose search of one drone can be long (the tangent graph's); true stops the
+// plan, which then throws PlanStopped. The predicate may throw its own exception instead.
+using PlanStop = std::function<bool()>;
+
+class PlanStopped : public std::runtime_error {
+ public:
+  PlanStopped() : std::runtime_error("the plan was stopped") {}
+};
+
+// Throws PlanStopped when `stop` is set and says so.
+inline void check_stop(const PlanStop& stop) {
+  if (stop && stop()) throw PlanStopped();
+}
+
 // A planner of the whole swarm at once, which may revise the order of the drones or the paths
 // planned earlier (plan/tangent_graph.h), instead of Algorithm 3's drone after drone:
 // plan_swarm calls plan_formation for it. It returns one plan per drone, in the scene's order,
@@ -72,12 +88,14 @@ using PlanProgress = std::function<void(int, const DronePlan&)>;
 class FormationPlanner : public Algorithm {
  public:
   virtual std::vector<DronePlan> plan_formation(const Scene& scene, Rng& rng,
-                                                const PlanProgress& progress) const = 0;
+                                                const PlanProgress& progress,
+                                                const PlanStop& stop) const = 0;
 };
 
 // Plans every drone in order with one random engine seeded by `seed` (a FormationPlanner plans
-// the swarm its own way).
+// the swarm its own way). `stop` is asked between drones and, by a FormationPlanner, inside its
+// search; a plan that is let run is the same whether `stop` is given or not.
 SwarmPlan plan_swarm(const Scene& scene, const Algorithm& algorithm, std::uint64_t seed,
-                     const PlanProgress& progress = {});
+                     const PlanProgress& progress = {}, const PlanStop& stop = {});
 
 }  // namespace swarmsim

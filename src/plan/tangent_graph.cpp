@@ -20,6 +20,7 @@ constexpr int kPlanesAboutAxis = 4;    // Planes about the start-goal direction 
 constexpr int kMaxGraphRounds = 12;    // Rounds of adding the obstacles that block the search.
 constexpr int kMaxObstaclesInGraph = 48;
 constexpr int kMaxPopsPerRound = 400000;  // Lazy A* pops (edge checks) per round.
+constexpr int kPopsBetweenStops = 256;     // Lazy A* pops between two questions to the stop.
 constexpr int kTautSweeps = 60;
 constexpr double kMinSplitLeg = 8.0;   // Legs shorter than this (m) are not split further.
 constexpr int kMaxWaypoints = 48;
@@ -118,7 +119,8 @@ struct SearchResult {
 
 // Lazy A* over the complete graph of `nodes`: an edge is checked when its entry is popped, and
 // popped entries are in order of g + |to goal|, ties by node, so the search is deterministic.
-SearchResult lazy_astar(const FreeSpace& free, const std::vector<Vec3>& nodes) {
+// `stop` is asked every kPopsBetweenStops pops.
+SearchResult lazy_astar(const FreeSpace& free, const std::vector<Vec3>& nodes, const PlanStop& stop) {
   struct Entry {
     double f, g;
     int node, parent;
@@ -136,7 +138,7 @@ SearchResult lazy_astar(const FreeSpace& free, const std::vector<Vec3>& nodes) {
     const Entry e = open.top();
     open.pop();
     if (closed[e.node]) continue;
-    ++pops;
+    if (++pops % kPopsBetweenStops == 0) check_stop(stop);
     if (e.parent >= 0) {
       const Blocker b = free.first_blocker(nodes[e.parent], nodes[e.node]);
       if (b.kind == Blocker::Kind::kObstacle) r.obstacles.insert(b.index);
@@ -170,7 +172,7 @@ std::vector<int> obstacles_crossed(const FreeSpace& free, Vec3 a, Vec3 b) {
 }
 
 // 2 - The graph search, adding what blocks it until a path is found or nothing new blocks it.
-Path graph_path(const FreeSpace& free, Vec3 start, Vec3 goal) {
+Path graph_path(const FreeSpace& free, Vec3 start, Vec3 goal, const PlanStop& stop) {
   Graph graph(free, start, goal);
   std::set<int> in_graph;
   std::set<std::pair<int, int>> priors_in_graph;
@@ -181,7 +183,8 @@ Path graph_path(const FreeSpace& free, Vec3 start, Vec3 goal) {
   };
   for (int i : obstacles_crossed(free, start, goal)) add_obstacle(i);
   for (int round = 0; round < kMaxGraphRounds; ++round) {
-    const SearchResult r = lazy_astar(free, graph.nodes());
+    check_stop(stop);
+    const SearchResult r = lazy_astar(free, graph.nodes(), stop);
     if (!r.nodes.empty()) {
       Path p;
       for (int v : r.nodes) p.push_back(graph.nodes()[v]);
@@ -254,14 +257,14 @@ Path pull_taut(const FreeSpace& free, Path p) {
 }
 
 // Steps 1-3 for one drone in `free`; empty when the search finds no free path.
-Path free_path(const FreeSpace& free, Vec3 start, Vec3 goal) {
+Path free_path(const FreeSpace& free, Vec3 start, Vec3 goal, const PlanStop& stop) {
   Path p;
   // 1 - Straight, when free.
   if (free.segment_free(start, goal)) {
     p = {start, goal};
   } else if (free.point_free(start) && free.point_free(goal)) {
     // 2, 3 - The graph, then taut.
-    p = graph_path(free, start, goal);
+    p = graph_path(free, start, goal, stop);
     if (!p.empty()) p = pull_taut(free, p);
   }
   if (!p.empty()) p.front() = start, p.back() = goal;
@@ -276,8 +279,9 @@ namespace {
 
 // The drone's path against the obstacles alone, or its straight segment when there is none: what
 // a drone gets that has no free path among the others (the certificate then names why).
-Path path_ignoring_others(const FreeSpace& obstacles_only, Vec3 start, Vec3 goal) {
-  Path p = free_path(obstacles_only, start, goal);
+Path path_ignoring_others(const FreeSpace& obstacles_only, Vec3 start, Vec3 goal,
+                          const PlanStop& stop) {
+  Path p = free_path(obstacles_only, start, goal, stop);
   if (p.empty()) p = {start, goal};
   return p;
 }
@@ -318,12 +322,12 @@ DronePlan TangentGraph::plan_drone(const Scene& scene, int drone, const std::vec
   long long checks = 0;
   DronePlan dp;
   const FreeSpace free(scene, prior);
-  dp.path = free_path(free, scene.drones[drone].start, scene.drones[drone].goal);
+  dp.path = free_path(free, scene.drones[drone].start, scene.drones[drone].goal, {});
   if (dp.path.empty()) dp.path = rescued(scene, drone, prior, free, rng, checks);
   checks += free.checks();
   if (dp.path.empty()) {
     const FreeSpace obstacles_only(scene, {});
-    dp.path = path_ignoring_others(obstacles_only, scene.drones[drone].start, scene.drones[drone].goal);
+    dp.path = path_ignoring_others(obstacles_only, scene.drones[drone].start, scene.drones[drone].goal, {});
     checks += obstacles_only.checks();
     dp.note = no_free_path_note(rescue_ != nullptr);
   }
@@ -334,7 +338,8 @@ DronePlan TangentGraph::plan_drone(const Scene& scene, int drone, const std::vec
 }
 
 std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng,
-                                                    const PlanProgress& progress) const {
+                                                    const PlanProgress& progress,
+                                                    const PlanStop& stop) const {
   using Clock = std::chrono::steady_clock;
   const int n = static_cast<int>(scene.drones.size());
   std::vector<int> order(n);
@@ -357,11 +362,12 @@ std::vector<DronePlan> TangentGraph::plan_formation(const Scene& scene, Rng& rng
     free.keep_priors(segments_before[pos]);
     const auto t0 = Clock::now();
     const long long c0 = free.checks(), a0 = obstacles_only.checks();
-    Path p = free_path(free, start, goal);
+    check_stop(stop);
+    Path p = free_path(free, start, goal, stop);
     if (p.empty()) {
       // No free path among the earlier drones: find the earliest one in the way of the drone's
       // path against the obstacles alone (or of its start and goal), move the drone ahead of it.
-      Path alone = path_ignoring_others(obstacles_only, start, goal);
+      Path alone = path_ignoring_others(obstacles_only, start, goal, stop);
       checks[k] += free.checks() - c0 + obstacles_only.checks() - a0;
       // The swarm's free space holds the earlier drones' segments in order, so the first prior
       // segment that blocks a leg is of the earliest drone in its way.

@@ -49,8 +49,9 @@ class TangentGraph final : public FormationPlanner {
   // against the obstacles alone (or the straight segment), marked not free.
   DronePlan plan_drone(const Scene& scene, int drone, const std::vector<Path>& prior,
                        Rng& rng) const override;
-  std::vector<DronePlan> plan_formation(const Scene& scene, Rng& rng,
-                                        const PlanProgress& progress) const override;
+  // `stop` is asked before each drone, each graph round and every few hundred edges searched.
+  std::vector<DronePlan> plan_formation(const Scene& scene, Rng& rng, const PlanProgress& progress,
+                                        const PlanStop& stop) const override;
 
  private:
   // The rescue's path for drone k against `prior` (as RRT* plans it) when every segment of it
