@@ -316,6 +316,42 @@ TEST(ScheduleTest, ADroneRestingInAnothersWayIsScheduledAfterIt) {
   EXPECT_LT(dense_min_distance(s, paths, {delay - r.rules.knot, 0}, &when), 20 + r.rules.slack);
 }
 
+// A passer-by over a pad where another drone comes to rest: B flies x = 100 -> 900 along
+// y = 500, over A's goal (500, 500, 100), which A reaches from 200 m away while B is still 400 m
+// off (both at 15 m/s). B passing first would need A held some 13 s, and planner.max_delay is 5 s;
+// A first would need B to pass before A lands, earlier than B can. No offset of A's own path
+// moves its goal, so B, the passer-by, is moved up by S + 2 A = 25 m: it passes 25 m over A's
+// pad, neither delayed. Flown in physics both pass, at least S - 2 A apart.
+TEST(ScheduleTest, APasserByOverAPadAnotherComesToRestOnIsMovedAside) {
+  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                               {{{100, 500, 100}, {900, 500, 100}}, {{500, 300, 100}, {500, 500, 100}}},
+                               {}, 20.0, "passer-by");
+  s.planner.deconfliction = Deconfliction::kTime;
+  s.planner.max_delay = 5;
+  const ScheduleReport r = deconflict(s, straight(s), {});
+  EXPECT_EQ(r.unresolved, 0);
+  EXPECT_EQ(r.certified, 2);
+  EXPECT_EQ(r.offset, 1);
+  EXPECT_STREQ(r.drones[0].offset, "up");
+  EXPECT_STREQ(r.drones[1].offset, "");
+  const Path up = {{100, 500, 100}, {100, 500, 125}, {900, 500, 125}, {900, 500, 100}};
+  EXPECT_EQ(r.paths[0], up);
+  EXPECT_EQ(r.paths[1], straight(s)[1]);
+  EXPECT_EQ(r.drones[0].delay, 0);
+  EXPECT_EQ(r.drones[1].delay, 0);
+  // The nearest they come is B straight over A's pad: 25 m, less the certificate's slack.
+  EXPECT_LE(r.drones[1].min_separation, 25 + 1e-9);
+  EXPECT_GE(r.drones[1].min_separation, 25 - r.rules.slack - 1e-9);
+  FlightOptions o;
+  o.keep_log = false;
+  for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
+  const FlightResult f = fly(s, r.paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
+  for (const DroneSummary& d : f.summary.drones)
+    EXPECT_GE(d.min_separation, r.rules.separation - 2 * r.rules.allowance);
+}
+
 // The hub family (scene/generate.h): each pad is an outbound drone's start and an inbound one's
 // goal, so in space no two of them are ever apart (the geometric certificate fails every drone),
 // and in time the outbound one must leave before the inbound one lands. 12 drones on straight

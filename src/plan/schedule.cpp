@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <unordered_map>
 
 #include "common/grid_key.h"
@@ -100,6 +101,17 @@ class SpaceTimeIndex {
                    if (s.to > w.from && w.to > s.from) f(s.drone, d, std::max(s.from, w.from) * knot);
                  });
     }
+  }
+
+  // The indexed drones whose flight (not their waits) comes within `within` of p, less slack, at
+  // any time; in drone order, each once.
+  std::vector<int> passers_by(Vec3 p, int self, double within, double slack) const {
+    std::vector<int> out;
+    near_point(p, self, within, slack, [&](int other, long, double) { out.push_back(other); },
+               [](const Static&, double) {});
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
 
   // The smallest delay j in [0, max_j] knots for which track t delayed by j keeps at least sep
@@ -459,41 +471,92 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
   // The drones still unresolved, in order, against every other drone as scheduled: their own
   // path, else moved aside by S + 2 A (so its inner part keeps S from the old line and from a
   // drone tracking it, whatever the timing), when that path keeps its obstacle, ground and space
-  // rules. The drones already taken are in the index; an unresolved one enters it once taken.
+  // rules. A drone whose start or goal is in the way of others' flights (it waits there before
+  // departure and stays after arrival, which no offset of its own path moves) then has those
+  // passers-by moved aside in the same way, each against every other drone scheduled, and is
+  // tried again; when it is still unresolved, they are put back as they were. The drones taken
+  // are in the index; an unresolved one enters it once taken.
   std::vector<Path> flown = paths;
   std::vector<const char*> moved(paths.size(), "");
   std::vector<int> still;
   if (!best.unresolved.empty()) {
-    std::vector<char> open(paths.size(), 0);
-    for (const int i : best.unresolved) open[i] = 1;
-    SpaceTimeIndex index(rules.separation, rules.reach);
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      if (!open[i]) index.add(static_cast<int>(i), best.tracks[i]);
+    std::vector<char> taken(paths.size(), 1);
+    for (const int i : best.unresolved) taken[i] = 0;
+    // The drones taken, but `except`.
+    auto index_of = [&](int except) {
+      auto index = std::make_unique<SpaceTimeIndex>(rules.separation, rules.reach);
+      for (std::size_t i = 0; i < paths.size(); ++i)
+        if (taken[i] && static_cast<int>(i) != except) index->add(static_cast<int>(i), best.tracks[i]);
+      return index;
+    };
+    std::unique_ptr<SpaceTimeIndex> index = index_of(-1);
     const ReferenceLimits limits = reference_limits(scene.flight);
     const double d = rules.separation + 2 * rules.allowance;
     std::vector<int> diff;
+    // Drone i's path moved aside, against `in`: the smallest delay (its track and path set), or
+    // -1 when no offset is placed and separated.
+    auto aside = [&](int i, const SpaceTimeIndex& in) {
+      if (paths[i].size() < 2) return -1L;
+      for (const auto& [name, o] : offsets(paths[i].front(), paths[i].back(), d)) {
+        const Path q = moved_aside(paths[i], o);
+        const DroneFeasibility f = check_feasibility(scene, {q})[0];
+        if (f.obstacle_crossings || f.ground_crossings || f.outside_space) continue;
+        const ScheduledTrack t = scheduled_track(q, asked[i], limits, rules);
+        const long j = in.smallest_free_delay(i, t, rules.separation, rules.slack, max_knots, diff);
+        if (j < 0) continue;
+        flown[i] = q;
+        moved[i] = name;
+        best.tracks[i] = t.delayed(j, rules.knot);
+        best.dep[i] = asked[i] + j * rules.knot;
+        return j;
+      }
+      return -1L;
+    };
+    auto own = [&](int i) {
+      const long j = index->smallest_free_delay(i, undelayed[i], rules.separation, rules.slack,
+                                                max_knots, diff);
+      if (j >= 0) best.tracks[i] = undelayed[i].delayed(j, rules.knot), best.dep[i] = asked[i] + j * rules.knot;
+      return j;
+    };
     for (const int i : best.unresolved) {
-      long j = index.smallest_free_delay(i, undelayed[i], rules.separation, rules.slack,
-                                         max_knots, diff);
-      if (j >= 0) {
-        best.tracks[i] = undelayed[i].delayed(j, rules.knot);
-      } else if (paths[i].size() >= 2) {
-        for (const auto& [name, o] : offsets(paths[i].front(), paths[i].back(), d)) {
-          const Path q = moved_aside(paths[i], o);
-          const DroneFeasibility f = check_feasibility(scene, {q})[0];
-          if (f.obstacle_crossings || f.ground_crossings || f.outside_space) continue;
-          const ScheduledTrack t = scheduled_track(q, asked[i], limits, rules);
-          j = index.smallest_free_delay(i, t, rules.separation, rules.slack, max_knots, diff);
-          if (j < 0) continue;
-          flown[i] = q;
-          moved[i] = name;
-          best.tracks[i] = t.delayed(j, rules.knot);
-          break;
+      long j = own(i);
+      if (j < 0) j = aside(i, *index);
+      if (j < 0) {
+        // The passers-by of its start and goal that are not moved yet.
+        std::vector<int> passers;
+        for (const Vec3 p : {paths[i].front(), paths[i].back()})
+          for (const int b : index->passers_by(p, i, rules.separation, rules.slack))
+            if (*moved[b] == '\0') passers.push_back(b);
+        std::sort(passers.begin(), passers.end());
+        passers.erase(std::unique(passers.begin(), passers.end()), passers.end());
+        struct Kept {
+          int drone;
+          Path path;
+          ScheduledTrack track;
+          double dep;
+        };
+        std::vector<Kept> kept;
+        for (const int b : passers) {
+          const Kept k{b, flown[b], best.tracks[b], best.dep[b]};
+          if (aside(b, *index_of(b)) >= 0) kept.push_back(k);
+        }
+        if (!kept.empty()) {
+          index = index_of(-1);
+          j = own(i);
+          if (j < 0) j = aside(i, *index);
+          if (j < 0) {
+            for (const Kept& k : kept)
+              flown[k.drone] = k.path, moved[k.drone] = "", best.tracks[k.drone] = k.track, best.dep[k.drone] = k.dep;
+            index = index_of(-1);
+          }
         }
       }
-      if (j < 0) still.push_back(i);
-      else best.dep[i] = asked[i] + j * rules.knot;
-      index.add(i, best.tracks[i]);
+      if (j < 0) {
+        still.push_back(i);
+        best.tracks[i] = undelayed[i], best.dep[i] = asked[i];
+      }
+      taken[i] = 1;
+      index->add(i, best.tracks[i]);
     }
   }
   std::vector<double> arrivals;

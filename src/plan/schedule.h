@@ -103,8 +103,10 @@ ScheduleReport check_schedule(const Scene& scene, const std::vector<Path>& paths
 // against every other drone as scheduled: its own path again, else that path moved aside
 // (where timing cannot separate, as head-on on one line): its inner part raised, lowered or
 // shifted left or right by an offset (below), the ends joined to it, kept only if its obstacle,
-// ground and space rules hold and a delay then separates it. Then check_schedule() of the
-// result (paths in ScheduleReport::paths).
+// ground and space rules hold and a delay then separates it; else, when its start or goal (where
+// it waits and comes to rest, which no offset of its own path moves) lies in others' flights,
+// those passers-by are moved aside in the same way and it is tried again (they are put back when
+// it still fails). Then check_schedule() of the result (paths in ScheduleReport::paths).
 ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
                           const std::vector<double>& departures);
 
