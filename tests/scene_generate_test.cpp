@@ -112,6 +112,10 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(SceneGenerateTest, HubLayoutByHand) {
   const Scene s = generated(options("hub", 20, 0));
   EXPECT_EQ(s.planner.safety_distance, 12);
+  // A pad being a start and a goal, the file asks for deconfliction in time; the other families
+  // keep the default.
+  EXPECT_EQ(s.planner.deconfliction, Deconfliction::kTime);
+  EXPECT_EQ(generated(options("lanes", 20, 0)).planner.deconfliction, Deconfliction::kSpace);
   std::vector<double> angles;
   for (int k = 0; k < 10; ++k) {
     const Drone &out = s.drones[2 * k], &in = s.drones[2 * k + 1];

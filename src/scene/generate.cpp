@@ -57,6 +57,7 @@ struct Layout {
   std::vector<PlacedObstacle> obstacles;
   double spacing = 0;          // Nominal spacing of starts and of goals (m).
   double safety_distance = 0;  // sd written into [planner] (m).
+  bool time_only = false;      // Separable only in time: [planner] deconfliction = "time" written.
   std::vector<std::string> description;  // The family's part of the header comment, in pieces.
 };
 
@@ -403,8 +404,10 @@ Outcome hub(const GenerateOptions& o, const Space& sp, Rng& rng, Layout& layout)
              trimmed_fixed(round_cm(zc), 2).c_str(), trimmed_fixed(round_cm(0.95 * outer), 2).c_str(),
              trimmed_fixed(round_cm(outer), 2).c_str()),
       "and the goal of an inbound drone from it (circle slots dealt at random): a pad is a start and a",
-      "goal, so the swarm can only be separated in time (planner.deconfliction = \"time\"). Obstacles",
+      "goal, so the swarm can only be separated in time (planner.deconfliction = \"time\", written",
+      "below). Obstacles",
       "inside the circle at the pads' altitudes give or take a radius; " + radii_text(mean, sp)};
+  layout.time_only = true;
   const bool placed =
       place_in_disc(o, rng, sp, layout, centre, 0.95 * outer, stack, mean, "inside the circle");
   return placed ? Outcome::kPlaced : Outcome::kObstaclesFailed;
@@ -636,6 +639,8 @@ std::string compose(const GenerateOptions& o, const Space& sp, const Layout& lay
               trimmed_fixed(sd, 2).c_str(), trimmed_fixed(round_cm(layout.spacing), 2).c_str());
   t += format_text("                          # whole metres, at least %s m, at most 5 %% of the horizontal extent\n",
               trimmed_fixed(kMinSafetyDistance, 2).c_str());
+  if (layout.time_only)
+    t += "deconfliction = \"time\"    # a pad is a start and a goal: separable only in time\n";
   t += "\n[flight]\n";
   t += format_text("cruise_speed = %-11s# m/s: the longest straight start-goal line, %s m, takes %s s\n",
               trimmed_fixed(flight.cruise_speed, 2).c_str(), trimmed_fixed(round_cm(longest), 2).c_str(),
