@@ -74,6 +74,7 @@ TEST(CampaignFile, JobsAreScenesTimesPlannersTimesSeeds) {
 TEST(CampaignProgress, TimeLeftPricesEachPlannerByItsFinishedJobs) {
   TimeLeft t;
   EXPECT_EQ(t.seconds(5), 0);  // Nothing finished: no estimate.
+  EXPECT_FALSE(t.known());
   // Planner 0: three jobs of weight 10; planner 1: two of weight 4; planner 2: one of 10.
   for (int i = 0; i < 3; ++i) t.pending(0, 10);
   for (int i = 0; i < 2; ++i) t.pending(1, 4);
@@ -82,6 +83,7 @@ TEST(CampaignProgress, TimeLeftPricesEachPlannerByItsFinishedJobs) {
   // 13 job seconds in 6.5 s elapsed: two jobs at a time.
   t.finished(0, 10, 5);
   t.finished(1, 4, 8);
+  EXPECT_TRUE(t.known());
   // Left: 20 units of 0 at 0.5 = 10 s, 4 of 1 at 2 = 8 s, 10 of 2 at the mean 13/14 s a unit
   // = 9.2857 s; 27.2857 job seconds over a parallelism of 2.
   EXPECT_NEAR(t.seconds(6.5), (10 + 8 + 10 * 13.0 / 14) / 2, 1e-12);

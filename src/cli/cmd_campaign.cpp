@@ -15,12 +15,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/number_format.h"
 #include "common/stopwatch.h"
 #include "common/text_file.h"
 #include "common/version.h"
@@ -124,9 +126,11 @@ struct Progress {
     if (!force && Clock::now() < next) return;
     next = Clock::now() + std::chrono::seconds(2);
     const double elapsed = seconds_since(start);
-    const double left = time_left.seconds(elapsed);
-    std::fprintf(stderr, "  campaign: %d of %d jobs, %d failed, %.0f s elapsed, ~%.0f s left\n",
-                 done, total, failed, elapsed, left);
+    const std::string left = time_left.known()
+                                 ? format_text("~%.0f s left", time_left.seconds(elapsed))
+                                 : std::string("time left known once a job ends");
+    std::fprintf(stderr, "  campaign: %d of %d jobs, %d failed, %.0f s elapsed, %s\n", done, total,
+                 failed, elapsed, left.c_str());
   }
 };
 

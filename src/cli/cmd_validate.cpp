@@ -8,12 +8,14 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/number_format.h"
 #include "common/numbering.h"
 #include "experiment/validation.h"
 #include "fly/flight.h"
@@ -59,9 +61,10 @@ ValidationRun run_trials(const Scene& scene, const std::vector<Path>& paths,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (wall < next_report && done < total) return;
     next_report = wall + 2;
-    const double left = done > 0 ? wall / done * (total - done) : 0;
-    std::fprintf(stderr, "  validating: %d of %d trials, %d failed, %.0f s elapsed, ~%.0f s left\n",
-                 done, total, failed, wall, left);
+    const std::string left = done > 0 ? format_text("~%.0f s left", wall / done * (total - done))
+                                      : std::string("time left known once a trial ends");
+    std::fprintf(stderr, "  validating: %d of %d trials, %d failed, %.0f s elapsed, %s\n", done,
+                 total, failed, wall, left.c_str());
   };
   options.cancel = &g_interrupted;
   g_interrupted.store(false);

@@ -19,10 +19,16 @@ void TimeLeft::finished(int planner, double weight, double seconds) {
   c.done_weight += weight, c.done_seconds += seconds, c.left_weight -= weight;
 }
 
-double TimeLeft::seconds(double elapsed) const {
+bool TimeLeft::known() const {
   double weight = 0, seconds = 0;
   for (const Class& c : planners_) weight += c.done_weight, seconds += c.done_seconds;
-  if (weight <= 0 || seconds <= 0) return 0;
+  return weight > 0 && seconds > 0;
+}
+
+double TimeLeft::seconds(double elapsed) const {
+  if (!known()) return 0;
+  double weight = 0, seconds = 0;
+  for (const Class& c : planners_) weight += c.done_weight, seconds += c.done_seconds;
   double left = 0;  // Job seconds still to run.
   for (const Class& c : planners_)
     left += std::max(0.0, c.left_weight) *

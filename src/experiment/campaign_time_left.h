@@ -15,6 +15,7 @@ class TimeLeft {
   void pending(int planner, double weight);
   void finished(int planner, double weight, double seconds);
   double seconds(double elapsed) const;  // 0 until a job has finished.
+  bool known() const;                    // Whether one has (seconds() means something).
 
  private:
   struct Class {
