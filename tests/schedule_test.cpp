@@ -33,6 +33,31 @@ std::vector<Path> straight(const Scene& s) {
   return p;
 }
 
+// A pair both certified, none unresolved, with drone `moved` alone moved aside, up, onto `up`
+// and the other on its straight line.
+void expect_moved_up_alone(const Scene& s, const ScheduleReport& r, int moved, const Path& up) {
+  EXPECT_EQ(r.unresolved, 0);
+  EXPECT_EQ(r.certified, 2);
+  EXPECT_EQ(r.offset, 1);
+  EXPECT_STREQ(r.drones[moved].offset, "up");
+  EXPECT_STREQ(r.drones[1 - moved].offset, "");
+  EXPECT_EQ(r.paths[moved], up);
+  EXPECT_EQ(r.paths[1 - moved], straight(s)[1 - moved]);
+}
+
+// The deconfliction's paths flown in physics on its departures: the verdict passes and every
+// drone keeps S - 2 A from the others.
+void expect_flown_safe(const Scene& s, const ScheduleReport& r) {
+  FlightOptions o;
+  o.keep_log = false;
+  for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
+  const FlightResult f = fly(s, r.paths, o);
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
+  for (const DroneSummary& d : f.summary.drones)
+    EXPECT_GE(d.min_separation, r.rules.separation - 2 * r.rules.allowance);
+}
+
 // The scheduled position of each drone at every physics step, stepped here as the flight loop
 // does (the part of each step after the departure), and their smallest distance (m).
 double dense_min_distance(const Scene& s, const std::vector<Path>& paths,
@@ -182,22 +207,8 @@ TEST(ScheduleTest, HeadOnWithRoomIsMovedAsideAndFliesSafe) {
   // in physics both pass, at least S - 2 A apart.
   const Scene s = testing::head_on_scene({0, 0, 0}, {1000, 1000, 300}, Deconfliction::kTime);
   const ScheduleReport r = deconflict(s, straight(s), {});
-  EXPECT_EQ(r.unresolved, 0);
-  EXPECT_EQ(r.offset, 1);
-  EXPECT_EQ(r.certified, 2);
-  EXPECT_STREQ(r.drones[1].offset, "up");
-  EXPECT_STREQ(r.drones[0].offset, "");
-  const Path up = {{800, 500, 100}, {800, 500, 125}, {100, 500, 125}, {100, 500, 100}};
-  EXPECT_EQ(r.paths[1], up);
-  EXPECT_EQ(r.paths[0], straight(s)[0]);
-  FlightOptions o;
-  o.keep_log = false;
-  for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
-  const FlightResult f = fly(s, r.paths, o);
-  ASSERT_TRUE(f.error.empty()) << f.error;
-  EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
-  for (const DroneSummary& d : f.summary.drones)
-    EXPECT_GE(d.min_separation, r.rules.separation - 2 * r.rules.allowance);
+  expect_moved_up_alone(s, r, 1, {{800, 500, 100}, {800, 500, 125}, {100, 500, 125}, {100, 500, 100}});
+  expect_flown_safe(s, r);
 }
 
 TEST(ScheduleTest, DeconflictedCrossingFliesSafeInPhysics) {
@@ -329,27 +340,13 @@ TEST(ScheduleTest, APasserByOverAPadAnotherComesToRestOnIsMovedAside) {
   s.planner.deconfliction = Deconfliction::kTime;
   s.planner.max_delay = 5;
   const ScheduleReport r = deconflict(s, straight(s), {});
-  EXPECT_EQ(r.unresolved, 0);
-  EXPECT_EQ(r.certified, 2);
-  EXPECT_EQ(r.offset, 1);
-  EXPECT_STREQ(r.drones[0].offset, "up");
-  EXPECT_STREQ(r.drones[1].offset, "");
-  const Path up = {{100, 500, 100}, {100, 500, 125}, {900, 500, 125}, {900, 500, 100}};
-  EXPECT_EQ(r.paths[0], up);
-  EXPECT_EQ(r.paths[1], straight(s)[1]);
+  expect_moved_up_alone(s, r, 0, {{100, 500, 100}, {100, 500, 125}, {900, 500, 125}, {900, 500, 100}});
   EXPECT_EQ(r.drones[0].delay, 0);
   EXPECT_EQ(r.drones[1].delay, 0);
   // The nearest they come is B straight over A's pad: 25 m, less the certificate's slack.
   EXPECT_LE(r.drones[1].min_separation, 25 + 1e-9);
   EXPECT_GE(r.drones[1].min_separation, 25 - r.rules.slack - 1e-9);
-  FlightOptions o;
-  o.keep_log = false;
-  for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
-  const FlightResult f = fly(s, r.paths, o);
-  ASSERT_TRUE(f.error.empty()) << f.error;
-  EXPECT_TRUE(f.summary.pass) << (f.summary.reasons.empty() ? "" : f.summary.reasons[0]);
-  for (const DroneSummary& d : f.summary.drones)
-    EXPECT_GE(d.min_separation, r.rules.separation - 2 * r.rules.allowance);
+  expect_flown_safe(s, r);
 }
 
 // The hub family (scene/generate.h): each pad is an outbound drone's start and an inbound one's
