@@ -288,6 +288,33 @@ TEST(FlightVerdictTest, HeadwindIsWaitedForNotCutThrough) {
   EXPECT_GT(d.arrival_time, still.summary.drones[0].arrival_time + 1) << "no wait in the wind";
 }
 
+// headwind_headroom() against physics: a 1400 m straight leg at the default 15 m/s, in a steady
+// headwind 1 m/s within the headroom and 1.5 m/s beyond it. Within, the drone holds its speed
+// (it arrives within 0.5 s of its arrival in still air).
+// Beyond, its ground speed is at most 15 - 1.5 = 13.5 m/s on the leg's cruise (about 1300 m),
+// so it arrives at least 1300 / 13.5 - 1300 / 15 = 9.6 s later than in still air: 5 s asked.
+TEST(FlightVerdictTest, AHeadwindWithinTheHeadroomIsHeldAndOneBeyondItIsNot) {
+  Scene s = box_scene({0, 0, 0}, {1500, 300, 120}, {{{50, 150, 60}, {1450, 150, 60}}});
+  const double headroom = headwind_headroom(s);
+  ASSERT_GT(headroom, 1.5);
+  ASSERT_LT(headroom, 15);
+  const std::vector<Path> p = {{s.drones[0].start, s.drones[0].goal}};
+  auto arrival = [&](double headwind) {
+    Scene w = s;
+    w.disturbance.wind = {-headwind, 0, 0};
+    const FlightResult r = fly(w, p, {});
+    EXPECT_TRUE(r.error.empty()) << r.error;
+    EXPECT_TRUE(r.summary.drones[0].reached_goal) << "headwind " << headwind;
+    return r.summary.drones[0].arrival_time;
+  };
+  const double still = arrival(0);
+  EXPECT_LE(arrival(headroom - 1), still + 0.5) << "headroom " << headroom;
+  EXPECT_GE(arrival(headroom + 1.5), still + 5) << "headroom " << headroom;
+  // Without drag nothing holds it back.
+  s.flight.drag = false;
+  EXPECT_TRUE(std::isinf(headwind_headroom(s)));
+}
+
 // Three drones, each turning a right-angle corner with an obstacle inside the corner at just
 // over the certificate's margin from both legs (and the one at 6.6 m of the old certificate,
 // whose filleted reference cut the corner into the obstacle).

@@ -199,6 +199,9 @@ int run_fly(int argc, char** argv) {
 
   // 3 - Fly.
   print_flight_header(scene, options);
+  if (!options.departures.empty())
+    if (const std::string note = headroom_note(scene); !note.empty())
+      std::printf("swarmsim fly: schedule: %s\n", note.c_str());
   std::unique_ptr<Recorder> recorder;
   if (record.any())
     recorder = std::make_unique<Recorder>(

@@ -146,6 +146,11 @@ int run_validate(int argc, char** argv) {
   // 2 - Without --paths: plan with the scene's planner seed.
   if (planned_here) paths = plan_to_validate(scene, algo_name, *algorithm, out, paths_file, options.departures);
 
+  // A schedule in turbulence: how much headwind the airframe has in hand at the cruise speed.
+  if (!options.departures.empty())
+    if (const std::string note = headroom_note(scene); !note.empty())
+      std::printf("swarmsim validate: schedule: %s\n", note.c_str());
+
   // 3 - The trials; 4 - their outputs.
   const ValidationRun run = run_trials(scene, paths, options);
   write_validate_outputs(scene, run, options, out, paths_file, planned_here);

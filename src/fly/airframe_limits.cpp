@@ -9,6 +9,7 @@
 #include "common/number_format.h"
 #include "fly/atmosphere.h"
 #include "fly/tracker.h"
+#include "fly/turbulence.h"
 #include "model/mjcf.h"
 #include "scene/scene_validation.h"
 
@@ -55,6 +56,62 @@ void check_thrust_at_height(const Scene& scene, double z, const char* where) {
                          format_doubles("%.1f N, less than the %.1f N the airframe needs there (weight and "
                              "max_accel, with 20 %% in hand)",
                              4 * a.thrust_max * ratio, need / 0.8));
+}
+
+double headwind_headroom(const Scene& scene) {
+  const FlightSettings& fs = scene.flight;
+  if (!fs.drag) return INFINITY;
+  const mjModel* tm = quadrotor_template_model();
+  const Airframe a = read_airframe(tm, -1);
+  const double weight = a.mass * -tm->opt.gravity[2];
+  const EllipsoidFluid still = template_drag(fs, {});
+  // The pitch (rad) that holds airspeed V level: tan p = drag along / (weight - drag up), the
+  // drag taken with the body pitched by p (a fixed point, a few rounds), and the thrust it needs.
+  auto trim = [&](double V, double* thrust) {
+    double p = 0, f[3], t[3];
+    const double v[3] = {V, 0, 0}, w[3] = {0, 0, 0};
+    for (int round = 0; round < 50; ++round) {
+      const double c = std::cos(p), s = std::sin(p);
+      const double R[9] = {c, 0, s, 0, 1, 0, -s, 0, c};  // Body z tilted towards +x.
+      ellipsoid_fluid_wrench(still, R, v, w, f, t);
+      const double next = std::atan2(-f[0], weight - f[2]);
+      if (std::fabs(next - p) < 1e-12) break;
+      p = next;
+    }
+    *thrust = std::hypot(f[0], weight - f[2]);
+    return p;
+  };
+  const double max_tilt = std::atan(tracker_gains(a, fs).tan_max_tilt);
+  const double max_thrust = 4 * a.thrust_max;
+  auto beyond = [&](double V) {
+    double thrust = 0;
+    const double p = trim(V, &thrust);
+    return p >= max_tilt || thrust >= max_thrust;
+  };
+  double lo = 0, hi = fs.cruise_speed + 1;
+  while (!beyond(hi)) {
+    lo = hi, hi *= 2;
+    if (hi > 1e4) return INFINITY;
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (beyond(mid) ? hi : lo) = mid;
+  }
+  return lo - fs.cruise_speed;
+}
+
+std::string headroom_note(const Scene& scene) {
+  const DisturbanceSettings& ds = scene.disturbance;
+  if (ds.turbulence_w20 <= 0) return "";
+  double top = scene.lower.z;
+  for (const Drone& d : scene.drones) top = std::max({top, d.start.z, d.goal.z});
+  const double height = top - scene.lower.z;
+  const double sigma = dryden_parameters(height, ds.turbulence_w20).sigma_u;
+  const double h = headwind_headroom(scene);
+  return format_text("at %.3g m/s a drone meets at most %.2f m/s of headwind before its tilt "
+                     "limit, %.1f sigma_u of this turbulence (sigma_u %.2f m/s at %.0f m): a gust "
+                     "beyond it holds a drone off its schedule (docs/schedule.md)",
+                     scene.flight.cruise_speed, h, h / sigma, sigma, height);
 }
 
 void check_airframe_can_fly(const Scene& scene) {

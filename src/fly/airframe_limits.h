@@ -3,6 +3,8 @@
 // airframe's drag as the flight applies it.
 #pragma once
 
+#include <string>
+
 #include "common/vec3.h"
 #include "fly/fluid_drag.h"
 #include "scene/scene.h"
@@ -19,6 +21,17 @@ void check_airframe_can_fly(const Scene& scene);
 // With ISA air, InputError naming disturbance.air_density when the rotors cannot give the weight
 // and max_accel (with 20 % in hand) at height z of the scene frame; `where` names the point.
 void check_thrust_at_height(const Scene& scene, double z, const char* where);
+
+// The strongest steady headwind (m/s) a drone can meet while it holds flight.cruise_speed over the
+// ground in level flight: the airspeed at which, pitched so that its thrust holds the weight and
+// the drag (the drag geom tilted with it, as the flight applies it), it reaches the tracker's
+// tilt limit or the rotors' full thrust, less the cruise speed. Infinite without drag. A gust
+// beyond it holds the drone back, whatever the tracker does (docs/schedule.md).
+double headwind_headroom(const Scene& scene);
+
+// For a flight on a schedule in turbulence: the headroom against the turbulence's sigma_u at the
+// highest start or goal, in one line (no newline); empty without turbulence.
+std::string headroom_note(const Scene& scene);
 
 // The drag of the template's drag geom "drone_drag", as MuJoCo would apply it in air blowing at
 // mean_wind (m/s, world), or none when fs.drag is off. Throws std::runtime_error when the geom is
