@@ -105,6 +105,24 @@ TEST(OmplPeerTest, SecondDroneKeepsSafetyDistanceFromTheFirst) {
   const SwarmPlan plan = plan_swarm(s, *make_algorithm("ompl-rrtstar", s.planner), 11);
   for (const auto& f : check_feasibility(s, plan.paths())) EXPECT_TRUE(f.certified);
 }
+
+TEST(OmplPeerTest, AStartOnAnEarlierPathIsSaidWithoutSearching) {
+  // Drone 2 starts 10 m from drone 1's line (sd = 50 m): no path of it can be free, so RRT* is
+  // not run (OMPL would only log that it has no valid start) and the note says why.
+  std::string text = testing::small_scene("ompl_seconds = 0.05\n");
+  text.replace(text.find("[planner]"), 0,
+               "[[drone]]\nstart = [500, 510, 500]\ngoal = [500, 900, 500]\n");
+  text.replace(text.find("center = [500, 500, 500]"), 24, "center = [200, 200, 200]");
+  const Scene s = parse_scene(text, "two.toml");
+  const auto algo = make_algorithm("ompl-rrtstar", s.planner);
+  Rng rng(1);
+  const Path first = {s.drones[0].start, s.drones[0].goal};
+  ASSERT_NEAR(point_segment_distance(s.drones[1].start, first[0], first[1]), 10, 1e-9);
+  const DronePlan dp = algo->plan_drone(s, 1, {first}, rng);
+  EXPECT_EQ(dp.path, (Path{s.drones[1].start, s.drones[1].goal}));
+  EXPECT_NE(dp.note.find("RRT* not run: its start"), std::string::npos) << dp.note;
+  EXPECT_FALSE(check_feasibility(s, {first, dp.path})[1].certified);
+}
 #endif
 
 TEST(CmaesShortcutTest, PlanEndToEndOnAReducedBudget) {

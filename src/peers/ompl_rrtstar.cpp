@@ -139,6 +139,23 @@ DronePlan OmplRrtStar::plan_drone(const Scene& scene, int drone, const std::vect
   for (const Path& p : prior)
     for (std::size_t j = 0; j + 1 < p.size(); ++j) free.prior_segments.emplace_back(p[j], p[j + 1]);
   free.sd = rules.separation;
+  const Vec3 start = scene.drones[drone].start, goal = scene.drones[drone].goal;
+  DronePlan dp;
+  auto finish = [&] {  // Its cost parts, evaluations and one-point curve.
+    dp.cost = reported_cost(scene, drone, dp.path, prior);
+    dp.evaluations = free.checks;
+    dp.curve = {dp.cost.total};
+    return dp;
+  };
+  // A start or goal that is not free (an earlier path passes within the separation, as over a
+  // hub's pad) leaves RRT* nothing to search: the straight segment, and why.
+  for (const auto& [name, p] : {std::pair<const char*, Vec3>{"start", start}, {"goal", goal}})
+    if (!free.segment_free(p, p)) {
+      dp.path = {start, goal};
+      dp.note = std::string("RRT* not run: its ") + name +
+                " is not free of the obstacles, the ground or an earlier path";
+      return finish();
+    }
 
   // 2 - The box, the checks, start and goal.
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
@@ -152,7 +169,6 @@ DronePlan OmplRrtStar::plan_drone(const Scene& scene, int drone, const std::vect
   si->setStateValidityChecker(std::make_shared<Validity>(si, free));
   si->setMotionValidator(std::make_shared<Motion>(si, free));
   si->setup();
-  const Vec3 start = scene.drones[drone].start, goal = scene.drones[drone].goal;
   ob::ScopedState<ob::RealVectorStateSpace> s0(space), s1(space);
   for (int a = 0; a < 3; ++a) s0[a] = start[a], s1[a] = goal[a];
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -170,7 +186,6 @@ DronePlan OmplRrtStar::plan_drone(const Scene& scene, int drone, const std::vect
           : planner->solve(ob::timedPlannerTerminationCondition(s_.ompl_seconds));
 
   // 4 - The path, or the straight segment when RRT* found none.
-  DronePlan dp;
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     for (std::size_t i = 0; i < path.getStateCount(); ++i) dp.path.push_back(to_vec(path.getState(i)));
@@ -178,10 +193,7 @@ DronePlan OmplRrtStar::plan_drone(const Scene& scene, int drone, const std::vect
   } else {
     dp.path = {start, goal};
   }
-  dp.cost = reported_cost(scene, drone, dp.path, prior);
-  dp.evaluations = free.checks;
-  dp.curve = {dp.cost.total};
-  return dp;
+  return finish();
 }
 
 }  // namespace swarmsim
