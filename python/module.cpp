@@ -571,6 +571,10 @@ void bind_scene(py::module_& m) {
         d["obstacle_margin"] = r.obstacle_margin, d["ground_margin"] = r.ground_margin;
         d["separation"] = r.separation;
         return d;
+      })
+      .def("headwind_headroom", [](const Scene& s) {
+        validate_scene(s);
+        return headwind_headroom(s);
       });
 }
 

@@ -210,6 +210,12 @@ class Scene:
         """The certificate's margins (m): obstacle_margin, ground_margin, separation."""
         return self._data.certificate_rules()
 
+    def headwind_headroom(self):
+        """The strongest steady headwind (m/s) a drone holds flight.cruise_speed against before its
+        tilt limit or full thrust (inf without drag); a gust beyond it holds a drone back off its
+        schedule (docs/schedule.md)."""
+        return float(self._data.headwind_headroom())
+
     def validate(self):
         """Checks the scene's rules again (after attributes were changed); ValueError if broken."""
         self._data.validate()

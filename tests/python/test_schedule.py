@@ -53,3 +53,17 @@ def test_a_bad_deconfliction_is_a_value_error():
         assert "planner.deconfliction" in str(e)
     else:
         raise AssertionError("accepted")
+
+
+def test_the_headwind_headroom_is_the_airframes_airspeed_less_the_cruise():
+    # The airspeed at the tilt limit is the airframe's, whatever the cruise: 3 m/s slower over the
+    # ground leaves exactly 3 m/s more headwind in hand. Without drag nothing holds a drone back.
+    scene = swarmsim.Scene(toml=CROSSING, source="crossing.toml")
+    scene.flight.cruise_speed = 15.0
+    fast = scene.headwind_headroom()
+    scene.flight.cruise_speed = 12.0
+    slow = scene.headwind_headroom()
+    assert 0 < fast < 15
+    assert abs((slow - fast) - 3.0) < 1e-6
+    scene.flight.drag = False
+    assert scene.headwind_headroom() == float("inf")
