@@ -95,13 +95,19 @@ TEST(OmplPeerTest, RrtStarPathIsCertifiedFromStartToGoal) {
   EXPECT_THROW(algo->optimize(PathProblem(s, 0, {}), rng), std::logic_error);
 }
 
-TEST(OmplPeerTest, SecondDroneKeepsSafetyDistanceFromTheFirst) {
-  // Two drones whose straight lines cross at the box centre; sd = 50 m.
+// The small scene (drone 1 from (100, 500, 500) to (900, 500, 500), sd = 50 m), its obstacle
+// moved out of the way to (200, 200, 200), and a second drone from `start` to `goal`.
+Scene two_drones(const char* start, const char* goal) {
   std::string text = testing::small_scene("ompl_seconds = 0.05\n");
   text.replace(text.find("[planner]"), 0,
-               "[[drone]]\nstart = [500, 100, 700]\ngoal = [500, 900, 700]\n");
+               std::string("[[drone]]\nstart = ") + start + "\ngoal = " + goal + "\n");
   text.replace(text.find("center = [500, 500, 500]"), 24, "center = [200, 200, 200]");
-  const Scene s = parse_scene(text, "two.toml");
+  return parse_scene(text, "two.toml");
+}
+
+TEST(OmplPeerTest, SecondDroneKeepsSafetyDistanceFromTheFirst) {
+  // Two drones whose straight lines cross at the box centre; sd = 50 m.
+  const Scene s = two_drones("[500, 100, 700]", "[500, 900, 700]");
   const SwarmPlan plan = plan_swarm(s, *make_algorithm("ompl-rrtstar", s.planner), 11);
   for (const auto& f : check_feasibility(s, plan.paths())) EXPECT_TRUE(f.certified);
 }
@@ -109,11 +115,7 @@ TEST(OmplPeerTest, SecondDroneKeepsSafetyDistanceFromTheFirst) {
 TEST(OmplPeerTest, AStartOnAnEarlierPathIsSaidWithoutSearching) {
   // Drone 2 starts 10 m from drone 1's line (sd = 50 m): no path of it can be free, so RRT* is
   // not run (OMPL would only log that it has no valid start) and the note says why.
-  std::string text = testing::small_scene("ompl_seconds = 0.05\n");
-  text.replace(text.find("[planner]"), 0,
-               "[[drone]]\nstart = [500, 510, 500]\ngoal = [500, 900, 500]\n");
-  text.replace(text.find("center = [500, 500, 500]"), 24, "center = [200, 200, 200]");
-  const Scene s = parse_scene(text, "two.toml");
+  const Scene s = two_drones("[500, 510, 500]", "[500, 900, 500]");
   const auto algo = make_algorithm("ompl-rrtstar", s.planner);
   Rng rng(1);
   const Path first = {s.drones[0].start, s.drones[0].goal};
