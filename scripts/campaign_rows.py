@@ -20,15 +20,25 @@ def emit(lines, out_path=None):
             f.write(text)
 
 
-def arguments_and_rows(doc, name):
-    """The command line (RESULTS [--out FILE]) and the rows of RESULTS; exit 2 with one line
-    naming the file when it cannot be read."""
+def arguments_and_rows(doc, name, many=False, extra=None):
+    """The command line (RESULTS [--out FILE], or RESULTS... with many) and the rows of RESULTS;
+    with many, each row gets "run" (the index of its file), so that job numbers of different
+    campaigns stay apart. extra(parser) may add options. Exit 2 with one line naming the file
+    when it cannot be read."""
     p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("results")
+    p.add_argument("results", nargs="+" if many else None)
     p.add_argument("--out", help="write the table here too (Markdown)")
+    if extra:
+        extra(p)
     a = p.parse_args()
-    try:
-        return a, read_rows(a.results)
-    except (OSError, csv.Error, EOFError, UnicodeDecodeError) as e:
-        print("%s: error: %s: %s" % (name, a.results, e), file=sys.stderr)
-        sys.exit(2)
+    rows = []
+    for run, path in enumerate(a.results if many else [a.results]):
+        try:
+            file_rows = read_rows(path)
+        except (OSError, csv.Error, EOFError, UnicodeDecodeError) as e:
+            print("%s: error: %s: %s" % (name, path, e), file=sys.stderr)
+            sys.exit(2)
+        for r in file_rows:
+            r["run"] = run
+        rows += file_rows
+    return a, rows
