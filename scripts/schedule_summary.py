@@ -44,12 +44,15 @@ def main():
     for job_rows in jobs.values():
         r0 = job_rows[0]
         key = (r0["family"], int(r0["drones"]), r0["planner"])
-        c = cells.setdefault(key, {"n": 0, "certified": 0, "safe": 0, "makespan": [], "ratio": [],
+        c = cells.setdefault(key, {"n": 0, "certified": 0, "safe": 0, "both": 0, "makespan": [], "ratio": [],
                                    "total_delay": [], "delayed": [], "plan_s": []})
         c["n"] += 1
-        c["certified"] += all(r["certified"] == "1" for r in job_rows)
+        certified = all(r["certified"] == "1" for r in job_rows)
         flown = [r for r in job_rows if r["flights"] not in ("", "0")]
-        c["safe"] += bool(flown) and all(r["formation_pass"] not in ("", "0") for r in flown)
+        safe = bool(flown) and all(r["formation_pass"] not in ("", "0") for r in flown)
+        c["certified"] += certified
+        c["safe"] += safe
+        c["both"] += certified and safe
         c["plan_s"].append(float(r0["plan_seconds"]))
         timed = [r for r in job_rows if r["delay"] != ""]
         if timed:
@@ -102,7 +105,7 @@ def draw(cells, failed, path):
             for n in sizes:
                 c = cells.get((family, n, planner))
                 if c:
-                    xs.append(n), ys.append(100.0 * c["safe"] / c["n"])
+                    xs.append(n), ys.append(100.0 * c["both"] / c["n"])
                 elif (family, n, planner) in failed:
                     lost.append(n)
             marker = "os^vD"[k % 5]  # Planners at the same rate stay told apart.
