@@ -103,10 +103,14 @@ double headwind_headroom(const Scene& scene) {
 std::string headroom_note(const Scene& scene) {
   const DisturbanceSettings& ds = scene.disturbance;
   if (ds.turbulence_w20 <= 0) return "";
-  double top = scene.lower.z;
-  for (const Drone& d : scene.drones) top = std::max({top, d.start.z, d.goal.z});
-  const double height = top - scene.lower.z;
-  const double sigma = dryden_parameters(height, ds.turbulence_w20).sigma_u;
+  // The strongest sigma_u at any start or goal (low down it grows as the height falls).
+  double sigma = 0, height = 0;
+  for (const Drone& d : scene.drones)
+    for (const double z : {d.start.z, d.goal.z}) {
+      const double at = std::max(0.0, z - scene.lower.z);
+      const double s = dryden_parameters(at, ds.turbulence_w20).sigma_u;
+      if (s > sigma) sigma = s, height = at;
+    }
   const double h = headwind_headroom(scene);
   return format_text("at %.3g m/s a drone meets at most %.2f m/s of headwind before its tilt "
                      "limit, %.1f sigma_u of this turbulence (sigma_u %.2f m/s at %.0f m): a gust "

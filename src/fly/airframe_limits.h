@@ -29,8 +29,8 @@ void check_thrust_at_height(const Scene& scene, double z, const char* where);
 // beyond it holds the drone back, whatever the tracker does (docs/schedule.md).
 double headwind_headroom(const Scene& scene);
 
-// For a flight on a schedule in turbulence: the headroom against the turbulence's sigma_u at the
-// highest start or goal, in one line (no newline); empty without turbulence.
+// For a flight on a schedule in turbulence: the headroom against the turbulence's strongest
+// sigma_u at a start or goal, in one line (no newline); empty without turbulence.
 std::string headroom_note(const Scene& scene);
 
 // The drag of the template's drag geom "drone_drag", as MuJoCo would apply it in air blowing at
