@@ -19,16 +19,21 @@ void TimeLeft::finished(int planner, double weight, double seconds) {
   c.done_weight += weight, c.done_seconds += seconds, c.left_weight -= weight;
 }
 
+TimeLeft::Class TimeLeft::done() const {
+  Class all;
+  for (const Class& c : planners_) all.done_weight += c.done_weight, all.done_seconds += c.done_seconds;
+  return all;
+}
+
 bool TimeLeft::known() const {
-  double weight = 0, seconds = 0;
-  for (const Class& c : planners_) weight += c.done_weight, seconds += c.done_seconds;
-  return weight > 0 && seconds > 0;
+  const Class all = done();
+  return all.done_weight > 0 && all.done_seconds > 0;
 }
 
 double TimeLeft::seconds(double elapsed) const {
   if (!known()) return 0;
-  double weight = 0, seconds = 0;
-  for (const Class& c : planners_) weight += c.done_weight, seconds += c.done_seconds;
+  const Class all = done();
+  const double weight = all.done_weight, seconds = all.done_seconds;
   double left = 0;  // Job seconds still to run.
   for (const Class& c : planners_)
     left += std::max(0.0, c.left_weight) *

@@ -22,6 +22,7 @@ class TimeLeft {
     double done_weight = 0, done_seconds = 0, left_weight = 0;
   };
   Class& of(int planner);
+  Class done() const;  // The finished jobs of every planner: their weights and seconds summed.
   std::vector<Class> planners_;
 };
 
