@@ -493,6 +493,11 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
     const ReferenceLimits limits = reference_limits(scene.flight);
     const double d = rules.separation + 2 * rules.allowance;
     std::vector<int> diff;
+    // Drone i flies `track` delayed by j knots.
+    auto place = [&](int i, const ScheduledTrack& track, long j) {
+      best.tracks[i] = track.delayed(j, rules.knot);
+      best.dep[i] = asked[i] + j * rules.knot;
+    };
     // Drone i's path moved aside, against `in`: the smallest delay (its track and path set), or
     // -1 when no offset is placed and separated.
     auto aside = [&](int i, const SpaceTimeIndex& in) {
@@ -506,8 +511,7 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
         if (j < 0) continue;
         flown[i] = q;
         moved[i] = name;
-        best.tracks[i] = t.delayed(j, rules.knot);
-        best.dep[i] = asked[i] + j * rules.knot;
+        place(i, t, j);
         return j;
       }
       return -1L;
@@ -515,7 +519,7 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
     auto own = [&](int i) {
       const long j = index->smallest_free_delay(i, undelayed[i], rules.separation, rules.slack,
                                                 max_knots, diff);
-      if (j >= 0) best.tracks[i] = undelayed[i].delayed(j, rules.knot), best.dep[i] = asked[i] + j * rules.knot;
+      if (j >= 0) place(i, undelayed[i], j);
       return j;
     };
     for (const int i : best.unresolved) {
@@ -553,7 +557,7 @@ ScheduleReport deconflict(const Scene& scene, const std::vector<Path>& paths,
       }
       if (j < 0) {
         still.push_back(i);
-        best.tracks[i] = undelayed[i], best.dep[i] = asked[i];
+        place(i, undelayed[i], 0);  // Flown as asked, and reported.
       }
       taken[i] = 1;
       index->add(i, best.tracks[i]);
