@@ -36,21 +36,30 @@ void expect_exact(NearestDrones& nd, const std::vector<Vec3>& p,
   }
 }
 
+// A random swarm of 2 + rng() % spread drones in a box `extent` across and a tenth as high,
+// moved by up to 0.52 m at each of `calls` calls (a drone leaves the 1 m skin after two calls at
+// the soonest), checked against all pairs at every call; the lists' rebuilds.
+long long random_walk_checked(std::mt19937_64& rng, int spread, double extent, int calls,
+                              const NearestDrones::ForRange* for_range = nullptr) {
+  const int n = 2 + static_cast<int>(rng() % spread);
+  std::uniform_real_distribution<double> where(0, extent), step(-0.3, 0.3);
+  std::vector<Vec3> p(n);
+  for (Vec3& q : p) q = {where(rng), where(rng), where(rng) / 10};
+  NearestDrones nd(1.0);
+  for (int call = 0; call < calls; ++call) {
+    SCOPED_TRACE("call " + std::to_string(call));
+    expect_exact(nd, p, for_range);
+    for (Vec3& q : p) q = q + Vec3{step(rng), step(rng), step(rng)};
+  }
+  return nd.rebuilds();
+}
+
 TEST(NearestDronesTest, MatchesAllPairsOnMovingRandomSwarms) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
-    const int n = 2 + static_cast<int>(rng() % 150);
-    std::uniform_real_distribution<double> where(0, 200), step(-0.3, 0.3);
-    std::vector<Vec3> p(n);
-    for (Vec3& q : p) q = {where(rng), where(rng), where(rng) / 10};
-    NearestDrones nd(1.0);
-    for (int call = 0; call < 60; ++call) {
-      expect_exact(nd, p);
-      // Moves of up to 0.52 m: a drone leaves the 1 m skin after two calls at the soonest.
-      for (Vec3& q : p) q = q + Vec3{step(rng), step(rng), step(rng)};
-    }
-    EXPECT_GT(nd.rebuilds(), 1) << "the lists were never made again";
-    EXPECT_LE(nd.rebuilds(), 31) << "the lists were made more often than the moves ask";
+    const long long rebuilds = random_walk_checked(rng, 150, 200, 60);
+    EXPECT_GT(rebuilds, 1) << "the lists were never made again";
+    EXPECT_LE(rebuilds, 31) << "the lists were made more often than the moves ask";
   }
 }
 
@@ -63,17 +72,8 @@ TEST(NearestDronesTest, ListsMadeOnThreadsMatchAllPairs) {
   };
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 10; ++trial) {
-    const int n = 2 + static_cast<int>(rng() % 400);
-    std::uniform_real_distribution<double> where(0, 300), step(-0.3, 0.3);
-    std::vector<Vec3> p(n);
-    for (Vec3& q : p) q = {where(rng), where(rng), where(rng) / 10};
-    NearestDrones nd(1.0);
-    for (int call = 0; call < 40; ++call) {
-      SCOPED_TRACE("trial " + std::to_string(trial) + ", call " + std::to_string(call));
-      expect_exact(nd, p, &on_pool);
-      for (Vec3& q : p) q = q + Vec3{step(rng), step(rng), step(rng)};
-    }
-    EXPECT_GT(nd.rebuilds(), 1);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_GT(random_walk_checked(rng, 400, 300, 40, &on_pool), 1);
   }
 }
 
