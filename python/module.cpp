@@ -105,13 +105,20 @@ Array log_array(const FlightLog& log, int n) {
 }
 
 // The flight options the CLI's fly takes (scene_options.cpp: --no-drag, --turbulence,
-// --max-time, --disturbance-seed), applied the same way: the scene to fly and the options.
-Scene scene_to_fly(const Scene& given, bool no_drag, const std::string& turbulence) {
+// --max-time, --disturbance-seed), applied the same way: the scene to fly (its schedule's speed
+// in that turbulence, apply_schedule_speed) and the options. A plan's schedule made at
+// schedule_speed (m/s; 0: none said) must run at that speed, as paths.json's reader checks.
+Scene scene_to_fly(const Scene& given, bool no_drag, const std::string& turbulence,
+                   double schedule_speed) {
   Scene scene = given;
   validate_scene(scene);
   if (no_drag) scene.flight.drag = false;
   if (!turbulence.empty()) apply_turbulence_level(turbulence, scene.disturbance);
+  apply_schedule_speed(scene);
   check_airframe_can_fly(scene);
+  if (schedule_speed > 0)
+    if (const std::string rule = schedule_speed_rule(scene, schedule_speed); !rule.empty())
+      throw InputError("plan", "schedule.cruise_speed", rule);
   return scene;
 }
 
@@ -133,10 +140,10 @@ struct PyFlight {
 PyFlight run_fly(const Scene& given, const py::list& waypoints, py::object disturbance_seed,
                  double max_time, bool no_drag, const std::string& turbulence,
                  const std::string& algorithm, py::object plan_seed, const std::string& paths_file,
-                 const std::vector<double>& departures, const std::string& video,
-                 const std::string& poster, const std::string& camera, double timelapse,
-                 int width, int height, int fps) {
-  const Scene scene = scene_to_fly(given, no_drag, turbulence);
+                 const std::vector<double>& departures, double schedule_speed,
+                 const std::string& video, const std::string& poster, const std::string& camera,
+                 double timelapse, int width, int height, int fps) {
+  const Scene scene = scene_to_fly(given, no_drag, turbulence, schedule_speed);
   FlightOptions options = flight_options(scene, disturbance_seed, max_time);
   options.departures = departures;
   const std::vector<Path> paths = to_paths(waypoints);
@@ -185,8 +192,8 @@ PyFlight run_fly(const Scene& given, const py::list& waypoints, py::object distu
 py::dict run_validate(const Scene& given, const py::list& waypoints, int trials,
                       std::uint64_t seed, int threads, const std::string& turbulence,
                       bool no_drag, const std::string& paths_file,
-                      const std::vector<double>& departures) {
-  const Scene scene = scene_to_fly(given, no_drag, turbulence);
+                      const std::vector<double>& departures, double schedule_speed) {
+  const Scene scene = scene_to_fly(given, no_drag, turbulence, schedule_speed);
   if (trials < 1 || trials > 1000000)
     throw InputError("command line", "--trials", "must be an integer in [1, 1000000]");
   if (threads < 0 || threads > 1024)
@@ -251,8 +258,8 @@ py::dict run_validate(const Scene& given, const py::list& waypoints, int trials,
 class PySim {
  public:
   PySim(const Scene& given, const py::list& waypoints, bool no_drag, const std::string& turbulence,
-        double max_time, const std::vector<double>& departures)
-      : scene_(scene_to_fly(given, no_drag, turbulence)), paths_(to_paths(waypoints)),
+        double max_time, const std::vector<double>& departures, double schedule_speed)
+      : scene_(scene_to_fly(given, no_drag, turbulence, schedule_speed)), paths_(to_paths(waypoints)),
         max_time_(max_time), departures_(departures) {}
 
   // Starts a new flight with disturbance seed `seed` (None: the scene's); true while it runs.
@@ -649,6 +656,7 @@ void bind_plan(py::module_& m) {
           if (scene.planner.iterations < 1 || scene.planner.iterations > 1000000)
             throw InputError("command line", "--iterations", "must be an integer in [1, 1000000]");
           validate_scene(scene);
+          apply_schedule_speed(scene);  // As the CLI readies a scene to plan.
           const auto algorithm = make_algorithm(algo, scene.planner);
           const std::uint64_t s = seed.is_none() ? scene.planner.seed : seed.cast<std::uint64_t>();
           SwarmPlan plan;
@@ -675,14 +683,16 @@ void bind_plan(py::module_& m) {
     return l;
   });
 
-  m.def("parse_paths", [](const std::string& text, const std::string& source, const Scene& scene) {
+  m.def("parse_paths", [](const std::string& text, const std::string& source, const Scene& given) {
+    Scene scene = given;
+    apply_schedule_speed(scene);  // The speed the scene, as declared, schedules at.
     PathsFileInfo info;
     const std::vector<Path> paths = parse_paths(text, source, scene, &info);
     py::list l;
     for (const Path& p : paths) l.append(points_array(p));
     return py::make_tuple(l, info.algorithm,
                           info.has_seed ? py::object(py::int_(info.seed)) : py::object(py::none()),
-                          info.departures);
+                          info.departures, info.schedule_speed);
   });
 }
 
@@ -705,13 +715,14 @@ void bind_flight(py::module_& m) {
 
   m.def("fly", &run_fly, py::arg("scene"), py::arg("waypoints"), py::arg("disturbance_seed"),
         py::arg("max_time"), py::arg("no_drag"), py::arg("turbulence"), py::arg("algorithm"),
-        py::arg("plan_seed"), py::arg("paths_file"), py::arg("departures"), py::arg("video"),
+        py::arg("plan_seed"), py::arg("paths_file"), py::arg("departures"),
+        py::arg("schedule_speed"), py::arg("video"),
         py::arg("poster"),
         py::arg("camera"), py::arg("timelapse"), py::arg("width"), py::arg("height"),
         py::arg("fps"));
   m.def("validate", &run_validate, py::arg("scene"), py::arg("waypoints"), py::arg("trials"),
         py::arg("seed"), py::arg("threads"), py::arg("turbulence"), py::arg("no_drag"),
-        py::arg("paths_file"), py::arg("departures"));
+        py::arg("paths_file"), py::arg("departures"), py::arg("schedule_speed"));
   m.def("trial_seed", &trial_seed);
 }
 
@@ -719,7 +730,7 @@ void bind_flight(py::module_& m) {
 void bind_sim(py::module_& m) {
   py::class_<PySim>(m, "SimCore")
       .def(py::init<const Scene&, const py::list&, bool, const std::string&, double,
-                    const std::vector<double>&>())
+                    const std::vector<double>&, double>())
       .def("reset", &PySim::reset)
       .def("step", &PySim::step)
       .def("observation", &PySim::observation)

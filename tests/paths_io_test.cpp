@@ -147,6 +147,42 @@ TEST(PathsIoTest, APathMovedAsideIsWrittenAndReadBack) {
   EXPECT_EQ(back[1], up);
 }
 
+// A schedule says the speed it was made for; read against a flight at another speed (its
+// cruise lowered for turbulence, apply_schedule_speed) it is refused, naming both; a malformed
+// speed is refused; files without one read as before (their arrivals still checked).
+TEST(PathsIoTest, AScheduleIsReadOnlyAtTheSpeedItWasMadeFor) {
+  const Scene s = testing::head_on_scene({0, 0, 0}, {1000, 1000, 300}, Deconfliction::kTime);
+  const std::string text = paths_json(plan_swarm(s, *make_algorithm("tangent", s.planner), 1), s);
+  EXPECT_EQ(nlohmann::json::parse(text)["schedule"]["cruise_speed"], 15.0);
+  PathsFileInfo info;
+  parse_paths(text, "paths.json", s, &info);
+  EXPECT_EQ(info.schedule_speed, 15.0);
+  Scene slower = s;
+  slower.flight.asked_cruise_speed = 15, slower.flight.cruise_speed = 13.25;
+  auto error = [](const std::string& json, const Scene& scene) -> std::string {
+    try {
+      parse_paths(json, "paths.json", scene);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string e = error(text, slower);
+  EXPECT_NE(e.find("field 'schedule.cruise_speed': is 15 m/s but this flight's cruise speed is "
+                   "13.25 m/s (flight.cruise_speed 15 lowered"),
+            std::string::npos)
+      << e;
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["schedule"]["cruise_speed"] = "fast";
+  EXPECT_NE(error(j.dump(), s).find("'schedule.cruise_speed': must be a finite speed above 0"),
+            std::string::npos);
+  j["schedule"]["cruise_speed"] = -15;
+  EXPECT_NE(error(j.dump(), s).find("'schedule.cruise_speed': must be a finite speed above 0"),
+            std::string::npos);
+  j["schedule"].erase("cruise_speed");
+  EXPECT_EQ(error(j.dump(), s), "");
+}
+
 TEST(PathsIoTest, SeedAndAlgorithmReadInEveryForm) {
   // This version's form: a "0x..." string; decimal text; and the plain integer, 0-based "drone"
   // and "success" of earlier files (read the same: paths by the array's order).

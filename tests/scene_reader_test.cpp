@@ -55,7 +55,7 @@ TEST(PlannerSettingsTable, KeysAreUniqueAndEveryOneIsDocumented) {
     EXPECT_EQ(integer, s.integer != nullptr) << s.key;
     EXPECT_EQ(number, s.number != nullptr) << s.key;
   }
-  EXPECT_EQ(keys.size(), 36u);
+  EXPECT_EQ(keys.size(), 37u);
 }
 
 TEST(PlannerSettingsTable, EveryNumericSettingIsReadIntoItsMember) {

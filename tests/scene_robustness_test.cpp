@@ -148,6 +148,9 @@ TEST(SceneRobustnessTest, NegativeSizes) {
                   "flight.reference_smoothing");
   expect_rejected(testing::small_scene("deconfliction = \"sometimes\"\n"), "deconfliction");
   expect_rejected(testing::small_scene("max_delay = -1\n"), "planner.max_delay");
+  for (const char* bad : {"-1", "21", "nan", "\"high\""})
+    expect_rejected(testing::small_scene(std::string("schedule_headroom = ") + bad + "\n"),
+                    "planner.schedule_headroom");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [100, 0, 0]\n", "disturbance.wind");
   expect_rejected(testing::small_scene() + "[disturbance]\nwind = [1, 0]\n", "disturbance.wind");
   // The wind's old place names its new one.

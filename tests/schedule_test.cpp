@@ -76,6 +76,72 @@ double dense_min_distance(const Scene& s, const std::vector<Path>& paths,
   return best;
 }
 
+// The Dryden low-altitude sigma_u (MIL-HDBK-1797, docs/disturbance.md) at h m above the ground
+// for W20 (m/s): sigma_w = 0.1 W20, sigma_u = sigma_w / (0.177 + 0.000823 h_ft)^0.4.
+double low_altitude_sigma_u(double h, double w20) {
+  const double ft = std::max(10.0, h / 0.3048);
+  return 0.1 * w20 / std::pow(0.177 + 0.000823 * ft, 0.4);
+}
+
+// apply_schedule_speed: under "time" in light turbulence (W20 15 kt) the cruise speed is the
+// airframe's level airspeed less the mean wind and 6 sigma_u at the lowest start or goal
+// (60 m: sigma_u = 0.7717 / 0.33901^0.4 = 1.1894 m/s), the scene's own kept; again it gives the
+// same, and without turbulence, under "space", with 0 or without drag the cruise is the scene's.
+TEST(ScheduleTest, AScheduleInTurbulenceFliesSlowerByItsHeadroom) {
+  Scene s = testing::box_scene({0, 0, 0}, {1000, 1000, 300},
+                               {{{0, 500, 100}, {1000, 500, 60}}, {{500, 0, 120}, {500, 1000, 100}}},
+                               {}, 20.0, "gusty");
+  s.planner.deconfliction = Deconfliction::kTime;
+  ASSERT_TRUE(set_turbulence_level("light", s.disturbance));
+  const double w20 = 15 * 0.514444;
+  const double sigma = low_altitude_sigma_u(60, w20);
+  EXPECT_NEAR(sigma, 1.1894, 1e-4);
+  const double limit = max_level_airspeed(s.flight);
+  ASSERT_GT(limit, 15);
+  ASSERT_LT(limit - 6 * sigma, 15);
+  apply_schedule_speed(s);
+  EXPECT_NEAR(s.flight.cruise_speed, limit - 6 * sigma, 1e-9);
+  EXPECT_EQ(s.flight.asked_cruise_speed, 15);
+  EXPECT_NEAR(headwind_headroom(s), 6 * sigma, 1e-9);  // What it keeps in hand.
+  EXPECT_NE(headroom_note(s).find("instead of flight.cruise_speed 15"), std::string::npos)
+      << headroom_note(s);
+  const double once = s.flight.cruise_speed;
+  apply_schedule_speed(s);
+  EXPECT_EQ(s.flight.cruise_speed, once);
+  // A mean wind of 5 m/s is taken off too.
+  s.disturbance.wind = {3, -4, 0};
+  apply_schedule_speed(s);
+  EXPECT_NEAR(s.flight.cruise_speed, limit - 5 - 6 * sigma, 1e-9);
+  s.disturbance.wind = {};
+  // Each of these leaves the scene's own speed.
+  auto own_speed = [&](auto change) {
+    Scene t = s;
+    change(t);
+    apply_schedule_speed(t);
+    return t.flight.cruise_speed == 15 && t.flight.asked_cruise_speed == 0;
+  };
+  EXPECT_TRUE(own_speed([](Scene& t) { set_turbulence_level("none", t.disturbance); }));
+  EXPECT_TRUE(own_speed([](Scene& t) { t.planner.deconfliction = Deconfliction::kSpace; }));
+  EXPECT_TRUE(own_speed([](Scene& t) { t.planner.schedule_headroom = 0; }));
+  EXPECT_TRUE(own_speed([](Scene& t) { t.flight.drag = false; }));
+  // A scene already slow enough keeps its speed.
+  Scene slow = s;
+  slow.flight.cruise_speed = slow.flight.asked_cruise_speed = 0;
+  slow.flight.cruise_speed = 10;
+  apply_schedule_speed(slow);
+  EXPECT_EQ(slow.flight.cruise_speed, 10);
+  // Severe turbulence (W20 45 kt, sigma_u 3.57 m/s) with 20 sigma_u in hand leaves nothing.
+  Scene severe = s;
+  set_turbulence_level("severe", severe.disturbance);
+  severe.planner.schedule_headroom = 20;
+  try {
+    apply_schedule_speed(severe);
+    ADD_FAILURE() << "a headroom beyond the airframe was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), std::string("planner.schedule_headroom"));
+  }
+}
+
 TEST(ScheduleTest, SceneFilesChooseTheDeconfliction) {
   EXPECT_EQ(parse_scene(testing::small_scene(), "s.toml").planner.deconfliction, Deconfliction::kSpace);
   const Scene t = parse_scene(testing::small_scene("deconfliction = \"time\"\nmax_delay = 30\n"), "t.toml");

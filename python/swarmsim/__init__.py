@@ -265,6 +265,10 @@ class Plan:
             if len(departures) != len(self.waypoints):
                 departures = np.zeros(len(self.waypoints))
         self.departures = np.array(departures, dtype=float)
+        # The speed the schedule was made for (m/s; 0: no schedule said one): a flight must run it.
+        schedule = d.get("schedule")
+        speed = schedule.get("cruise_speed", 0.0) if isinstance(schedule, dict) else 0.0
+        self.schedule_speed = float(speed) if isinstance(speed, (int, float)) else 0.0
         feas = [dr.get("feasibility", {}) for dr in drones]
         self.feasibility = feas
         self.certified = np.array([bool(dr.get("certified", f.get("certified", False)))
@@ -314,7 +318,7 @@ class Plan:
                     text = f.read()
             except OSError as e:
                 raise ValueError("%s: cannot read: %s" % (source, e.strerror)) from None
-        waypoints, _, _, departures = _core.parse_paths(text, source, scene._data)
+        waypoints, _, _, departures, _ = _core.parse_paths(text, source, scene._data)
         return cls(text, waypoints, source=source, departures=departures)
 
     def __len__(self):
@@ -350,9 +354,12 @@ def _waypoints(scene, plan_or_paths):
     return None, [np.asarray(w, float) for w in plan_or_paths]
 
 
-def _departures(p):
-    """The schedule a Plan carries (its drones' departures, s); none for bare waypoints."""
-    return [] if p is None else [float(t) for t in p.departures]
+def _schedule(p):
+    """The schedule a Plan carries: its drones' departures (s) and the cruise speed it was made
+    for (m/s, 0 when not said); none for bare waypoints."""
+    if p is None:
+        return [], 0.0
+    return [float(t) for t in p.departures], float(p.schedule_speed)
 
 
 def _plan_source(p):
@@ -474,7 +481,7 @@ def fly(scene, plan, disturbance_seed=None, max_time=None, no_drag=False, turbul
                                                         turbulence)
     algorithm, plan_seed, paths_file = _plan_source(p)
     result = _core.fly(scene._data, waypoints, seed, max_time, no_drag, turbulence, algorithm,
-                       plan_seed, paths_file, _departures(p), os.fspath(video) if video else "",
+                       plan_seed, paths_file, *_schedule(p), os.fspath(video) if video else "",
                        os.fspath(poster) if poster else "", camera, float(timelapse), int(width),
                        int(height), int(fps))
     return Flight(result)
@@ -543,7 +550,7 @@ def validate(scene, plan, trials=100, seed=None, threads=0, turbulence=None, no_
             raise ValueError("command line: field '%s': must be an integer, got '%s'" % (what, v))
     paths_file = (p.source or "") if p is not None and p.source not in (None, "<string>") else ""
     d = _core.validate(scene._data, waypoints, int(trials), _seed(seed, "--seed"), int(threads),
-                       turbulence or "", bool(no_drag), paths_file, _departures(p))
+                       turbulence or "", bool(no_drag), paths_file, *_schedule(p))
     return Validation(d)
 
 

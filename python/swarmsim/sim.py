@@ -56,7 +56,7 @@ class Sim:
 
     def __init__(self, scene, plan, command="thrust_rates", action_repeat=1, max_time=None,
                  no_drag=False, turbulence=None, inplace_observation=False):
-        from . import _scene, _waypoints, _flight_args, _plan_source, _departures
+        from . import _scene, _waypoints, _flight_args, _plan_source, _schedule
         scene = _scene(scene)
         p, waypoints = _waypoints(scene, plan)
         if command not in _KINDS:
@@ -71,7 +71,7 @@ class Sim:
         self.action_repeat = int(action_repeat)
         self.drones = scene.drone_count
         self._core = _core.SimCore(scene._data, waypoints, no_drag, turbulence, max_time,
-                                   _departures(p))
+                                   *_schedule(p))
         self._core.set_plan_source(*_plan_source(p))
         self._ideal = not self._core.sensor_noise()
         self.inplace_observation = bool(inplace_observation)

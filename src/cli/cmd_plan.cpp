@@ -45,6 +45,8 @@ int run_plan(int argc, char** argv) {
               to_string(p.cost));
   if (args.has("--shift"))
     std::printf("  scene translated by (%s) m\n", args.get("--shift", "").c_str());
+  if (scene.flight.asked_cruise_speed > 0)
+    std::printf("  schedule: %s\n", headroom_note(scene).c_str());
   // FV < failure_threshold is the paper's criterion (1.13 on its scene), labelled as such; the
   // certificate below says whether the flight can fly a path.
   char paper_column[32];

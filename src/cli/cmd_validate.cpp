@@ -121,7 +121,7 @@ int run_validate(int argc, char** argv) {
     throw InputError("command line", "SCENE", "exactly one scene file is expected, got " +
                                                   std::to_string(args.positional().size()));
   Scene scene = load_scene(args.positional()[0]);
-  apply_turbulence_option(args, scene);
+  apply_turbulence_option(args, scene);  // And the schedule's speed in it.
   check_airframe_can_fly(scene);
   ValidationOptions options;
   options.trials = static_cast<int>(args.get_int("--trials", 100, 1, 1000000));

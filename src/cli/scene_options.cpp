@@ -25,6 +25,7 @@ Scene load_scene_with_overrides(const Args& args) {
   s.planner.iterations =
       static_cast<int>(args.get_int("--iterations", s.planner.iterations, 1, 1000000));
   if (args.has("--shift")) s = translated(s, parse_shift(args.get("--shift", "")));
+  apply_schedule_speed(s);
   return s;
 }
 
@@ -48,6 +49,7 @@ OptionSpec disturbance_seed_option() {
 
 void apply_turbulence_option(const Args& args, Scene& scene) {
   if (args.has("--turbulence")) apply_turbulence_level(args.get("--turbulence", ""), scene.disturbance);
+  apply_schedule_speed(scene);  // The turbulence flown sets the speed of a schedule.
 }
 
 std::uint64_t disturbance_seed_of(const Args& args, const Scene& scene) {

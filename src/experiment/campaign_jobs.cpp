@@ -108,6 +108,7 @@ Scene job_scene(const CampaignSpec& spec, const std::vector<CampaignScene>& scen
   TableReader r(overrides, "planner[" + std::to_string(job.planner + 1) + "]", spec.source);
   read_planner_settings(r, scene.planner);
   if (!spec.turbulence.empty()) set_turbulence_level(spec.turbulence, scene.disturbance);
+  apply_schedule_speed(scene);
   return scene;
 }
 

@@ -58,8 +58,7 @@ void check_thrust_at_height(const Scene& scene, double z, const char* where) {
                              4 * a.thrust_max * ratio, need / 0.8));
 }
 
-double headwind_headroom(const Scene& scene) {
-  const FlightSettings& fs = scene.flight;
+double max_level_airspeed(const FlightSettings& fs) {
   if (!fs.drag) return INFINITY;
   const mjModel* tm = quadrotor_template_model();
   const Airframe a = read_airframe(tm, -1);
@@ -88,7 +87,7 @@ double headwind_headroom(const Scene& scene) {
     const double p = trim(V, &thrust);
     return p >= max_tilt || thrust >= max_thrust;
   };
-  double lo = 0, hi = fs.cruise_speed + 1;
+  double lo = 0, hi = 16;
   while (!beyond(hi)) {
     lo = hi, hi *= 2;
     if (hi > 1e4) return INFINITY;
@@ -97,25 +96,84 @@ double headwind_headroom(const Scene& scene) {
     const double mid = 0.5 * (lo + hi);
     (beyond(mid) ? hi : lo) = mid;
   }
-  return lo - fs.cruise_speed;
+  return lo;
 }
 
-std::string headroom_note(const Scene& scene) {
+double headwind_headroom(const Scene& scene) {
+  return max_level_airspeed(scene.flight) - scene.flight.cruise_speed;
+}
+
+namespace {
+
+// The strongest sigma_u (m/s) at any start or goal (low down it grows as the height falls), and
+// that height above the ground (m).
+double strongest_sigma_u(const Scene& scene, double* height) {
   const DisturbanceSettings& ds = scene.disturbance;
-  if (ds.turbulence_w20 <= 0) return "";
-  // The strongest sigma_u at any start or goal (low down it grows as the height falls).
-  double sigma = 0, height = 0;
+  double sigma = 0;
+  *height = 0;
+  if (ds.turbulence_w20 <= 0) return 0;
   for (const Drone& d : scene.drones)
     for (const double z : {d.start.z, d.goal.z}) {
       const double at = std::max(0.0, z - scene.lower.z);
       const double s = dryden_parameters(at, ds.turbulence_w20).sigma_u;
-      if (s > sigma) sigma = s, height = at;
+      if (s > sigma) sigma = s, *height = at;
     }
+  return sigma;
+}
+
+bool lowers_schedule_speed(const Scene& scene) {
+  const DisturbanceSettings& ds = scene.disturbance;
+  return scene.planner.deconfliction == Deconfliction::kTime &&
+         scene.planner.schedule_headroom > 0 && scene.flight.drag && ds.turbulence_w20 > 0;
+}
+
+}  // namespace
+
+void apply_schedule_speed(Scene& scene) {
+  FlightSettings& fs = scene.flight;
+  if (fs.asked_cruise_speed > 0) fs.cruise_speed = fs.asked_cruise_speed, fs.asked_cruise_speed = 0;
+  if (!lowers_schedule_speed(scene)) return;
+  double height = 0;
+  const double sigma = strongest_sigma_u(scene, &height);
+  const double wind = norm(scene.disturbance.wind);
+  const double k = scene.planner.schedule_headroom;
+  const double limit = max_level_airspeed(fs);
+  const double speed = limit - wind - k * sigma;
+  if (speed >= fs.cruise_speed) return;
+  if (!(speed >= 0.5))
+    throw InputError(scene.source, "planner.schedule_headroom",
+                     format_doubles("%g sigma_u of headwind in hand leaves no speed to schedule: the "
+                                    "airframe holds %.2f m/s of airspeed level, ",
+                                    k, limit) +
+                         format_doubles("the mean wind takes %.2f m/s and %g sigma_u %.2f m/s "
+                                        "(at least 0.5 m/s must remain; lower it, or 0 for none)",
+                                        wind, k, k * sigma));
+  fs.asked_cruise_speed = fs.cruise_speed;
+  fs.cruise_speed = speed;
+}
+
+std::string headroom_note(const Scene& scene) {
+  const DisturbanceSettings& ds = scene.disturbance;
+  const FlightSettings& fs = scene.flight;
+  if (ds.turbulence_w20 <= 0) return "";
+  const double wind = norm(ds.wind);
+  double height = 0;
+  const double sigma = strongest_sigma_u(scene, &height);
   const double h = headwind_headroom(scene);
-  return format_text("at %.3g m/s a drone meets at most %.2f m/s of headwind before its tilt "
-                     "limit, %.1f sigma_u of this turbulence (sigma_u %.2f m/s at %.0f m): a gust "
-                     "beyond it holds a drone off its schedule (docs/schedule.md)",
-                     scene.flight.cruise_speed, h, h / sigma, sigma, height);
+  const std::string beyond_wind =
+      wind > 0 ? format_text(" beyond the mean wind's %.2f m/s", wind) : std::string();
+  const std::string turbulence =
+      format_text("sigma_u %.2f m/s at %.0f m", sigma, height) + beyond_wind;
+  if (fs.asked_cruise_speed > 0)
+    return format_text("cruise %.4g m/s instead of flight.cruise_speed %.4g, keeping "
+                       "planner.schedule_headroom = %g sigma_u of headwind in hand (%s): %.2f m/s "
+                       "before the tilt limit (docs/schedule.md)",
+                       fs.cruise_speed, fs.asked_cruise_speed, scene.planner.schedule_headroom,
+                       turbulence.c_str(), h);
+  return format_text("at %.4g m/s a drone meets at most %.2f m/s of headwind before its tilt "
+                     "limit, %.1f sigma_u of this turbulence (%s): a gust beyond it holds a drone "
+                     "off its schedule (docs/schedule.md)",
+                     fs.cruise_speed, h, (h - wind) / sigma, turbulence.c_str());
 }
 
 void check_airframe_can_fly(const Scene& scene) {

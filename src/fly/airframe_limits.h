@@ -22,15 +22,30 @@ void check_airframe_can_fly(const Scene& scene);
 // and max_accel (with 20 % in hand) at height z of the scene frame; `where` names the point.
 void check_thrust_at_height(const Scene& scene, double z, const char* where);
 
+// The largest airspeed (m/s) the airframe holds in level flight: the one at which, pitched so
+// that its thrust holds the weight and the drag (the drag geom tilted with it, as the flight
+// applies it), it reaches the tracker's tilt limit or the rotors' full thrust. Infinite without
+// drag.
+double max_level_airspeed(const FlightSettings& fs);
+
 // The strongest steady headwind (m/s) a drone can meet while it holds flight.cruise_speed over the
-// ground in level flight: the airspeed at which, pitched so that its thrust holds the weight and
-// the drag (the drag geom tilted with it, as the flight applies it), it reaches the tracker's
-// tilt limit or the rotors' full thrust, less the cruise speed. Infinite without drag. A gust
-// beyond it holds the drone back, whatever the tracker does (docs/schedule.md).
+// ground in level flight: max_level_airspeed less the cruise speed. A gust beyond it holds the
+// drone back, whatever the tracker does (docs/schedule.md).
 double headwind_headroom(const Scene& scene);
 
-// For a flight on a schedule in turbulence: the headroom against the turbulence's strongest
-// sigma_u at a start or goal, in one line (no newline); empty without turbulence.
+// Under deconfliction "time" in turbulence (with drag): lowers flight.cruise_speed to
+//   max_level_airspeed - |mean wind| - planner.schedule_headroom * sigma_u,
+// sigma_u the turbulence's strongest at any start or goal, when that is less, and keeps the
+// scene's own in flight.asked_cruise_speed; else the cruise speed is the scene's. Idempotent: it
+// starts from the scene's own each time, so it can follow a change of the turbulence. InputError
+// naming planner.schedule_headroom when less than 0.5 m/s would remain. Called wherever a scene
+// is readied to plan or fly (the CLI, the campaign, the Python module), before a paths file is
+// read against it: the schedule and its flight run at the one speed.
+void apply_schedule_speed(Scene& scene);
+
+// For a flight on a schedule in turbulence: the cruise speed it flies when
+// apply_schedule_speed lowered it, and the headroom against the turbulence's strongest sigma_u at
+// a start or goal, in one line (no newline); empty in still air.
 std::string headroom_note(const Scene& scene);
 
 // The drag of the template's drag geom "drone_drag", as MuJoCo would apply it in air blowing at

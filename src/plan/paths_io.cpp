@@ -29,6 +29,7 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
     // The schedule (docs/schedule.md): its rule and what deconfliction cost.
     const ScheduleReport& r = plan.schedule;
     j["schedule"] = {{"deconfliction", to_string(scene.planner.deconfliction)},
+                     {"cruise_speed", scene.flight.cruise_speed},
                      {"separation", r.rules.separation},
                      {"allowance", r.rules.allowance},
                      {"knot", r.rules.knot},
@@ -198,6 +199,15 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
                to_string(scene.planner.deconfliction) +
                "\" (fly a plan with the scene, or the setting, it was planned with)");
     timed = rule == "time";
+    // The speed the schedule runs at (files before it was written: the scene's).
+    if (sj.contains("cruise_speed")) {
+      const auto& v = sj["cruise_speed"];
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || !(v.get<double>() > 0))
+        fail("schedule.cruise_speed", "must be a finite speed above 0 m/s");
+      found.schedule_speed = v.get<double>();
+      if (const std::string rule = schedule_speed_rule(scene, found.schedule_speed); !rule.empty())
+        fail("schedule.cruise_speed", rule);
+    }
   }
   const auto& drones = j["drones"];
   if (drones.size() != scene.drones.size())
@@ -269,6 +279,19 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
   }
   if (info) *info = found;
   return paths;
+}
+
+std::string schedule_speed_rule(const Scene& scene, double speed) {
+  const FlightSettings& fs = scene.flight;
+  if (std::fabs(speed - fs.cruise_speed) <= 1e-9 * fs.cruise_speed) return "";
+  std::string why = format_doubles("is %.6g m/s but this flight's cruise speed is %.6g m/s", speed,
+                                   fs.cruise_speed);
+  if (fs.asked_cruise_speed > 0)
+    why += format_doubles(" (flight.cruise_speed %.6g lowered to keep planner.schedule_headroom in "
+                          "this turbulence)",
+                          fs.asked_cruise_speed);
+  return why + ": a schedule holds only at the speed it was made for (plan again with the "
+               "turbulence it is flown in)";
 }
 
 std::vector<Path> read_paths(const std::string& file, const Scene& scene, PathsFileInfo* info) {

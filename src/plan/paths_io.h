@@ -32,9 +32,16 @@ struct PathsFileInfo {
   // Each drone's "departure" (s after the flight's start, in [0, kMaxDeparture]; 0 when absent): its
   // reference waits at the start until then (docs/formats.md, the schedule).
   std::vector<double> departures;
+  // The schedule's "cruise_speed" (m/s), the one it was made for; 0 when the file has none.
+  double schedule_speed = 0;
   bool has_seed = false;         // "seed" present: a "0x..." or decimal string, or (earlier
   std::uint64_t seed = 0;        // files) a non-negative integer.
 };
+
+// Empty when a schedule made at `speed` (m/s) runs at the scene's flight.cruise_speed (equal
+// within 1e-9 of it), else the rule it breaks, naming both speeds (and the scene's own when
+// apply_schedule_speed lowered it), for an InputError on "schedule.cruise_speed".
+std::string schedule_speed_rule(const Scene& scene, double speed);
 
 // Reads paths.json and checks it against the scene: one path per drone, each at least two
 // waypoints, finite, inside the bounds, starting at its drone's start and ending at its goal

@@ -104,6 +104,10 @@ std::vector<PlannerSetting> make_table() {
              "must be in [0, 1e4] m (0 = half of flight.corridor)",
              "how far a drone may be off its scheduled position under \"time\" (m); 0 = half "
              "the corridor"),
+      number("schedule_headroom", &P::schedule_headroom, closed(0, 20),
+             "must be in [0, 20] sigma_u (0 = the cruise speed as given)",
+             "headwind in hand under \"time\" in turbulence, in sigma_u beyond the mean "
+             "wind: the cruise speed is lowered until the airframe has it; 0 = none"),
   };
 }
 

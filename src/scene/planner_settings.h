@@ -83,6 +83,10 @@ struct PlannerSettings {
   // verdict's limit. 0 = half the corridor (the tracker's cross-track bound); larger values also
   // cover along-track lag, which the corridor does not bound (docs/schedule.md).
   double schedule_allowance = 0;
+  // Under "time" in turbulence: the headwind, in sigma_u of the turbulence beyond the mean
+  // wind, a drone keeps in hand at its scheduled speed; the cruise speed is lowered until the
+  // airframe has it (docs/schedule.md). 0 = the cruise speed as given.
+  double schedule_headroom = 6;
   // The paper's cost of the paths of tangent and ompl-rrtstar, which do not minimise it
   // (docs/planners.md): its F_mc sums over every pair of drones and F_oc over every drone and
   // obstacle, O(n^2), most of a 1000-drone plan's time; "skip" reports F_pl alone. Planners

@@ -25,6 +25,10 @@ struct Drone {
 // in docs/flight.md.
 struct FlightSettings {
   double cruise_speed = 15.0;    // Reference speed along the planned polyline (m/s).
+  // The scene's own cruise_speed when a schedule in turbulence flies slower to keep
+  // planner.schedule_headroom in hand (apply_schedule_speed, fly/airframe_limits.h); 0 = not
+  // lowered.
+  double asked_cruise_speed = 0;
   double goal_tolerance = 5.0;   // A drone has arrived when within this of its goal (m).
   bool drag = true;              // MuJoCo air density/viscosity on.
   // Apply the ellipsoid model's added-mass ("Munk") moment (rho m_a v) x v, as MuJoCo does. Off

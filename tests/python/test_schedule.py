@@ -67,3 +67,29 @@ def test_the_headwind_headroom_is_the_airframes_airspeed_less_the_cruise():
     assert abs((slow - fast) - 3.0) < 1e-6
     scene.flight.drag = False
     assert scene.headwind_headroom() == float("inf")
+
+
+def test_a_schedule_in_turbulence_is_slower_and_flies_only_at_its_speed():
+    # Declared light turbulence: the plan's schedule runs at the airframe's level airspeed less
+    # 6 sigma_u (planner.schedule_headroom), which leaves exactly that headwind in hand; the scene
+    # as given keeps its 15 m/s. Flown in still air (a slower schedule at another speed) the plan
+    # is refused, naming the field, before any flight.
+    gusty = swarmsim.Scene(toml=CROSSING + "[disturbance]\nturbulence = \"light\"\n",
+                           source="gusty.toml")
+    plan = swarmsim.plan(gusty, "tangent")
+    assert gusty.flight.cruise_speed == 15
+    assert 10 < plan.schedule_speed < 15
+    # Every start and goal at 100 m: sigma_u = 0.1 W20 / (0.177 + 0.000823 h_ft)^0.4, W20 15 kt.
+    sigma_u = 0.1 * 15 * 0.514444 / (0.177 + 0.000823 * 100 / 0.3048) ** 0.4
+    lowered = gusty.copy()
+    lowered.flight.cruise_speed = plan.schedule_speed
+    assert abs(lowered.headwind_headroom() - 6 * sigma_u) < 1e-9
+    try:
+        swarmsim.fly(gusty, plan, turbulence="none")
+    except ValueError as e:
+        assert "schedule.cruise_speed" in str(e) and "%.6g m/s" % plan.schedule_speed in str(e)
+    else:
+        raise AssertionError("a schedule was flown at another speed")
+    # The same plan read back from its file keeps its speed.
+    again = swarmsim.Plan.from_json(plan.to_json(), gusty)
+    assert again.schedule_speed == plan.schedule_speed
