@@ -243,7 +243,9 @@ class Plan:
     bools and ``reasons`` (n,) the certificate's first broken rule ('' when certified);
     ``costs`` (n, 4): F_pl, F_oc, F_mc and FV (eqs 6-11); ``evaluations`` (n,); ``feasibility``
     the per-drone dicts of paths.json; ``curves`` the FV after each iteration (a plan made
-    here; None from a file). ``to_json()`` is paths.json's text, byte for byte what
+    here; None from a file); ``departures`` (n,) each drone's departure (s) and
+    ``schedule_speed`` the cruise speed its schedule was made for (m/s, lowered in turbulence
+    by planner.schedule_headroom; 0 without a schedule): a flight at another speed is refused. ``to_json()`` is paths.json's text, byte for byte what
     ``swarmsim plan`` writes for the same scene, algorithm and seed.
     """
 

@@ -145,7 +145,7 @@ void apply_schedule_speed(Scene& scene) {
                      format_doubles("%g sigma_u of headwind in hand leaves no speed to schedule: the "
                                     "airframe holds %.2f m/s of airspeed level, ",
                                     k, limit) +
-                         format_doubles("the mean wind takes %.2f m/s and %g sigma_u %.2f m/s "
+                         format_doubles("the mean wind takes %.2f m/s and %g sigma_u of this turbulence %.2f m/s "
                                         "(at least 0.5 m/s must remain; lower it, or 0 for none)",
                                         wind, k, k * sigma));
   fs.asked_cruise_speed = fs.cruise_speed;
