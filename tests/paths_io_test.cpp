@@ -181,6 +181,19 @@ TEST(PathsIoTest, AScheduleIsReadOnlyAtTheSpeedItWasMadeFor) {
             std::string::npos);
   j["schedule"].erase("cruise_speed");
   EXPECT_EQ(error(j.dump(), s), "");
+  // The certificate's rules: made with safety_distance 20 (S = 20 m), read with 30.
+  Scene wider = s;
+  wider.planner.safety_distance = 30;
+  EXPECT_NE(error(text, wider).find("field 'schedule.separation': is 20 but this scene's schedule "
+                                    "has 30"),
+            std::string::npos)
+      << error(text, wider);
+  Scene finer = s;
+  finer.flight.timestep = 0.003;  // K = round(0.25 / 0.003) = 83 steps: h = 0.249 s.
+  EXPECT_NE(error(text, finer).find("field 'schedule.knot': is 0.25 but this scene's schedule has "
+                                    "0.249"),
+            std::string::npos)
+      << error(text, finer);
 }
 
 TEST(PathsIoTest, SeedAndAlgorithmReadInEveryForm) {

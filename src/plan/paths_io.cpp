@@ -11,6 +11,7 @@
 #include "common/number_format.h"
 #include "common/numbering.h"
 #include "common/text_file.h"
+#include "plan/schedule.h"
 
 namespace swarmsim {
 
@@ -207,6 +208,25 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
       found.schedule_speed = v.get<double>();
       if (const std::string rule = schedule_speed_rule(scene, found.schedule_speed); !rule.empty())
         fail("schedule.cruise_speed", rule);
+    }
+    // The certificate's rules it was made under, when given, must be this scene's.
+    if (timed) {
+      const ScheduleRules rules = schedule_rules(scene);
+      const std::pair<const char*, double> given[] = {{"separation", rules.separation},
+                                                      {"allowance", rules.allowance},
+                                                      {"knot", rules.knot}};
+      for (const auto& [key, ours] : given) {
+        if (!sj.contains(key)) continue;
+        const std::string field = std::string("schedule.") + key;
+        const auto& v = sj[key];
+        if (!v.is_number() || !std::isfinite(v.get<double>()))
+          fail(field, "must be a finite number");
+        if (std::fabs(v.get<double>() - ours) > 1e-9 * std::max(1.0, std::fabs(ours)))
+          fail(field, format_doubles("is %.6g but this scene's schedule has %.6g (from its planner "
+                                     "and flight settings): fly a schedule with the scene it was "
+                                     "made for",
+                                     v.get<double>(), ours));
+      }
     }
   }
   const auto& drones = j["drones"];
