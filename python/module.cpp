@@ -683,9 +683,13 @@ void bind_plan(py::module_& m) {
     return l;
   });
 
-  m.def("parse_paths", [](const std::string& text, const std::string& source, const Scene& given) {
+  m.def("parse_paths", [](const std::string& text, const std::string& source, const Scene& given,
+                          const std::string& turbulence) {
+    // The speed the scene schedules at, in the turbulence it is to be flown in (none given: its
+    // own), as the CLI's fly readies the scene before it reads --paths.
     Scene scene = given;
-    apply_schedule_speed(scene);  // The speed the scene, as declared, schedules at.
+    if (!turbulence.empty()) apply_turbulence_level(turbulence, scene.disturbance);
+    apply_schedule_speed(scene);
     PathsFileInfo info;
     const std::vector<Path> paths = parse_paths(text, source, scene, &info);
     py::list l;

@@ -306,9 +306,10 @@ class Plan:
             f.write(self._json)
 
     @classmethod
-    def from_json(cls, text_or_path, scene):
+    def from_json(cls, text_or_path, scene, turbulence=None):
         """A plan from paths.json's text or file, checked against ``scene`` as ``swarmsim fly
-        --paths`` checks it (one path a drone, inside the bounds, from start to goal)."""
+        --paths`` checks it (one path a drone, inside the bounds, from start to goal; a schedule
+        at the speed ``scene`` flies it, in ``turbulence`` when given, as fly's)."""
         scene = _scene(scene)
         source = "<string>"
         text = text_or_path
@@ -320,7 +321,8 @@ class Plan:
                     text = f.read()
             except OSError as e:
                 raise ValueError("%s: cannot read: %s" % (source, e.strerror)) from None
-        waypoints, _, _, departures, _ = _core.parse_paths(text, source, scene._data)
+        waypoints, _, _, departures, _ = _core.parse_paths(text, source, scene._data,
+                                                           turbulence or "")
         return cls(text, waypoints, source=source, departures=departures)
 
     def __len__(self):
@@ -347,11 +349,11 @@ def plan(scene, algo="isca", seed=None, population=None, iterations=None):
                 convergence_csv=swarm.convergence_csv())
 
 
-def _waypoints(scene, plan_or_paths):
+def _waypoints(scene, plan_or_paths, turbulence=None):
     if isinstance(plan_or_paths, Plan):
         return plan_or_paths, [np.asarray(w, float) for w in plan_or_paths.waypoints]
     if isinstance(plan_or_paths, (str, os.PathLike)):
-        p = Plan.from_json(plan_or_paths, scene)
+        p = Plan.from_json(plan_or_paths, scene, turbulence)
         return p, p.waypoints
     return None, [np.asarray(w, float) for w in plan_or_paths]
 
@@ -478,7 +480,7 @@ def fly(scene, plan, disturbance_seed=None, max_time=None, no_drag=False, turbul
     the flight's own limit. ``video``/``poster`` record it (as ``record``). Releases the GIL;
     Ctrl-C stops the flight and raises KeyboardInterrupt."""
     scene = _scene(scene)
-    p, waypoints = _waypoints(scene, plan)
+    p, waypoints = _waypoints(scene, plan, turbulence)
     seed, max_time, no_drag, turbulence = _flight_args(scene, disturbance_seed, max_time, no_drag,
                                                         turbulence)
     algorithm, plan_seed, paths_file = _plan_source(p)
@@ -546,7 +548,7 @@ def validate(scene, plan, trials=100, seed=None, threads=0, turbulence=None, no_
     scene = _scene(scene)
     if seed is None:
         seed = scene.disturbance.seed
-    p, waypoints = _waypoints(scene, plan)
+    p, waypoints = _waypoints(scene, plan, turbulence)
     for v, what in ((trials, "--trials"), (threads, "--threads")):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
             raise ValueError("command line: field '%s': must be an integer, got '%s'" % (what, v))

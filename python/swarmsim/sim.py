@@ -58,7 +58,7 @@ class Sim:
                  no_drag=False, turbulence=None, inplace_observation=False):
         from . import _scene, _waypoints, _flight_args, _plan_source, _schedule
         scene = _scene(scene)
-        p, waypoints = _waypoints(scene, plan)
+        p, waypoints = _waypoints(scene, plan, turbulence)
         if command not in _KINDS:
             raise ValueError("python: field 'command': must be thrust_rates, rotor_thrusts or "
                              "tracker, got '%s'" % (command,))

@@ -69,7 +69,7 @@ def test_the_headwind_headroom_is_the_airframes_airspeed_less_the_cruise():
     assert scene.headwind_headroom() == float("inf")
 
 
-def test_a_schedule_in_turbulence_is_slower_and_flies_only_at_its_speed():
+def test_a_schedule_in_turbulence_is_slower_and_flies_only_at_its_speed(tmp_path):
     # Declared light turbulence: the plan's schedule runs at the airframe's level airspeed less
     # 6 sigma_u (planner.schedule_headroom), which leaves exactly that headwind in hand; the scene
     # as given keeps its 15 m/s. Flown in still air (a slower schedule at another speed) the plan
@@ -93,3 +93,10 @@ def test_a_schedule_in_turbulence_is_slower_and_flies_only_at_its_speed():
     # The same plan read back from its file keeps its speed.
     again = swarmsim.Plan.from_json(plan.to_json(), gusty)
     assert again.schedule_speed == plan.schedule_speed
+    # Its file flown with a scene of still air given the same turbulence to fly in: the speeds
+    # agree, and the flight keeps the schedule.
+    path = tmp_path / "paths.json"
+    plan.save(path)
+    still = swarmsim.Scene(toml=CROSSING, source="crossing.toml")
+    flight = swarmsim.fly(still, path, turbulence="light")
+    assert flight.passed, flight.summary_text()
