@@ -169,7 +169,7 @@ TEST(PathsIoTest, AScheduleIsReadOnlyAtTheSpeedItWasMadeFor) {
   };
   const std::string e = error(text, slower);
   EXPECT_NE(e.find("field 'schedule.cruise_speed': is 15 m/s but this flight's cruise speed is "
-                   "13.25 m/s (flight.cruise_speed 15 lowered"),
+                   "13.25 m/s (flight.cruise_speed 15 lowered for this wind and turbulence"),
             std::string::npos)
       << e;
   nlohmann::json j = nlohmann::json::parse(text);

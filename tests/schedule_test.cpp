@@ -112,7 +112,22 @@ TEST(ScheduleTest, AScheduleInTurbulenceFliesSlowerByItsHeadroom) {
   s.disturbance.wind = {3, -4, 0};
   apply_schedule_speed(s);
   EXPECT_NEAR(s.flight.cruise_speed, limit - 5 - 6 * sigma, 1e-9);
+  // The wind alone: the airframe rule at the airspeed of a 5 m/s headwind. max_rule_airspeed is
+  // the edge of check_airframe_can_fly's rule: just under it a scene flies, just over it not.
+  set_turbulence_level("none", s.disturbance);
+  const double rule = max_rule_airspeed(s.flight);
+  apply_schedule_speed(s);
+  EXPECT_NEAR(s.flight.cruise_speed, rule - 5, 1e-9);
+  EXPECT_NE(headroom_note(s).find("the airframe rule"), std::string::npos) << headroom_note(s);
+  for (const double d : {-0.01, 0.01}) {
+    Scene t = s;
+    t.disturbance.wind = {};
+    t.flight.asked_cruise_speed = 0, t.flight.cruise_speed = rule + d;
+    if (d < 0) EXPECT_NO_THROW(check_airframe_can_fly(t));
+    else EXPECT_THROW(check_airframe_can_fly(t), InputError);
+  }
   s.disturbance.wind = {};
+  set_turbulence_level("light", s.disturbance);
   // Each of these leaves the scene's own speed.
   auto own_speed = [&](auto change) {
     Scene t = s;
@@ -139,6 +154,40 @@ TEST(ScheduleTest, AScheduleInTurbulenceFliesSlowerByItsHeadroom) {
     ADD_FAILURE() << "a headroom beyond the airframe was taken";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), std::string("planner.schedule_headroom"));
+  }
+}
+
+// The crossing of DeconflictedCrossingFliesSafeInPhysics in a steady 5 m/s wind from the east:
+// drone 1 flies into it. At 15 m/s it needs 20 m/s of airspeed, beyond the 18.56 the airframe
+// holds level (FlightVerdictTest.AHeadwindWithinTheHeadroomIsHeldAndOneBeyondItIsNot): at most
+// 13.56 m/s over the ground, it falls at least 1.4 m/s x (its 60 s of cruise) = 87 m behind its
+// schedule, which the verdict fails. Scheduled at the speed apply_schedule_speed gives (the
+// airframe rule at 20 m/s of airspeed, about 10.3 m/s), the same crossing flies safe.
+TEST(ScheduleTest, AScheduleInAHeadwindFliesSafeOnlyAtTheSpeedTheWindLeaves) {
+  Scene s = crossing();
+  s.planner.deconfliction = Deconfliction::kTime;
+  s.disturbance.wind = {-5, 0, 0};
+  auto flown = [](const Scene& scene) {
+    const ScheduleReport r = deconflict(scene, straight(scene), {});
+    EXPECT_EQ(r.certified, 2);
+    FlightOptions o;
+    o.keep_log = false;
+    for (const DroneSchedule& d : r.drones) o.departures.push_back(d.departure);
+    const FlightResult f = fly(scene, straight(scene), o);
+    EXPECT_TRUE(f.error.empty()) << f.error;
+    return f.summary;
+  };
+  const FlightSummary fast = flown(s);
+  EXPECT_FALSE(fast.pass);
+  EXPECT_GT(fast.drones[0].max_schedule_slip, 80);
+  apply_schedule_speed(s);
+  EXPECT_LT(s.flight.cruise_speed, 11);
+  EXPECT_GT(s.flight.cruise_speed, 9);
+  const FlightSummary slow = flown(s);
+  EXPECT_TRUE(slow.pass) << (slow.reasons.empty() ? "" : slow.reasons[0]);
+  for (const DroneSummary& d : slow.drones) {
+    EXPECT_TRUE(d.reached_goal);
+    EXPECT_LT(d.max_schedule_slip, 2.5);
   }
 }
 

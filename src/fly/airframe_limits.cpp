@@ -124,10 +124,43 @@ double strongest_sigma_u(const Scene& scene, double* height) {
 bool lowers_schedule_speed(const Scene& scene) {
   const DisturbanceSettings& ds = scene.disturbance;
   return scene.planner.deconfliction == Deconfliction::kTime &&
-         scene.planner.schedule_headroom > 0 && scene.flight.drag && ds.turbulence_w20 > 0;
+         scene.planner.schedule_headroom > 0 && scene.flight.drag &&
+         (ds.turbulence_w20 > 0 || norm(ds.wind) > 0);
+}
+
+// The airframe rule's budget (m/s^2): 80 % of g tan(the tracker's tilt limit).
+double acceleration_budget(const FlightSettings& fs) {
+  const mjModel* tm = quadrotor_template_model();
+  return 0.8 * -tm->opt.gravity[2] * tracker_gains(read_airframe(tm, -1), fs).tan_max_tilt;
+}
+
+// Level drag over mass (m/s^2) at airspeed V in still air, the body level (0 without drag).
+double level_drag_accel(const FlightSettings& fs, double V) {
+  const Airframe a = read_airframe(quadrotor_template_model(), -1);
+  const EllipsoidFluid still = template_drag(fs, {});
+  const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {V, 0, 0}, w[3] = {0, 0, 0};
+  double f[3], t[3];
+  ellipsoid_fluid_wrench(still, R, v, w, f, t);
+  return std::fabs(f[0]) / a.mass;
 }
 
 }  // namespace
+
+double max_rule_airspeed(const FlightSettings& fs) {
+  if (!fs.drag) return INFINITY;
+  const double room = acceleration_budget(fs) - fs.max_accel;
+  if (!(room > 0)) return 0;
+  double lo = 0, hi = 16;
+  while (level_drag_accel(fs, hi) <= room) {
+    lo = hi, hi *= 2;
+    if (hi > 1e4) return INFINITY;
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (level_drag_accel(fs, mid) > room ? hi : lo) = mid;
+  }
+  return lo;
+}
 
 void apply_schedule_speed(Scene& scene) {
   FlightSettings& fs = scene.flight;
@@ -137,10 +170,19 @@ void apply_schedule_speed(Scene& scene) {
   const double sigma = strongest_sigma_u(scene, &height);
   const double wind = norm(scene.disturbance.wind);
   const double k = scene.planner.schedule_headroom;
+  // The airframe rule in the mean wind, then the gusts' headroom beyond it.
+  const double rule = max_rule_airspeed(fs);
+  if (!(fs.cruise_speed <= rule)) return;  // check_airframe_can_fly says why it cannot fly.
+  if (!(rule - wind >= 0.5))
+    throw InputError(scene.source, "disturbance.wind",
+                     format_doubles("a schedule in a mean wind of %.2f m/s leaves no speed: the "
+                                    "airframe rule (drag + flight.max_accel at most 80 %% of g "
+                                    "tan(max tilt)) holds up to %.2f m/s of airspeed",
+                                    wind, rule) +
+                         " (at least 0.5 m/s must remain; planner.schedule_headroom = 0 for none)");
   const double limit = max_level_airspeed(fs);
-  const double speed = limit - wind - k * sigma;
-  if (speed >= fs.cruise_speed) return;
-  if (!(speed >= 0.5))
+  const double gusts = limit - wind - k * sigma;
+  if (sigma > 0 && !(gusts >= 0.5))
     throw InputError(scene.source, "planner.schedule_headroom",
                      format_doubles("%g sigma_u of headwind in hand leaves no speed to schedule: the "
                                     "airframe holds %.2f m/s of airspeed level, ",
@@ -148,6 +190,8 @@ void apply_schedule_speed(Scene& scene) {
                          format_doubles("the mean wind takes %.2f m/s and %g sigma_u of this turbulence %.2f m/s "
                                         "(at least 0.5 m/s must remain; lower it, or 0 for none)",
                                         wind, k, k * sigma));
+  const double speed = std::min(rule - wind, sigma > 0 ? gusts : INFINITY);
+  if (speed >= fs.cruise_speed) return;
   fs.asked_cruise_speed = fs.cruise_speed;
   fs.cruise_speed = speed;
 }
@@ -155,21 +199,28 @@ void apply_schedule_speed(Scene& scene) {
 std::string headroom_note(const Scene& scene) {
   const DisturbanceSettings& ds = scene.disturbance;
   const FlightSettings& fs = scene.flight;
-  if (ds.turbulence_w20 <= 0) return "";
   const double wind = norm(ds.wind);
+  const double h = headwind_headroom(scene);
   double height = 0;
   const double sigma = strongest_sigma_u(scene, &height);
-  const double h = headwind_headroom(scene);
   const std::string beyond_wind =
       wind > 0 ? format_text(" beyond the mean wind's %.2f m/s", wind) : std::string();
   const std::string turbulence =
       format_text("sigma_u %.2f m/s at %.0f m", sigma, height) + beyond_wind;
-  if (fs.asked_cruise_speed > 0)
-    return format_text("cruise %.4g m/s instead of flight.cruise_speed %.4g, keeping "
-                       "planner.schedule_headroom = %g sigma_u of headwind in hand (%s): %.2f m/s "
-                       "before the tilt limit (docs/schedule.md)",
-                       fs.cruise_speed, fs.asked_cruise_speed, scene.planner.schedule_headroom,
-                       turbulence.c_str(), h);
+  if (fs.asked_cruise_speed > 0) {
+    // Which rule set it: the airframe rule at the mean wind's airspeed, or the gusts' headroom.
+    const bool by_wind = std::fabs(fs.cruise_speed - (max_rule_airspeed(fs) - wind)) <= 1e-9;
+    const std::string why =
+        by_wind ? format_text("the airframe rule (drag + flight.max_accel within 80 %% of g tan(max "
+                              "tilt)) at its airspeed in the mean wind of %.2f m/s",
+                              wind)
+                : format_text("planner.schedule_headroom = %g sigma_u of headwind in hand (%s)",
+                              scene.planner.schedule_headroom, turbulence.c_str());
+    return format_text("cruise %.4g m/s instead of flight.cruise_speed %.4g, keeping %s: %.2f m/s "
+                       "of headwind before the tilt limit (docs/schedule.md)",
+                       fs.cruise_speed, fs.asked_cruise_speed, why.c_str(), h);
+  }
+  if (sigma <= 0) return "";
   return format_text("at %.4g m/s a drone meets at most %.2f m/s of headwind before its tilt "
                      "limit, %.1f sigma_u of this turbulence (%s): a gust beyond it holds a drone "
                      "off its schedule (docs/schedule.md)",
@@ -179,17 +230,9 @@ std::string headroom_note(const Scene& scene) {
 void check_airframe_can_fly(const Scene& scene) {
   check_air_needs_drag(scene);  // --no-drag and --turbulence come after the scene's own checks.
   const FlightSettings& fs = scene.flight;
-  const mjModel* tm = quadrotor_template_model();
-  const Airframe a = read_airframe(tm, -1);
-  const TrackerGains g = tracker_gains(a, fs);
-  const double gravity = -tm->opt.gravity[2];  // (m/s^2)
   // Level drag at cruise speed in still air.
-  const EllipsoidFluid still = template_drag(fs, {});
-  const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {fs.cruise_speed, 0, 0}, w[3] = {0, 0, 0};
-  double f[3], t[3];
-  ellipsoid_fluid_wrench(still, R, v, w, f, t);
-  const double drag_accel = std::fabs(f[0]) / a.mass;  // (m/s^2; 0 without drag)
-  const double available = 0.8 * gravity * g.tan_max_tilt;
+  const double drag_accel = level_drag_accel(fs, fs.cruise_speed);  // (m/s^2; 0 without drag)
+  const double available = acceleration_budget(fs);
   // Thrust at the highest start or goal, then the acceleration budget.
   double top = scene.lower.z;
   for (const Drone& d : scene.drones) top = std::max({top, d.start.z, d.goal.z});

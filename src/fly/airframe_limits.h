@@ -33,19 +33,29 @@ double max_level_airspeed(const FlightSettings& fs);
 // drone back, whatever the tracker does (docs/schedule.md).
 double headwind_headroom(const Scene& scene);
 
-// Under deconfliction "time" in turbulence (with drag): lowers flight.cruise_speed to
-//   max_level_airspeed - |mean wind| - planner.schedule_headroom * sigma_u,
-// sigma_u the turbulence's strongest at any start or goal, when that is less, and keeps the
-// scene's own in flight.asked_cruise_speed; else the cruise speed is the scene's. Idempotent: it
-// starts from the scene's own each time, so it can follow a change of the turbulence. InputError
-// naming planner.schedule_headroom when less than 0.5 m/s would remain. Called wherever a scene
-// is readied to plan or fly (the CLI, the campaign, the Python module), before a paths file is
-// read against it: the schedule and its flight run at the one speed.
+// The largest level airspeed (m/s) at which the airframe rule of check_airframe_can_fly holds:
+// level drag / mass + max_accel at most 80 % of g tan(the tracker's tilt limit). Infinite
+// without drag; 0 when max_accel alone breaks it.
+double max_rule_airspeed(const FlightSettings& fs);
+
+// Under deconfliction "time" in wind or turbulence (with drag, planner.schedule_headroom > 0):
+// lowers flight.cruise_speed to the least of
+//   max_rule_airspeed - |mean wind|                                   (the airframe rule at the
+//                                                                      airspeed of a headwind),
+//   max_level_airspeed - |mean wind| - planner.schedule_headroom * sigma_u   (with turbulence),
+// sigma_u the turbulence's strongest at any start or goal, when that is less than the scene's,
+// and keeps the scene's own in flight.asked_cruise_speed; else the cruise speed is the scene's
+// (and a scene whose own breaks the rule is left to check_airframe_can_fly). Idempotent: it
+// starts from the scene's own each time, so it can follow a change of the turbulence.
+// InputError naming disturbance.wind or planner.schedule_headroom when less than 0.5 m/s would
+// remain. Called wherever a scene is readied to plan or fly (the CLI, the campaign, the Python
+// module), before a paths file is read against it: the schedule and its flight run at the one
+// speed.
 void apply_schedule_speed(Scene& scene);
 
-// For a flight on a schedule in turbulence: the cruise speed it flies when
-// apply_schedule_speed lowered it, and the headroom against the turbulence's strongest sigma_u at
-// a start or goal, in one line (no newline); empty in still air.
+// For a flight on a schedule: the cruise speed it flies when apply_schedule_speed lowered it and
+// the rule that did, or else in turbulence the headroom against the turbulence's strongest
+// sigma_u at a start or goal; one line (no newline), empty when neither applies.
 std::string headroom_note(const Scene& scene);
 
 // The drag of the template's drag geom "drone_drag", as MuJoCo would apply it in air blowing at

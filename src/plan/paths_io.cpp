@@ -307,11 +307,11 @@ std::string schedule_speed_rule(const Scene& scene, double speed) {
   std::string why = format_doubles("is %.6g m/s but this flight's cruise speed is %.6g m/s", speed,
                                    fs.cruise_speed);
   if (fs.asked_cruise_speed > 0)
-    why += format_doubles(" (flight.cruise_speed %.6g lowered to keep planner.schedule_headroom in "
-                          "this turbulence)",
+    why += format_doubles(" (flight.cruise_speed %.6g lowered for this wind and "
+                          "turbulence, planner.schedule_headroom)",
                           fs.asked_cruise_speed);
   return why + ": a schedule holds only at the speed it was made for (plan again with the "
-               "turbulence it is flown in)";
+               "wind and turbulence it is flown in)";
 }
 
 std::vector<Path> read_paths(const std::string& file, const Scene& scene, PathsFileInfo* info) {

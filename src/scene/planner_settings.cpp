@@ -107,7 +107,8 @@ std::vector<PlannerSetting> make_table() {
       number("schedule_headroom", &P::schedule_headroom, closed(0, 20),
              "must be in [0, 20] sigma_u (0 = the cruise speed as given)",
              "headwind in hand under \"time\" in turbulence, in sigma_u beyond the mean "
-             "wind: the cruise speed is lowered until the airframe has it; 0 = none"),
+             "wind: the cruise speed is lowered until the airframe has it (and in a mean wind "
+             "until the airframe rule holds in a headwind); 0 = none"),
   };
 }
 

@@ -85,7 +85,8 @@ struct PlannerSettings {
   double schedule_allowance = 0;
   // Under "time" in turbulence: the headwind, in sigma_u of the turbulence beyond the mean
   // wind, a drone keeps in hand at its scheduled speed; the cruise speed is lowered until the
-  // airframe has it (docs/schedule.md). 0 = the cruise speed as given.
+  // airframe has it (and in a mean wind until the airframe rule holds at the airspeed of a
+  // headwind; docs/schedule.md). 0 = the cruise speed as given, whatever the air.
   double schedule_headroom = 6;
   // The paper's cost of the paths of tangent and ompl-rrtstar, which do not minimise it
   // (docs/planners.md): its F_mc sums over every pair of drones and F_oc over every drone and

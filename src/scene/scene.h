@@ -25,7 +25,7 @@ struct Drone {
 // in docs/flight.md.
 struct FlightSettings {
   double cruise_speed = 15.0;    // Reference speed along the planned polyline (m/s).
-  // The scene's own cruise_speed when a schedule in turbulence flies slower to keep
+  // The scene's own cruise_speed when a schedule in wind or turbulence flies slower to keep
   // planner.schedule_headroom in hand (apply_schedule_speed, fly/airframe_limits.h); 0 = not
   // lowered.
   double asked_cruise_speed = 0;
