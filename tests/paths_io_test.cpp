@@ -184,16 +184,22 @@ TEST(PathsIoTest, AScheduleIsReadOnlyAtTheSpeedItWasMadeFor) {
   // The certificate's rules: made with safety_distance 20 (S = 20 m), read with 30.
   Scene wider = s;
   wider.planner.safety_distance = 30;
-  EXPECT_NE(error(text, wider).find("field 'schedule.separation': is 20 but this scene's schedule "
-                                    "has 30"),
+  EXPECT_NE(error(text, wider).find("field 'schedule.separation': is 20 but this scene's is 30"),
             std::string::npos)
       << error(text, wider);
   Scene finer = s;
   finer.flight.timestep = 0.003;  // K = round(0.25 / 0.003) = 83 steps: h = 0.249 s.
-  EXPECT_NE(error(text, finer).find("field 'schedule.knot': is 0.25 but this scene's schedule has "
-                                    "0.249"),
+  EXPECT_NE(error(text, finer).find("field 'schedule.knot': is 0.25 but this scene's is 0.249 "
+                                    "(flight.timestep)"),
             std::string::npos)
       << error(text, finer);
+  // The reference's speed law: a schedule made at max_accel 4 m/s^2 flown at 6 would run ahead.
+  Scene harder = s;
+  harder.flight.max_accel = 6;
+  EXPECT_NE(error(text, harder).find("field 'schedule.max_accel': is 4 but this scene's is 6 "
+                                     "(flight.max_accel)"),
+            std::string::npos)
+      << error(text, harder);
 }
 
 TEST(PathsIoTest, SeedAndAlgorithmReadInEveryForm) {

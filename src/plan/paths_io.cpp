@@ -31,6 +31,10 @@ std::string paths_json(const SwarmPlan& plan, const Scene& scene) {
     const ScheduleReport& r = plan.schedule;
     j["schedule"] = {{"deconfliction", to_string(scene.planner.deconfliction)},
                      {"cruise_speed", scene.flight.cruise_speed},
+                     {"max_accel", scene.flight.max_accel},
+                     {"max_climb_rate", scene.flight.max_climb_rate},
+                     {"max_descent_rate", scene.flight.max_descent_rate},
+                     {"reference_smoothing", scene.flight.reference_smoothing},
                      {"separation", r.rules.separation},
                      {"allowance", r.rules.allowance},
                      {"knot", r.rules.knot},
@@ -209,23 +213,34 @@ std::vector<Path> parse_paths(const std::string& text, const std::string& source
       if (const std::string rule = schedule_speed_rule(scene, found.schedule_speed); !rule.empty())
         fail("schedule.cruise_speed", rule);
     }
-    // The certificate's rules it was made under, when given, must be this scene's.
+    // The certificate's rules and the reference's speed law it was made under, when given,
+    // must be this scene's: the same law on the same clock is what puts a drone where its
+    // schedule says.
     if (timed) {
       const ScheduleRules rules = schedule_rules(scene);
-      const std::pair<const char*, double> given[] = {{"separation", rules.separation},
-                                                      {"allowance", rules.allowance},
-                                                      {"knot", rules.knot}};
-      for (const auto& [key, ours] : given) {
-        if (!sj.contains(key)) continue;
-        const std::string field = std::string("schedule.") + key;
-        const auto& v = sj[key];
+      const FlightSettings& fl = scene.flight;
+      struct Given {
+        const char* key;
+        double ours;
+        const char* from;  // The scene's setting it comes from.
+      };
+      const Given given[] = {
+          {"separation", rules.separation, "its planner and flight settings"},
+          {"allowance", rules.allowance, "planner.schedule_allowance or flight.corridor"},
+          {"knot", rules.knot, "flight.timestep"},
+          {"max_accel", fl.max_accel, "flight.max_accel"},
+          {"max_climb_rate", fl.max_climb_rate, "flight.max_climb_rate"},
+          {"max_descent_rate", fl.max_descent_rate, "flight.max_descent_rate"},
+          {"reference_smoothing", fl.reference_smoothing, "flight.reference_smoothing"}};
+      for (const Given& g : given) {
+        if (!sj.contains(g.key)) continue;
+        const std::string field = std::string("schedule.") + g.key;
+        const auto& v = sj[g.key];
         if (!v.is_number() || !std::isfinite(v.get<double>()))
           fail(field, "must be a finite number");
-        if (std::fabs(v.get<double>() - ours) > 1e-9 * std::max(1.0, std::fabs(ours)))
-          fail(field, format_doubles("is %.6g but this scene's schedule has %.6g (from its planner "
-                                     "and flight settings): fly a schedule with the scene it was "
-                                     "made for",
-                                     v.get<double>(), ours));
+        if (std::fabs(v.get<double>() - g.ours) > 1e-9 * std::max(1.0, std::fabs(g.ours)))
+          fail(field, format_doubles("is %.6g but this scene's is %.6g", v.get<double>(), g.ours) +
+                          " (" + g.from + "): fly a schedule with the scene it was made for");
       }
     }
   }
