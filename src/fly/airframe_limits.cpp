@@ -58,6 +58,74 @@ void check_thrust_at_height(const Scene& scene, double z, const char* where) {
                              4 * a.thrust_max * ratio, need / 0.8));
 }
 
+namespace {
+
+// The largest airspeed V >= 0 (m/s) at which beyond(V) is false, for a beyond false up to some
+// speed and true past it: doubled from 16 m/s until beyond, then bisected 60 times. Infinite
+// when nothing up to 1e4 m/s is beyond.
+template <class Beyond>
+double largest_airspeed_before(Beyond beyond) {
+  double lo = 0, hi = 16;
+  while (!beyond(hi)) {
+    lo = hi, hi *= 2;
+    if (hi > 1e4) return INFINITY;
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (beyond(mid) ? hi : lo) = mid;
+  }
+  return lo;
+}
+
+// The airframe rule's budget (m/s^2): 80 % of g tan(the tracker's tilt limit).
+double acceleration_budget(const FlightSettings& fs) {
+  const mjModel* tm = quadrotor_template_model();
+  return 0.8 * -tm->opt.gravity[2] * tracker_gains(read_airframe(tm, -1), fs).tan_max_tilt;
+}
+
+// Level drag over mass (m/s^2) at an airspeed in still air, the body level (0 without drag);
+// the airframe and its drag read once.
+class LevelDrag {
+ public:
+  explicit LevelDrag(const FlightSettings& fs)
+      : mass_(read_airframe(quadrotor_template_model(), -1).mass), still_(template_drag(fs, {})) {}
+  double operator()(double V) const {
+    const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {V, 0, 0}, w[3] = {0, 0, 0};
+    double f[3], t[3];
+    ellipsoid_fluid_wrench(still_, R, v, w, f, t);
+    return std::fabs(f[0]) / mass_;
+  }
+
+ private:
+  double mass_;
+  EllipsoidFluid still_;
+};
+
+// The strongest sigma_u (m/s) at any start or goal (low down it grows as the height falls), and
+// that height above the ground (m) when `height` is given.
+double strongest_sigma_u(const Scene& scene, double* height = nullptr) {
+  const DisturbanceSettings& ds = scene.disturbance;
+  double sigma = 0, at_most = 0;
+  if (ds.turbulence_w20 > 0)
+    for (const Drone& d : scene.drones)
+      for (const double z : {d.start.z, d.goal.z}) {
+        const double at = std::max(0.0, z - scene.lower.z);
+        const double s = dryden_parameters(at, ds.turbulence_w20).sigma_u;
+        if (s > sigma) sigma = s, at_most = at;
+      }
+  if (height) *height = at_most;
+  return sigma;
+}
+
+bool lowers_schedule_speed(const Scene& scene) {
+  const DisturbanceSettings& ds = scene.disturbance;
+  return scene.planner.deconfliction == Deconfliction::kTime &&
+         scene.planner.schedule_headroom > 0 && scene.flight.drag &&
+         (ds.turbulence_w20 > 0 || norm(ds.wind) > 0);
+}
+
+}  // namespace
+
 double max_level_airspeed(const FlightSettings& fs) {
   if (!fs.drag) return INFINITY;
   const mjModel* tm = quadrotor_template_model();
@@ -82,92 +150,30 @@ double max_level_airspeed(const FlightSettings& fs) {
   };
   const double max_tilt = std::atan(tracker_gains(a, fs).tan_max_tilt);
   const double max_thrust = 4 * a.thrust_max;
-  auto beyond = [&](double V) {
+  return largest_airspeed_before([&](double V) {
     double thrust = 0;
     const double p = trim(V, &thrust);
     return p >= max_tilt || thrust >= max_thrust;
-  };
-  double lo = 0, hi = 16;
-  while (!beyond(hi)) {
-    lo = hi, hi *= 2;
-    if (hi > 1e4) return INFINITY;
-  }
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (beyond(mid) ? hi : lo) = mid;
-  }
-  return lo;
+  });
 }
 
 double headwind_headroom(const Scene& scene) {
   return max_level_airspeed(scene.flight) - scene.flight.cruise_speed;
 }
 
-namespace {
-
-// The strongest sigma_u (m/s) at any start or goal (low down it grows as the height falls), and
-// that height above the ground (m).
-double strongest_sigma_u(const Scene& scene, double* height) {
-  const DisturbanceSettings& ds = scene.disturbance;
-  double sigma = 0;
-  *height = 0;
-  if (ds.turbulence_w20 <= 0) return 0;
-  for (const Drone& d : scene.drones)
-    for (const double z : {d.start.z, d.goal.z}) {
-      const double at = std::max(0.0, z - scene.lower.z);
-      const double s = dryden_parameters(at, ds.turbulence_w20).sigma_u;
-      if (s > sigma) sigma = s, *height = at;
-    }
-  return sigma;
-}
-
-bool lowers_schedule_speed(const Scene& scene) {
-  const DisturbanceSettings& ds = scene.disturbance;
-  return scene.planner.deconfliction == Deconfliction::kTime &&
-         scene.planner.schedule_headroom > 0 && scene.flight.drag &&
-         (ds.turbulence_w20 > 0 || norm(ds.wind) > 0);
-}
-
-// The airframe rule's budget (m/s^2): 80 % of g tan(the tracker's tilt limit).
-double acceleration_budget(const FlightSettings& fs) {
-  const mjModel* tm = quadrotor_template_model();
-  return 0.8 * -tm->opt.gravity[2] * tracker_gains(read_airframe(tm, -1), fs).tan_max_tilt;
-}
-
-// Level drag over mass (m/s^2) at airspeed V in still air, the body level (0 without drag).
-double level_drag_accel(const FlightSettings& fs, double V) {
-  const Airframe a = read_airframe(quadrotor_template_model(), -1);
-  const EllipsoidFluid still = template_drag(fs, {});
-  const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, v[3] = {V, 0, 0}, w[3] = {0, 0, 0};
-  double f[3], t[3];
-  ellipsoid_fluid_wrench(still, R, v, w, f, t);
-  return std::fabs(f[0]) / a.mass;
-}
-
-}  // namespace
-
 double max_rule_airspeed(const FlightSettings& fs) {
   if (!fs.drag) return INFINITY;
   const double room = acceleration_budget(fs) - fs.max_accel;
   if (!(room > 0)) return 0;
-  double lo = 0, hi = 16;
-  while (level_drag_accel(fs, hi) <= room) {
-    lo = hi, hi *= 2;
-    if (hi > 1e4) return INFINITY;
-  }
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (level_drag_accel(fs, mid) > room ? hi : lo) = mid;
-  }
-  return lo;
+  const LevelDrag drag(fs);
+  return largest_airspeed_before([&](double V) { return drag(V) > room; });
 }
 
 void apply_schedule_speed(Scene& scene) {
   FlightSettings& fs = scene.flight;
   if (fs.asked_cruise_speed > 0) fs.cruise_speed = fs.asked_cruise_speed, fs.asked_cruise_speed = 0;
   if (!lowers_schedule_speed(scene)) return;
-  double height = 0;
-  const double sigma = strongest_sigma_u(scene, &height);
+  const double sigma = strongest_sigma_u(scene);
   const double wind = norm(scene.disturbance.wind);
   const double k = scene.planner.schedule_headroom;
   // The airframe rule in the mean wind, then the gusts' headroom beyond it.
@@ -231,7 +237,7 @@ void check_airframe_can_fly(const Scene& scene) {
   check_air_needs_drag(scene);  // --no-drag and --turbulence come after the scene's own checks.
   const FlightSettings& fs = scene.flight;
   // Level drag at cruise speed in still air.
-  const double drag_accel = level_drag_accel(fs, fs.cruise_speed);  // (m/s^2; 0 without drag)
+  const double drag_accel = LevelDrag(fs)(fs.cruise_speed);  // (m/s^2; 0 without drag)
   const double available = acceleration_budget(fs);
   // Thrust at the highest start or goal, then the acceleration budget.
   double top = scene.lower.z;
